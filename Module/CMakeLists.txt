@@ -1,0 +1,23 @@
+# vg_core: the VTK-free numeric core of VolumeGraphics (plain C++17 + GLM).
+# Included with add_subdirectory(Module) from a project that has already enabled C and CXX;
+# it deliberately neither calls project() nor looks for VTK.
+
+find_path(GLM_INCLUDE_DIR glm/glm.hpp REQUIRED)
+
+add_library(vg_core STATIC
+  vgCompositing.h
+  vgRayBox.cxx
+  vgRayBox.h
+  vgRayGeneration.cxx
+  vgRayGeneration.h
+  vgTypes.h)
+
+set_target_properties(vg_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_compile_features(vg_core PUBLIC cxx_std_17)
+target_include_directories(vg_core PUBLIC
+  "${CMAKE_CURRENT_SOURCE_DIR}"
+  "${GLM_INCLUDE_DIR}")
+
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(vg_core PRIVATE -Wall -Wextra)
+endif()

@@ -1,0 +1,151 @@
+/**
+ * @file vgCompositing.h
+ * @brief Premultiplied-RGBA compositing operators and opacity models (the hot loop; header-only).
+ *
+ * Colours are premultiplied (R, G, B <= A for a physically meaningful sample), so "over" is one
+ * multiply-add per channel in either order.
+ */
+#ifndef vgCompositing_h
+#define vgCompositing_h
+
+#include "vgTypes.h"
+
+#include <cmath>
+#include <cstddef>
+#include <limits>
+
+namespace vg
+{
+
+/// Front-to-back "under": dst is everything nearer than src. dst += (1 - dst.A) src.
+inline void CompositeFrontToBack(RGBA& dst, const RGBA& src)
+{
+  const float transparency = 1.0f - dst.A;
+  dst.R += transparency * src.R;
+  dst.G += transparency * src.G;
+  dst.B += transparency * src.B;
+  dst.A += transparency * src.A;
+}
+
+/// Back-to-front "over": dst is everything farther than src. dst = src + (1 - src.A) dst.
+inline void CompositeBackToFront(RGBA& dst, const RGBA& src)
+{
+  const float transparency = 1.0f - src.A;
+  dst.R = src.R + transparency * dst.R;
+  dst.G = src.G + transparency * dst.G;
+  dst.B = src.B + transparency * dst.B;
+  dst.A = src.A + transparency * dst.A;
+}
+
+/**
+ * Composites samples[0] (nearest) to samples[n - 1], stopping right after the sample that brings
+ * the accumulated A to terminationOpacity or above. A threshold >= 1 (or NaN) disables early
+ * termination. Everything left out is weighted by at most 1 - A <= 1 - terminationOpacity, so for
+ * valid premultiplied samples the error in every channel is at most 1 - terminationOpacity.
+ * *samplesUsed (if not null) receives how many samples were composited.
+ */
+inline RGBA CompositeSequenceFrontToBack(const RGBA* samples,
+  std::size_t n,
+  double terminationOpacity,
+  std::size_t* samplesUsed)
+{
+  RGBA accumulated{ 0.0f, 0.0f, 0.0f, 0.0f };
+  std::size_t used = 0;
+  if (terminationOpacity < 1.0)
+  {
+    while (used < n)
+    {
+      CompositeFrontToBack(accumulated, samples[used++]);
+      // Compared in double: a float copy of the threshold could round below it.
+      if (accumulated.A >= terminationOpacity)
+      {
+        break;
+      }
+    }
+  }
+  else
+  {
+    for (; used < n; ++used)
+    {
+      CompositeFrontToBack(accumulated, samples[used]);
+    }
+  }
+  if (samplesUsed)
+  {
+    *samplesUsed = used;
+  }
+  return accumulated;
+}
+
+/// Composites samples[n - 1] (farthest) first, then towards samples[0]; no early termination.
+inline RGBA CompositeSequenceBackToFront(const RGBA* samples, std::size_t n)
+{
+  RGBA accumulated{ 0.0f, 0.0f, 0.0f, 0.0f };
+  for (std::size_t k = n; k > 0; --k)
+  {
+    CompositeBackToFront(accumulated, samples[k - 1]);
+  }
+  return accumulated;
+}
+
+/**
+ * mu * u = -log(1 - a): the extinction coefficient mu times the unit distance u, from the opacity
+ * a that the transfer function gives over the unit distance (VTK's ScalarOpacityUnitDistance
+ * convention). a is clamped to [0, 1]; a == 1 gives +inf; NaN gives 0 (a NaN sample is treated as
+ * empty space rather than poisoning the ray).
+ */
+inline double ExtinctionFromUnitOpacity(double opacityPerUnitLength)
+{
+  if (!(opacityPerUnitLength > 0.0)) // also NaN
+  {
+    return 0.0;
+  }
+  if (opacityPerUnitLength >= 1.0)
+  {
+    return std::numeric_limits<double>::infinity();
+  }
+  // log1p keeps full relative precision for tiny a, where log(1 - a) would round 1 - a.
+  return -std::log1p(-opacityPerUnitLength);
+}
+
+/**
+ * Exact opacity of a step of length stepOverUnitDistance * u: 1 - (1 - a)^(step / u) =
+ * 1 - exp(-mu step), evaluated as -expm1(log1p(-a) step / u) so tiny opacities and tiny steps keep
+ * full relative precision. Composing N steps of step / N gives exactly (in exact arithmetic) one
+ * step of step, so the image does not depend on the sample distance through this model.
+ * a is clamped to [0, 1]; NaN a gives 0. a == 0 → 0; a == 1 → 1 for any step > 0. A step that is
+ * not > 0 (or NaN) gives 0.
+ */
+inline double OpacityExact(double opacityPerUnitLength, double stepOverUnitDistance)
+{
+  if (!(opacityPerUnitLength > 0.0) || !(stepOverUnitDistance > 0.0))
+  {
+    return 0.0;
+  }
+  if (opacityPerUnitLength >= 1.0)
+  {
+    return 1.0;
+  }
+  return -std::expm1(std::log1p(-opacityPerUnitLength) * stepOverUnitDistance);
+}
+
+/**
+ * First-order opacity mu step (the Taylor term of 1 - exp(-x), x = mu step), clamped to [0, 1].
+ * It always overestimates: 0 <= Taylor - Exact <= x^2 / 2 (the truncation error is
+ * x^2/2 - x^3/6 + ..., and after clamping at 1 the error exp(-x) is still below x^2 / 2).
+ * Same input conventions as OpacityExact.
+ */
+inline double OpacityTaylor(double opacityPerUnitLength, double stepOverUnitDistance)
+{
+  if (!(opacityPerUnitLength > 0.0) || !(stepOverUnitDistance > 0.0))
+  {
+    return 0.0;
+  }
+  const double opticalDepth =
+    ExtinctionFromUnitOpacity(opacityPerUnitLength) * stepOverUnitDistance;
+  return opticalDepth < 1.0 ? opticalDepth : 1.0;
+}
+
+} // namespace vg
+
+#endif

@@ -1,0 +1,61 @@
+/**
+ * @file vgTypes.h
+ * @brief Small value types shared by the VolumeGraphics core: vectors, rays, parameter
+ * intervals and premultiplied colours. Passed by value; no VTK types.
+ */
+#ifndef vgTypes_h
+#define vgTypes_h
+
+#include <glm/glm.hpp>
+
+#include <limits>
+
+namespace vg
+{
+
+using Vec3 = glm::dvec3;
+
+/// A ray Origin + t * Direction. Direction need not be unit length unless a function says so.
+struct Ray
+{
+  Vec3 Origin;
+  Vec3 Direction;
+};
+
+/// A closed interval [Near, Far] of ray parameters. Empty when !(Near <= Far), so an interval
+/// with a NaN end is empty too.
+struct Interval
+{
+  double Near;
+  double Far;
+
+  bool IsEmpty() const
+  {
+    return !(this->Near <= this->Far);
+  }
+  /// Far - Near, or 0 for an empty interval.
+  double Length() const
+  {
+    return this->IsEmpty() ? 0.0 : this->Far - this->Near;
+  }
+
+  /// The canonical empty interval [+inf, -inf].
+  static Interval Empty()
+  {
+    return Interval{ std::numeric_limits<double>::infinity(),
+      -std::numeric_limits<double>::infinity() };
+  }
+};
+
+/// A premultiplied colour: R, G and B are already multiplied by A.
+struct RGBA
+{
+  float R;
+  float G;
+  float B;
+  float A;
+};
+
+} // namespace vg
+
+#endif

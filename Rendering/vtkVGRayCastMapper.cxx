@@ -1,0 +1,626 @@
+#include "vtkVGRayCastMapper.h"
+
+#include "vgCompositing.h"
+#include "vgRayBox.h"
+#include "vgRayGeneration.h"
+#include "vgTransferTable.h"
+
+#include "vtkArrayDispatch.h"
+#include "vtkAutoInit.h"
+#include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkDataArray.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkMatrix4x4.h"
+#include "vtkObjectFactory.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkRayCastImageDisplayHelper.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSMPTools.h"
+#include "vtkTimerLog.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <vector>
+
+// vtkRayCastImageDisplayHelper is an abstract factory product: make sure the OpenGL2
+// implementation is registered for every user of this library (C++ and Python alike).
+VTK_MODULE_INIT(vtkRenderingVolumeOpenGL2);
+
+vtkStandardNewMacro(vtkVGRayCastMapper);
+
+namespace
+{
+// Square tiles of pixels are the unit of parallel work; a pixel's value depends only on its own
+// ray, so the image is the same for any number of threads.
+constexpr int TileSize = 16;
+
+// Integer scalar ranges up to this many values get one table entry per value (exact lookups);
+// everything else gets FloatTableSize entries with linear interpolation between them.
+constexpr double MaxExactIntegerEntries = 65536;
+constexpr std::size_t FloatTableSize = 4096;
+
+glm::dmat4 ToGlm(const vtkMatrix4x4* m)
+{
+  glm::dmat4 g;
+  for (int r = 0; r < 4; ++r)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      g[c][r] = m->GetElement(r, c); // glm is column-major: g[column][row]
+    }
+  }
+  return g;
+}
+
+using AOSArrays = vtkTypeList::Unique<vtkTypeList::Create<vtkAOSDataArrayTemplate<char>,
+  vtkAOSDataArrayTemplate<signed char>, vtkAOSDataArrayTemplate<unsigned char>,
+  vtkAOSDataArrayTemplate<short>, vtkAOSDataArrayTemplate<unsigned short>,
+  vtkAOSDataArrayTemplate<int>, vtkAOSDataArrayTemplate<unsigned int>,
+  vtkAOSDataArrayTemplate<long>, vtkAOSDataArrayTemplate<unsigned long>,
+  vtkAOSDataArrayTemplate<long long>, vtkAOSDataArrayTemplate<unsigned long long>,
+  vtkAOSDataArrayTemplate<float>, vtkAOSDataArrayTemplate<double>>>::Result;
+
+/// Everything a ray needs, fixed for the frame.
+struct FrameSetup
+{
+  vg::RayGenerator Rays = vg::RayGenerator::FromCamera(vg::CameraParameters{}, 1, 1);
+  glm::dmat4 WorldToIndex{ 1.0 };
+  glm::dmat3 WorldToIndexLinear{ 1.0 };
+  vg::Vec3 BoxMax{ 0.0 };  // index-space box is [0, BoxMax]
+  vtkIdType Dims[3] = { 0, 0, 0 };
+  double SampleDistanceWorld = 1.0;
+  double StepOverUnitDistance = 1.0; // Δs / u
+  double UnitDistance = 1.0;         // u, world units
+  bool ExactOpacity = true;
+  bool Linear = false;
+  bool FrontToBack = true;
+  double TerminationOpacity = 1.0;
+  const vg::TransferTable* Table = nullptr;
+};
+
+/// Reconstructs the scalar field at a continuous index-space point inside [0, dims-1]³.
+template <typename T>
+struct Sampler
+{
+  const T* Data;
+  vtkIdType Dims[3];
+  vtkIdType Stride[3];
+
+  double Nearest(const vg::Vec3& p) const
+  {
+    vtkIdType idx = 0;
+    for (int a = 0; a < 3; ++a)
+    {
+      // Round half up; the clamp absorbs rounding of points a few ulps outside the box.
+      vtkIdType i = static_cast<vtkIdType>(std::floor(p[a] + 0.5));
+      i = std::min(std::max(i, vtkIdType(0)), this->Dims[a] - 1);
+      idx += i * this->Stride[a];
+    }
+    return static_cast<double>(this->Data[idx]);
+  }
+
+  double Trilinear(const vg::Vec3& p) const
+  {
+    vtkIdType base = 0;
+    double w[3];
+    vtkIdType step[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      // Cell origin clamped to [0, dims-2] so that p = dims-1 interpolates inside the last cell
+      // with weight 1; a 1-voxel-thick axis has no cell and uses its single layer.
+      const vtkIdType last = this->Dims[a] - 1;
+      vtkIdType i = static_cast<vtkIdType>(std::floor(p[a]));
+      if (last == 0)
+      {
+        i = 0;
+        w[a] = 0.0;
+        step[a] = 0;
+      }
+      else
+      {
+        i = std::min(std::max(i, vtkIdType(0)), last - 1);
+        w[a] = std::min(std::max(p[a] - static_cast<double>(i), 0.0), 1.0);
+        step[a] = this->Stride[a];
+      }
+      base += i * this->Stride[a];
+    }
+    const T* v = this->Data + base;
+    const double c000 = v[0], c100 = v[step[0]];
+    const double c010 = v[step[1]], c110 = v[step[0] + step[1]];
+    const double c001 = v[step[2]], c101 = v[step[0] + step[2]];
+    const double c011 = v[step[1] + step[2]], c111 = v[step[0] + step[1] + step[2]];
+    const double c00 = c000 + w[0] * (c100 - c000);
+    const double c10 = c010 + w[0] * (c110 - c010);
+    const double c01 = c001 + w[0] * (c101 - c001);
+    const double c11 = c011 + w[0] * (c111 - c011);
+    const double c0 = c00 + w[1] * (c10 - c00);
+    const double c1 = c01 + w[1] * (c11 - c01);
+    return c0 + w[2] * (c1 - c0);
+  }
+};
+
+/// Casts the rays of whole tiles. The hot loop: entry/exit, sample, classify, composite, stop.
+template <typename T>
+struct TileCaster
+{
+  const FrameSetup* Frame;
+  Sampler<T> Field;
+  float* Image;
+  int TilesX;
+  std::atomic<vtkIdType>* Samples;
+
+  void operator()(vtkIdType firstTile, vtkIdType endTile) const
+  {
+    const FrameSetup& f = *this->Frame;
+    const int width = f.Rays.GetWidth();
+    const int height = f.Rays.GetHeight();
+    vtkIdType samples = 0;
+    for (vtkIdType tile = firstTile; tile < endTile; ++tile)
+    {
+      const int x0 = static_cast<int>(tile % this->TilesX) * TileSize;
+      const int y0 = static_cast<int>(tile / this->TilesX) * TileSize;
+      for (int j = y0; j < std::min(y0 + TileSize, height); ++j)
+      {
+        for (int i = x0; i < std::min(x0 + TileSize, width); ++i)
+        {
+          vg::RGBA pixel = this->CastOne(i, j, samples);
+          float* out = this->Image + 4 * (static_cast<std::size_t>(j) * width + i);
+          out[0] = pixel.R;
+          out[1] = pixel.G;
+          out[2] = pixel.B;
+          out[3] = pixel.A;
+        }
+      }
+    }
+    *this->Samples += samples;
+  }
+
+  vg::RGBA CastOne(int i, int j, vtkIdType& samples) const
+  {
+    const FrameSetup& f = *this->Frame;
+    vg::Interval clip;
+    const vg::Ray world = f.Rays.PixelRay(i, j, &clip);
+    // Affine world → index map: t keeps its meaning (world distance along the unit world ray).
+    const vg::Ray ray{ vg::Vec3(f.WorldToIndex * glm::dvec4(world.Origin, 1.0)),
+      f.WorldToIndexLinear * world.Direction };
+    const vg::Interval inside =
+      vg::IntersectRayBox(ray, vg::Vec3(0.0), f.BoxMax, clip.Near, clip.Far);
+    vg::RGBA pixel{ 0.f, 0.f, 0.f, 0.f };
+    if (inside.IsEmpty())
+    {
+      return pixel;
+    }
+    const double ds = f.SampleDistanceWorld;
+    // Segments [t_k, t_k + Δs] clipped to the exit, each sampled at its start t_k.
+    const double steps = std::ceil(inside.Length() / ds);
+    const vtkIdType n = std::max<vtkIdType>(static_cast<vtkIdType>(steps), 0);
+    const vg::TransferTable& table = *f.Table;
+
+    auto classify = [&](vtkIdType k, vg::RGBA& rgba) -> bool {
+      const double t = inside.Near + static_cast<double>(k) * ds;
+      const vg::Vec3 p = ray.Origin + t * ray.Direction;
+      const double s = f.Linear ? this->Field.Trilinear(p) : this->Field.Nearest(p);
+      double c;
+      if (!table.Coordinate(s, c))
+      {
+        return false; // non-finite sample: empty
+      }
+      const double segment = std::min(ds, inside.Far - t);
+      rgba = segment < ds
+        ? table.PartialStepColor(c, segment / f.UnitDistance, f.ExactOpacity)
+        : table.StepColor(c);
+      return true;
+    };
+
+    if (f.FrontToBack)
+    {
+      for (vtkIdType k = 0; k < n; ++k)
+      {
+        ++samples;
+        vg::RGBA s;
+        if (classify(k, s))
+        {
+          vg::CompositeFrontToBack(pixel, s);
+          if (pixel.A >= f.TerminationOpacity)
+          {
+            break;
+          }
+        }
+      }
+    }
+    else
+    {
+      for (vtkIdType k = n - 1; k >= 0; --k)
+      {
+        ++samples;
+        vg::RGBA s;
+        if (classify(k, s))
+        {
+          vg::CompositeBackToFront(pixel, s);
+        }
+      }
+    }
+    return pixel;
+  }
+};
+
+struct CastWorker
+{
+  template <typename ArrayT>
+  void operator()(ArrayT* array, const FrameSetup& frame, float* image,
+    std::atomic<vtkIdType>& samples, int threads)
+  {
+    using T = typename ArrayT::ValueType;
+    TileCaster<T> caster;
+    caster.Frame = &frame;
+    caster.Field.Data = array->GetPointer(0);
+    for (int a = 0; a < 3; ++a)
+    {
+      caster.Field.Dims[a] = frame.Dims[a];
+    }
+    caster.Field.Stride[0] = 1;
+    caster.Field.Stride[1] = frame.Dims[0];
+    caster.Field.Stride[2] = frame.Dims[0] * frame.Dims[1];
+    caster.Image = image;
+    caster.Samples = &samples;
+    const int width = frame.Rays.GetWidth();
+    const int height = frame.Rays.GetHeight();
+    caster.TilesX = (width + TileSize - 1) / TileSize;
+    const vtkIdType tiles =
+      static_cast<vtkIdType>(caster.TilesX) * ((height + TileSize - 1) / TileSize);
+    // ParaView's VTK defaults to the Sequential SMP backend: ask for threads explicitly.
+    vtkSMPTools::LocalScope(vtkSMPTools::Config{ threads, "STDThread", false },
+      [&]() { vtkSMPTools::For(0, tiles, 1, caster); });
+  }
+};
+} // namespace
+
+struct vtkVGRayCastMapper::Internals
+{
+  vg::TransferTable Table;
+  vtkMTimeType TableBuildTime = 0;
+  double TableScalarRange[2] = { 0, 0 };
+  int TableScalarType = -1;
+  double TableStep = -1;
+  bool TableExact = true;
+  std::vector<unsigned char> Display; // RGBA8 copy of the image for the display helper
+  std::vector<float> Image;
+};
+
+//------------------------------------------------------------------------------
+vtkVGRayCastMapper::vtkVGRayCastMapper()
+  : Internal(new Internals)
+{
+  this->ImageDisplayHelper = vtkRayCastImageDisplayHelper::New();
+  if (this->ImageDisplayHelper)
+  {
+    this->ImageDisplayHelper->PreMultipliedColorsOn();
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkVGRayCastMapper::~vtkVGRayCastMapper()
+{
+  if (this->ImageDisplayHelper)
+  {
+    this->ImageDisplayHelper->Delete();
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkVGRayCastMapper::CastRays(
+  vtkRenderer* ren, vtkVolume* vol, int width, int height, double aspect, float* rgba)
+{
+  if (!ren || !vol)
+  {
+    vtkErrorMacro("RenderToImage/Render needs a renderer and a volume.");
+    return false;
+  }
+  vtkDataSet* inputData = this->GetInput();
+  if (!inputData)
+  {
+    vtkErrorMacro("No input: connect a vtkImageData with SetInputConnection/SetInputData.");
+    return false;
+  }
+  vtkImageData* input = vtkImageData::SafeDownCast(inputData);
+  if (!input)
+  {
+    vtkErrorMacro("The input is a " << inputData->GetClassName() << "; only vtkImageData is supported.");
+    return false;
+  }
+  int dims[3];
+  input->GetDimensions(dims);
+  if (dims[0] < 1 || dims[1] < 1 || dims[2] < 1 || input->GetNumberOfPoints() < 1)
+  {
+    vtkErrorMacro("The input image is empty (dimensions " << dims[0] << " x " << dims[1] << " x "
+                                                          << dims[2] << ").");
+    return false;
+  }
+  int cellFlag = 0;
+  vtkDataArray* scalars = this->GetScalars(input, this->ScalarMode, this->ArrayAccessMode,
+    this->ArrayId, this->ArrayName, cellFlag);
+  if (!scalars)
+  {
+    vtkErrorMacro("The input has no scalars to render.");
+    return false;
+  }
+  if (cellFlag)
+  {
+    vtkErrorMacro("Cell scalars are not supported; use point scalars.");
+    return false;
+  }
+  if (scalars->GetNumberOfComponents() != 1)
+  {
+    vtkErrorMacro("Scalars with " << scalars->GetNumberOfComponents()
+                                  << " components are not supported (1 component only).");
+    return false;
+  }
+  if (scalars->GetNumberOfTuples() != input->GetNumberOfPoints())
+  {
+    vtkErrorMacro("The scalars have " << scalars->GetNumberOfTuples() << " tuples for "
+                                      << input->GetNumberOfPoints() << " points.");
+    return false;
+  }
+  if (this->BlendMode != vtkVolumeMapper::COMPOSITE_BLEND)
+  {
+    vtkErrorMacro("Blend mode " << this->BlendMode << " is not supported yet (COMPOSITE only).");
+    return false;
+  }
+  vtkVolumeProperty* property = vol->GetProperty();
+  if (!property)
+  {
+    vtkErrorMacro("The volume has no vtkVolumeProperty.");
+    return false;
+  }
+  // vtkVolumeProperty's getters silently create default ramps; a function that was never set
+  // has a zero modification stamp, which is how its absence is told apart from a choice.
+  const bool gray = property->GetColorChannels(0) == 1;
+  const vtkMTimeType colorSetTime = gray ? property->GetGrayTransferFunctionMTime(0).GetMTime()
+                                         : property->GetRGBTransferFunctionMTime(0).GetMTime();
+  if (property->GetScalarOpacityMTime(0).GetMTime() == 0 || colorSetTime == 0)
+  {
+    vtkErrorMacro("The vtkVolumeProperty has no "
+      << (colorSetTime == 0 ? "colour" : "scalar opacity")
+      << " transfer function for component 0; set one with "
+      << (colorSetTime == 0 ? "SetColor()." : "SetScalarOpacity()."));
+    return false;
+  }
+  vtkPiecewiseFunction* opacity = property->GetScalarOpacity(0);
+  if (opacity->GetSize() == 0)
+  {
+    vtkErrorMacro("The scalar opacity function has no points.");
+    return false;
+  }
+  vtkColorTransferFunction* rgb = gray ? nullptr : property->GetRGBTransferFunction(0);
+  vtkPiecewiseFunction* grayFunction = gray ? property->GetGrayTransferFunction(0) : nullptr;
+  if ((rgb && rgb->GetSize() == 0) || (grayFunction && grayFunction->GetSize() == 0))
+  {
+    vtkErrorMacro("The colour transfer function has no points.");
+    return false;
+  }
+  const double unitDistance = property->GetScalarOpacityUnitDistance(0);
+  if (!(unitDistance > 0))
+  {
+    vtkErrorMacro("ScalarOpacityUnitDistance must be positive, not " << unitDistance << ".");
+    return false;
+  }
+
+  // Index → world: the vtkVolume's matrix after the image's origin, direction and spacing.
+  vtkNew<vtkMatrix4x4> indexToWorld;
+  vtkMatrix4x4::Multiply4x4(vol->GetMatrix(), input->GetIndexToPhysicalMatrix(), indexToWorld);
+  const glm::dmat4 indexToWorldG = ToGlm(indexToWorld);
+  const double det = glm::determinant(glm::dmat3(indexToWorldG));
+  if (!(std::abs(det) > 0) || !std::isfinite(det))
+  {
+    vtkErrorMacro("The volume's index-to-world transform is singular (zero spacing or a "
+                  "degenerate direction matrix or volume transform).");
+    return false;
+  }
+
+  FrameSetup frame;
+  frame.WorldToIndex = glm::inverse(indexToWorldG);
+  frame.WorldToIndexLinear = glm::dmat3(frame.WorldToIndex);
+  for (int a = 0; a < 3; ++a)
+  {
+    frame.Dims[a] = dims[a];
+    frame.BoxMax[a] = dims[a] - 1;
+  }
+
+  // World-space sample distance; 0 means half the smallest world-space voxel edge.
+  double ds = this->SampleDistance;
+  if (ds <= 0)
+  {
+    double smallest = VTK_DOUBLE_MAX;
+    for (int a = 0; a < 3; ++a)
+    {
+      if (dims[a] > 1)
+      {
+        smallest = std::min(smallest, glm::length(glm::dvec3(indexToWorldG[a])));
+      }
+    }
+    ds = smallest < VTK_DOUBLE_MAX ? 0.5 * smallest : 1.0;
+  }
+  frame.SampleDistanceWorld = ds;
+  frame.UnitDistance = unitDistance;
+  frame.StepOverUnitDistance = ds / unitDistance;
+  frame.ExactOpacity = this->OpacityModel == EXACT;
+  frame.Linear = property->GetInterpolationType() == VTK_LINEAR_INTERPOLATION;
+  frame.FrontToBack = this->CompositeOrder == FRONT_TO_BACK;
+  frame.TerminationOpacity = this->EarlyRayTerminationOpacity;
+
+  // Transfer-function table: rebuilt only when the property, the data or the step changed.
+  Internals& in = *this->Internal;
+  double range[2];
+  scalars->GetFiniteRange(range, 0);
+  if (!(range[0] <= range[1]))
+  {
+    range[0] = range[1] = 0; // no finite value at all: every sample is empty anyway
+  }
+  const vtkMTimeType sourceTime = std::max(property->GetMTime(), scalars->GetMTime());
+  if (sourceTime > in.TableBuildTime || range[0] != in.TableScalarRange[0] ||
+    range[1] != in.TableScalarRange[1] || scalars->GetDataType() != in.TableScalarType)
+  {
+    const bool integer = scalars->GetDataType() != VTK_FLOAT && scalars->GetDataType() != VTK_DOUBLE;
+    const double values = range[1] - range[0] + 1;
+    const std::size_t n = (integer && values <= MaxExactIntegerEntries)
+      ? static_cast<std::size_t>(values)
+      : FloatTableSize;
+    in.Table.Resize(n, range[0], range[1]);
+    for (std::size_t e = 0; e < in.Table.GetSize(); ++e)
+    {
+      const double s = in.Table.ScalarOfEntry(e);
+      double c[3];
+      if (rgb)
+      {
+        rgb->GetColor(s, c);
+      }
+      else
+      {
+        c[0] = c[1] = c[2] = grayFunction->GetValue(s);
+      }
+      in.Table.SetEntry(e, c[0], c[1], c[2], std::min(std::max(opacity->GetValue(s), 0.0), 1.0));
+    }
+    in.TableBuildTime = sourceTime;
+    in.TableScalarRange[0] = range[0];
+    in.TableScalarRange[1] = range[1];
+    in.TableScalarType = scalars->GetDataType();
+    in.TableStep = -1;
+  }
+  if (in.TableStep != frame.StepOverUnitDistance || in.TableExact != frame.ExactOpacity)
+  {
+    in.Table.SetStep(frame.StepOverUnitDistance, frame.ExactOpacity);
+    in.TableStep = frame.StepOverUnitDistance;
+    in.TableExact = frame.ExactOpacity;
+  }
+  frame.Table = &in.Table;
+
+  // Camera → rays: the inverse of VTK's own composite projection, so window centre, shear and
+  // the clipping range are exactly VTK's.
+  vtkCamera* camera = ren->GetActiveCamera();
+  vtkMatrix4x4* viewProjection = camera->GetCompositeProjectionTransformMatrix(aspect, -1, 1);
+  frame.Rays = vg::RayGenerator::FromInverseViewProjection(
+    glm::inverse(ToGlm(viewProjection)), width, height);
+
+  std::atomic<vtkIdType> samples{ 0 };
+  CastWorker worker;
+  if (!vtkArrayDispatch::DispatchByArray<AOSArrays>::Execute(
+        scalars, worker, frame, rgba, samples, this->NumberOfThreads))
+  {
+    vtkErrorMacro("Unsupported scalar array " << scalars->GetClassName()
+                                              << " (contiguous arrays of numeric types only).");
+    return false;
+  }
+  this->LastSampleCount = samples;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+int vtkVGRayCastMapper::RenderToImage(
+  vtkRenderer* ren, vtkVolume* vol, int width, int height, vtkImageData* out)
+{
+  if (!out)
+  {
+    vtkErrorMacro("RenderToImage needs an output vtkImageData.");
+    return 0;
+  }
+  if (width < 1 || height < 1)
+  {
+    vtkErrorMacro("RenderToImage needs a positive size, not " << width << " x " << height << ".");
+    return 0;
+  }
+  vtkNew<vtkFloatArray> pixels;
+  pixels->SetName("RGBA");
+  pixels->SetNumberOfComponents(4);
+  pixels->SetNumberOfTuples(static_cast<vtkIdType>(width) * height);
+  pixels->FillValue(0.0f);
+  out->Initialize();
+  out->SetDimensions(width, height, 1);
+  out->GetPointData()->SetScalars(pixels);
+
+  vtkNew<vtkTimerLog> timer;
+  timer->StartTimer();
+  this->LastSampleCount = 0;
+  const bool ok = this->CastRays(ren, vol, width, height,
+    static_cast<double>(width) / static_cast<double>(height), pixels->GetPointer(0));
+  timer->StopTimer();
+  this->LastRenderTimeInSeconds = timer->GetElapsedTime();
+  if (!ok)
+  {
+    pixels->FillValue(0.0f); // a failed frame is transparent, never partial
+    return 0;
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkVGRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
+{
+  if (!this->ImageDisplayHelper)
+  {
+    vtkErrorMacro("No vtkRayCastImageDisplayHelper implementation is available (is "
+                  "VTK::RenderingVolumeOpenGL2 loaded?).");
+    return;
+  }
+  int size[2], origin[2];
+  ren->GetTiledSizeAndOrigin(&size[0], &size[1], &origin[0], &origin[1]);
+  if (size[0] < 1 || size[1] < 1)
+  {
+    return;
+  }
+  Internals& in = *this->Internal;
+  const std::size_t pixels = static_cast<std::size_t>(size[0]) * size[1];
+  in.Image.assign(4 * pixels, 0.0f);
+  vtkNew<vtkTimerLog> timer;
+  timer->StartTimer();
+  this->LastSampleCount = 0;
+  const bool ok = this->CastRays(ren, vol, size[0], size[1], ren->GetTiledAspectRatio(),
+    in.Image.data());
+  timer->StopTimer();
+  this->LastRenderTimeInSeconds = timer->GetElapsedTime();
+  if (!ok)
+  {
+    return; // nothing drawn: the frame shows no volume rather than a partial one
+  }
+  in.Display.resize(4 * pixels);
+  for (std::size_t p = 0; p < 4 * pixels; ++p)
+  {
+    // Premultiplied [0,1] → 8 bits, rounded to nearest.
+    const float v = std::min(std::max(in.Image[p], 0.0f), 1.0f);
+    in.Display[p] = static_cast<unsigned char>(v * 255.0f + 0.5f);
+  }
+  int inUse[2] = { size[0], size[1] };
+  int imageOrigin[2] = { 0, 0 };
+  this->ImageDisplayHelper->RenderTexture(
+    vol, ren, size, size, inUse, imageOrigin, -1.0f, in.Display.data());
+}
+
+//------------------------------------------------------------------------------
+void vtkVGRayCastMapper::ReleaseGraphicsResources(vtkWindow* window)
+{
+  if (this->ImageDisplayHelper)
+  {
+    this->ImageDisplayHelper->ReleaseGraphicsResources(window);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkVGRayCastMapper::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "SampleDistance: " << this->SampleDistance
+     << (this->SampleDistance <= 0 ? " (auto: half the smallest voxel spacing)" : "") << "\n";
+  os << indent << "EarlyRayTerminationOpacity: " << this->EarlyRayTerminationOpacity << "\n";
+  os << indent << "CompositeOrder: "
+     << (this->CompositeOrder == FRONT_TO_BACK ? "FrontToBack" : "BackToFront") << "\n";
+  os << indent << "OpacityModel: " << (this->OpacityModel == EXACT ? "Exact" : "Taylor") << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
+  os << indent << "LastRenderTimeInSeconds: " << this->LastRenderTimeInSeconds << "\n";
+  os << indent << "LastSampleCount: " << this->LastSampleCount << "\n";
+}

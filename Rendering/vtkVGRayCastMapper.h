@@ -1,0 +1,150 @@
+/**
+ * @class   vtkVGRayCastMapper
+ * @brief   Image-order volume ray caster on the CPU, a drop-in beside
+ *          vtkFixedPointVolumeRayCastMapper.
+ *
+ * One ray per pixel centre is cast from the renderer's active camera (orthographic or
+ * perspective) through vtkImageData scalars; the same vtkVolume, vtkVolumeProperty and camera
+ * that drive VTK's own mappers drive this one. Rays are set up in double precision in the
+ * volume's index space, honouring the image's origin, spacing and direction matrix and the
+ * vtkVolume's transform. Samples lie on a per-ray lattice t_k = t_entry + k Δs (Δs the sample
+ * distance in world units); the last, partial step of a ray is composited with its fractional
+ * length.
+ *
+ * Classification is post-interpolative: the scalar is reconstructed (nearest or trilinear, from
+ * the property's interpolation type) and then looked up in a table sampled from the property's
+ * colour (RGB or gray) and scalar-opacity functions of component 0. The table is exact per
+ * value for integer scalars whose range has at most 65536 values.
+ *
+ * Opacity: the transfer function's alpha a means "per ScalarOpacityUnitDistance u of ray", as
+ * in VTK. The exact model gives a step of Δs the opacity 1 - (1 - a)^(Δs/u) = 1 - exp(-μΔs);
+ * the Taylor model uses its first-order term μΔs (error ≈ (μΔs)²/2, clamped to 1).
+ *
+ * Non-finite samples (NaN or ±Inf voxels, or samples interpolated from them) are empty: they
+ * add nothing to the ray. Everything that is not supported yet (blend modes other than
+ * COMPOSITE, multi-component scalars) is refused with an error and a blank image.
+ *
+ * RenderToImage() renders into a vtkImageData without OpenGL; Render() runs the same code at
+ * the renderer's size and draws the result through vtkRayCastImageDisplayHelper. The image
+ * does not depend on the number of threads.
+ *
+ * @sa vtkFixedPointVolumeRayCastMapper vtkGPUVolumeRayCastMapper
+ */
+#ifndef vtkVGRayCastMapper_h
+#define vtkVGRayCastMapper_h
+
+#include "VolumeGraphicsModule.h" // For export macro
+#include "vtkVolumeMapper.h"
+
+#include <memory> // For std::unique_ptr
+
+class vtkImageData;
+class vtkRayCastImageDisplayHelper;
+class vtkRenderer;
+class vtkVolume;
+
+class VOLUMEGRAPHICS_EXPORT vtkVGRayCastMapper : public vtkVolumeMapper
+{
+public:
+  static vtkVGRayCastMapper* New();
+  vtkTypeMacro(vtkVGRayCastMapper, vtkVolumeMapper);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * Distance between samples along a ray, in world units. 0 (the default) means half the
+   * smallest world-space voxel spacing of the input.
+   */
+  vtkSetClampMacro(SampleDistance, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(SampleDistance, double);
+  ///@}
+
+  ///@{
+  /**
+   * Front-to-back compositing stops a ray once its accumulated opacity reaches this value
+   * (default 1: never, so the image is the full integral). Values below 1 trade an error of at
+   * most (1 - threshold) per channel for speed. Ignored when compositing back to front.
+   */
+  vtkSetClampMacro(EarlyRayTerminationOpacity, double, 0.0, 1.0);
+  vtkGetMacro(EarlyRayTerminationOpacity, double);
+  ///@}
+
+  enum CompositeOrderType
+  {
+    FRONT_TO_BACK = 0,
+    BACK_TO_FRONT = 1
+  };
+  ///@{
+  /** Order in which samples are composited; both give the same image up to rounding. */
+  vtkSetClampMacro(CompositeOrder, int, FRONT_TO_BACK, BACK_TO_FRONT);
+  vtkGetMacro(CompositeOrder, int);
+  void SetCompositeOrderToFrontToBack() { this->SetCompositeOrder(FRONT_TO_BACK); }
+  void SetCompositeOrderToBackToFront() { this->SetCompositeOrder(BACK_TO_FRONT); }
+  ///@}
+
+  enum OpacityModelType
+  {
+    EXACT = 0,
+    TAYLOR = 1
+  };
+  ///@{
+  /** Per-step opacity: exact 1 - exp(-μΔs) (default) or the first-order μΔs. */
+  vtkSetClampMacro(OpacityModel, int, EXACT, TAYLOR);
+  vtkGetMacro(OpacityModel, int);
+  void SetOpacityModelToExact() { this->SetOpacityModel(EXACT); }
+  void SetOpacityModelToTaylor() { this->SetOpacityModel(TAYLOR); }
+  ///@}
+
+  ///@{
+  /** Worker threads (vtkSMPTools, STDThread backend); 0 (default) means all cores. */
+  vtkSetClampMacro(NumberOfThreads, int, 0, 256);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
+  /**
+   * Renders what the renderer's active camera sees (its clipping range as it stands) into
+   * `out`: width x height x 1, 4-component float, premultiplied RGBA, pixel (0,0) bottom left.
+   * Needs no OpenGL context. Returns 1 on success; on bad input it reports a vtkErrorMacro,
+   * leaves `out` a transparent (all-zero) image of the requested size and returns 0.
+   */
+  int RenderToImage(vtkRenderer* ren, vtkVolume* vol, int width, int height, vtkImageData* out);
+
+  /** Renders at the renderer's size and draws the image in its viewport. */
+  void Render(vtkRenderer* ren, vtkVolume* vol) override;
+
+  void ReleaseGraphicsResources(vtkWindow*) override;
+
+  ///@{
+  /** Statistics of the last frame: wall time of the ray casting, and samples taken. */
+  vtkGetMacro(LastRenderTimeInSeconds, double);
+  vtkGetMacro(LastSampleCount, vtkIdType);
+  ///@}
+
+protected:
+  vtkVGRayCastMapper();
+  ~vtkVGRayCastMapper() override;
+
+  double SampleDistance = 0.0;
+  double EarlyRayTerminationOpacity = 1.0;
+  int CompositeOrder = FRONT_TO_BACK;
+  int OpacityModel = EXACT;
+  int NumberOfThreads = 0;
+  double LastRenderTimeInSeconds = 0.0;
+  vtkIdType LastSampleCount = 0;
+
+  vtkRayCastImageDisplayHelper* ImageDisplayHelper = nullptr;
+
+private:
+  vtkVGRayCastMapper(const vtkVGRayCastMapper&) = delete;
+  void operator=(const vtkVGRayCastMapper&) = delete;
+
+  struct Internals;
+  std::unique_ptr<Internals> Internal;
+
+  // Casts width x height rays with the given aspect into a premultiplied float RGBA buffer
+  // (4 floats per pixel, already sized). Returns false after reporting an error.
+  bool CastRays(vtkRenderer* ren, vtkVolume* vol, int width, int height, double aspect,
+    float* rgba);
+};
+
+#endif

@@ -1,0 +1,18 @@
+# Tests. Labels: "core" (no VTK), "render" (needs an X display: ./vg test runs ctest under
+# xvfb-run), "python" (pvpython), "sanitize" (run by the ASan/UBSan CI job: no window, no Python).
+set(VG_BASELINE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/Data/Baseline")
+set(VG_TEST_TEMP_DIR "${CMAKE_BINARY_DIR}/Testing/Temporary")
+file(MAKE_DIRECTORY "${VG_TEST_TEMP_DIR}")
+
+find_package(GTest QUIET)
+if (GTest_FOUND)
+  add_subdirectory(Module)
+else ()
+  message(WARNING "GoogleTest not found: the core unit tests are not built (./vg setup installs it).")
+endif ()
+
+add_subdirectory(Cxx)
+
+if (VG_ENABLE_PYTHON AND TARGET VolumeGraphics::Python)
+  add_subdirectory(Python)
+endif ()

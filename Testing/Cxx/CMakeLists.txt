@@ -1,0 +1,30 @@
+# C++ tests of the VTK module. Each executable is a plain main() that returns non-zero on
+# failure; image tests compare with baselines in Testing/Data/Baseline through vtkTesting
+# ("-V baseline -T tempdir"), and a missing baseline fails (never NOT_RUN).
+
+function (vg_add_test_executable name)
+  add_executable(${name} ${name}.cxx)
+  target_link_libraries(${name} PRIVATE
+    VolumeGraphics::VolumeGraphics
+    VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::ImagingCore
+    VTK::RenderingCore VTK::RenderingVolume VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2
+    VTK::TestingRendering VTK::IOImage VTK::InteractionStyle)
+  target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+  target_compile_options(${name} PRIVATE -Wall -Wextra)
+  vtk_module_autoinit(TARGETS ${name} MODULES
+    VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle)
+endfunction ()
+
+# vg_add_test(<ctest name> <executable> LABELS <labels> [BASELINE <png>] [ARGS <args>...])
+function (vg_add_test test_name exe)
+  cmake_parse_arguments(arg "" "BASELINE" "LABELS;ARGS" ${ARGN})
+  set(command $<TARGET_FILE:${exe}> ${arg_ARGS})
+  if (arg_BASELINE)
+    list(APPEND command -V "${VG_BASELINE_DIR}/${arg_BASELINE}" -T "${VG_TEST_TEMP_DIR}")
+  endif ()
+  add_test(NAME ${test_name} COMMAND ${command})
+  set_tests_properties(${test_name} PROPERTIES LABELS "${arg_LABELS}" TIMEOUT 600)
+endfunction ()
+
+vg_add_test_executable(TestVGMarschnerLobbSource)
+vg_add_test(VG.MarschnerLobbSource TestVGMarschnerLobbSource LABELS "filters;sanitize")

@@ -28,3 +28,21 @@ endfunction ()
 
 vg_add_test_executable(TestVGMarschnerLobbSource)
 vg_add_test(VG.MarschnerLobbSource TestVGMarschnerLobbSource LABELS "filters;sanitize")
+
+vg_add_test_executable(TestVGRayCastMapperSlice)
+foreach (projection IN ITEMS ortho persp)
+  foreach (interpolation IN ITEMS nearest linear)
+    vg_add_test(VG.RayCastSlice.${projection}.${interpolation} TestVGRayCastMapperSlice
+      LABELS "rendering;sanitize"
+      BASELINE "RayCastSlice_${projection}_${interpolation}.png"
+      ARGS ${projection} ${interpolation})
+  endforeach ()
+endforeach ()
+
+vg_add_test_executable(TestVGCrossCheckFixedPoint)
+foreach (projection IN ITEMS ortho persp)
+  vg_add_test(VG.CrossCheck.FixedPoint.${projection} TestVGCrossCheckFixedPoint
+    LABELS "rendering;render;crosscheck"
+    BASELINE "CrossCheckFixedPoint_${projection}.png"
+    ARGS ${projection})
+endforeach ()

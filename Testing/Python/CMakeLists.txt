@@ -19,3 +19,9 @@ function (vg_add_python_test test_name script)
     ENVIRONMENT "PYTHONPATH=${VG_PYTHONPATH}"
     TIMEOUT 600)
 endfunction ()
+
+# The ParaView plugin, loaded by path (Plugin/CMakeLists.txt sets VG_PLUGIN_TARGET).
+if (VG_ENABLE_PLUGIN AND TARGET "${VG_PLUGIN_TARGET}")
+  vg_add_python_test(TestVGPlugin TestVGPlugin.py ARGS "$<TARGET_FILE:${VG_PLUGIN_TARGET}>")
+  set_property(TEST TestVGPlugin APPEND PROPERTY LABELS plugin)
+endif ()

@@ -1,0 +1,236 @@
+// Guards the claim that vtkVGRayCastMapper is a drop-in beside vtkFixedPointVolumeRayCastMapper:
+// the same vtkVolume, vtkVolumeProperty and camera must give the same picture. A wrong ray
+// setup (axis order, origin/spacing, camera convention, pixel centre), a wrong opacity unit
+// distance or a wrong colour table shows up here as a large difference even when our own
+// baseline still matches. It also checks that the normal Render() path (display helper in
+// the window) shows what RenderToImage computes.
+//
+// The bound. The two mappers differ by design: VTK's samples on its own lattice with 15-bit
+// fixed-point colour and opacity and its own opacity-correction tables; ours samples at
+// t_entry + kΔs in double precision. Both window images pass through the same
+// vtkRayCastImageDisplayHelper, so they are compared as displayed. Measured on this scene
+// (Marschner–Lobb 41³, trilinear, sample distance 0.02 world = 0.4 voxel for both, VTK's
+// auto-adjust off), per channel over the covered pixels, llvmpipe, 2026-12:
+//   orthographic: mean 1.01/255, RMS 1.45/255, max 11/255, 0.06% of pixels off by > 8/255
+//   perspective:  mean 0.94/255, RMS 1.40/255, max 13/255, 0.28% of pixels off by > 8/255
+// The test asserts mean <= 1.5/255, RMS <= 2/255 and < 1% of pixels off by > 8/255: about a
+// third above the measurement, for rounding differences between machines, while a real
+// disagreement in geometry or opacity (a shift of one voxel, a 20% opacity-unit error) moves
+// thousands of pixels by tens of levels.
+//
+// usage: TestVGCrossCheckFixedPoint ortho|persp -V baseline.png -T tempdir
+#include "vtkVGMarschnerLobbSource.h"
+#include "vtkVGRayCastMapper.h"
+
+#include "vtkFixedPointVolumeRayCastMapper.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPNGWriter.h"
+#include "vtkPointData.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkVolume.h"
+#include "vtkWindowToImageFilter.h"
+
+#include "vgTestScenes.h"
+#include "vgTestUtilities.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
+
+namespace
+{
+struct Difference
+{
+  double Mean = 0, RMS = 0, Max = 0, FractionOver8 = 0;
+  vtkIdType Covered = 0;
+};
+
+// Per-channel difference of two RGB8 images over the pixels that either image covers.
+Difference Compare(vtkImageData* a, vtkImageData* b)
+{
+  vtkUnsignedCharArray* x = vtkUnsignedCharArray::SafeDownCast(a->GetPointData()->GetScalars());
+  vtkUnsignedCharArray* y = vtkUnsignedCharArray::SafeDownCast(b->GetPointData()->GetScalars());
+  const int nx = x->GetNumberOfComponents(), ny = y->GetNumberOfComponents();
+  Difference d;
+  double sum = 0, sum2 = 0;
+  vtkIdType over = 0;
+  for (vtkIdType p = 0; p < x->GetNumberOfTuples(); ++p)
+  {
+    bool covered = false;
+    for (int c = 0; c < 3; ++c)
+    {
+      covered = covered || x->GetValue(nx * p + c) > 2 || y->GetValue(ny * p + c) > 2;
+    }
+    if (!covered)
+    {
+      continue;
+    }
+    ++d.Covered;
+    double worst = 0;
+    for (int c = 0; c < 3; ++c)
+    {
+      const double e = std::abs(double(x->GetValue(nx * p + c)) - double(y->GetValue(ny * p + c)));
+      sum += e;
+      sum2 += e * e;
+      worst = std::max(worst, e);
+    }
+    d.Max = std::max(d.Max, worst);
+    over += worst > 8 ? 1 : 0;
+  }
+  const double n = 3.0 * std::max<vtkIdType>(d.Covered, 1);
+  d.Mean = sum / n;
+  d.RMS = std::sqrt(sum2 / n);
+  d.FractionOver8 = static_cast<double>(over) / std::max<vtkIdType>(d.Covered, 1);
+  return d;
+}
+
+// What vtkRayCastImageDisplayHelper shows of an N x M image drawn over a viewport of the same
+// size: its quad spans the viewport while its texture coordinates run from the first to the
+// last texel centre, so window pixel p samples texel position (p + 0.5)(N - 1)/N (a scale of
+// (N-1)/N about the centre: no shift in the middle, half a pixel at the borders), linearly
+// filtered. vtkFixedPointVolumeRayCastMapper's images go through the same helper.
+vtkSmartPointer<vtkImageData> AsDisplayed(vtkImageData* rgb8)
+{
+  int dims[3];
+  rgb8->GetDimensions(dims);
+  auto out = vtkSmartPointer<vtkImageData>::New();
+  out->DeepCopy(rgb8);
+  vtkUnsignedCharArray* in = vtkUnsignedCharArray::SafeDownCast(rgb8->GetPointData()->GetScalars());
+  vtkUnsignedCharArray* o = vtkUnsignedCharArray::SafeDownCast(out->GetPointData()->GetScalars());
+  const int nc = in->GetNumberOfComponents();
+  for (int j = 0; j < dims[1]; ++j)
+  {
+    const double sy = (j + 0.5) * (dims[1] - 1) / dims[1];
+    const int y0 = std::min(static_cast<int>(sy), dims[1] - 2);
+    const double wy = sy - y0;
+    for (int i = 0; i < dims[0]; ++i)
+    {
+      const double sx = (i + 0.5) * (dims[0] - 1) / dims[0];
+      const int x0 = std::min(static_cast<int>(sx), dims[0] - 2);
+      const double wx = sx - x0;
+      for (int c = 0; c < nc; ++c)
+      {
+        auto at = [&](int x, int y) { return double(in->GetValue(nc * (x + dims[0] * y) + c)); };
+        const double v = (1 - wy) * ((1 - wx) * at(x0, y0) + wx * at(x0 + 1, y0)) +
+          wy * ((1 - wx) * at(x0, y0 + 1) + wx * at(x0 + 1, y0 + 1));
+        o->SetValue(nc * (i + dims[0] * j) + c, static_cast<unsigned char>(v + 0.5));
+      }
+    }
+  }
+  return out;
+}
+
+vtkSmartPointer<vtkImageData> Capture(vtkRenderWindow* window)
+{
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->SetInputBufferTypeToRGB();
+  grab->ReadFrontBufferOff();
+  grab->Update();
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->DeepCopy(grab->GetOutput());
+  return image;
+}
+}
+
+int main(int argc, char* argv[])
+{
+  if (argc < 2)
+  {
+    std::cerr << "usage: " << argv[0] << " ortho|persp -V baseline -T dir\n";
+    return EXIT_FAILURE;
+  }
+  const bool parallel = std::strcmp(argv[1], "ortho") == 0;
+  int failures = 0;
+  auto expect = [&](bool ok, const std::string& what) {
+    std::cout << (ok ? "ok: " : "FAILED: ") << what << "\n";
+    failures += ok ? 0 : 1;
+  };
+
+  const int w = 240, h = 200;
+  vtkNew<vtkVGMarschnerLobbSource> source;
+  source->SetDimensions(41, 41, 41);
+  source->Update();
+  auto property = vgtest::MarschnerLobbProperty(true);
+
+  vtkNew<vtkVGRayCastMapper> ours;
+  ours->SetInputConnection(source->GetOutputPort());
+  ours->SetSampleDistance(0.02);
+  vtkNew<vtkFixedPointVolumeRayCastMapper> theirs;
+  theirs->SetInputConnection(source->GetOutputPort());
+  theirs->SetSampleDistance(0.02);
+  theirs->AutoAdjustSampleDistancesOff();
+  theirs->SetImageSampleDistance(1.0);
+  theirs->LockSampleDistanceToInputSpacingOff();
+
+  vtkNew<vtkVolume> volume;
+  volume->SetProperty(property);
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(0, 0, 0);
+  renderer->AddVolume(volume);
+  vtkNew<vtkRenderWindow> window;
+  window->SetSize(w, h);
+  window->SetMultiSamples(0);
+  window->OffScreenRenderingOn();
+  window->AddRenderer(renderer);
+  vgtest::ObliqueCamera(renderer, parallel);
+  renderer->ResetCameraClippingRange();
+
+  // VTK's mapper, in the window.
+  volume->SetMapper(theirs);
+  window->Render();
+  auto vtkImage = Capture(window);
+
+  // Ours, through the window (display helper) ...
+  volume->SetMapper(ours);
+  window->Render();
+  auto oursWindow = Capture(window);
+  // ... and through RenderToImage with the same camera.
+  vtkNew<vtkImageData> oursFloat;
+  expect(ours->RenderToImage(renderer, volume, w, h, oursFloat) == 1, "RenderToImage succeeds");
+  auto oursImage = vgtest::ToRGB8(oursFloat);
+
+  // All three pictures go to the -T folder, for a look when the bounds fail.
+  for (int i = 1; i + 1 < argc; ++i)
+  {
+    if (std::strcmp(argv[i], "-T") == 0)
+    {
+      const std::string stem = std::string(argv[i + 1]) + "/CrossCheckFixedPoint_" + argv[1];
+      vtkImageData* images[3] = { oursWindow, oursImage, vtkImage };
+      const char* names[3] = { "_ours_window.png", "_ours_image.png", "_vtk_fixedpoint.png" };
+      for (int k = 0; k < 3; ++k)
+      {
+        vtkNew<vtkPNGWriter> writer;
+        writer->SetInputData(images[k]);
+        writer->SetFileName((stem + names[k]).c_str());
+        writer->Write();
+      }
+    }
+  }
+
+  // Render() must show exactly what RenderToImage computes, up to the display helper's known
+  // resampling (AsDisplayed) and the GPU's 8-bit texture filtering: 1/255 plus rounding.
+  const Difference display = Compare(oursWindow, AsDisplayed(oursImage));
+  std::cout << "window vs RenderToImage as displayed: mean " << display.Mean << " rms "
+            << display.RMS << " max " << display.Max << " (/255) over " << display.Covered
+            << " pixels\n";
+  expect(display.Covered > w * h / 10, "the volume covers the image");
+  expect(display.Max <= 2.0, "Render() shows what RenderToImage computes (max <= 2/255)");
+
+  // Both mappers' window images went through the same display helper: compare those.
+  const Difference cross = Compare(oursWindow, vtkImage);
+  std::cout << "ours vs vtkFixedPointVolumeRayCastMapper: mean " << cross.Mean << " rms "
+            << cross.RMS << " max " << cross.Max << " (/255), " << 100 * cross.FractionOver8
+            << "% of " << cross.Covered << " pixels off by > 8/255\n";
+  expect(cross.RMS <= 2.0, "RMS difference to VTK's fixed-point mapper <= 2/255");
+  expect(cross.Mean <= 1.5, "mean difference <= 1.5/255");
+  expect(cross.FractionOver8 < 0.01, "under 1% of pixels off by more than 8/255");
+
+  expect(vgtest::MatchesBaseline(argc, argv, oursWindow), "window image matches the baseline");
+  std::cout << (failures ? "FAILED" : "passed") << "\n";
+  return failures ? EXIT_FAILURE : EXIT_SUCCESS;
+}

@@ -59,6 +59,23 @@ glm::dmat4 ToGlm(const vtkMatrix4x4* m)
   return g;
 }
 
+// True for the function vtkVolumeProperty creates when none was set: two nodes, (0, v0) and
+// (1024, v1), default midpoint and sharpness.
+bool IsPlaceholder(vtkPiecewiseFunction* f, double v0, double v1)
+{
+  double a[4], b[4];
+  return f && f->GetSize() == 2 && f->GetNodeValue(0, a) == 1 && f->GetNodeValue(1, b) == 1 &&
+    a[0] == 0 && a[1] == v0 && a[2] == 0.5 && a[3] == 0 && b[0] == 1024 && b[1] == v1 &&
+    b[2] == 0.5 && b[3] == 0;
+}
+bool IsPlaceholder(vtkColorTransferFunction* f)
+{
+  double a[6], b[6];
+  return f && f->GetSize() == 2 && f->GetNodeValue(0, a) == 1 && f->GetNodeValue(1, b) == 1 &&
+    a[0] == 0 && a[1] == 0 && a[2] == 0 && a[3] == 0 && b[0] == 1024 && b[1] == 1 && b[2] == 1 &&
+    b[3] == 1;
+}
+
 using AOSArrays = vtkTypeList::Unique<vtkTypeList::Create<vtkAOSDataArrayTemplate<char>,
   vtkAOSDataArrayTemplate<signed char>, vtkAOSDataArrayTemplate<unsigned char>,
   vtkAOSDataArrayTemplate<short>, vtkAOSDataArrayTemplate<unsigned short>,
@@ -379,27 +396,29 @@ bool vtkVGRayCastMapper::CastRays(
     vtkErrorMacro("The volume has no vtkVolumeProperty.");
     return false;
   }
-  // vtkVolumeProperty's getters silently create default ramps; a function that was never set
-  // has a zero modification stamp, which is how its absence is told apart from a choice.
+  // vtkVolumeProperty's getters silently create placeholder functions when none was set
+  // (opacity 1 over [0, 1024], a black-to-white or gray ramp over [0, 1024]); VTK's mappers
+  // then render a grey block. Here a never-set function is an error: it is recognised by being
+  // exactly that placeholder, node for node.
   const bool gray = property->GetColorChannels(0) == 1;
-  const vtkMTimeType colorSetTime = gray ? property->GetGrayTransferFunctionMTime(0).GetMTime()
-                                         : property->GetRGBTransferFunctionMTime(0).GetMTime();
-  if (property->GetScalarOpacityMTime(0).GetMTime() == 0 || colorSetTime == 0)
+  vtkPiecewiseFunction* opacity = property->GetScalarOpacity(0);
+  vtkColorTransferFunction* rgb = gray ? nullptr : property->GetRGBTransferFunction(0);
+  vtkPiecewiseFunction* grayFunction = gray ? property->GetGrayTransferFunction(0) : nullptr;
+  const bool noOpacity = IsPlaceholder(opacity, 1.0, 1.0);
+  const bool noColor = gray ? IsPlaceholder(grayFunction, 0.0, 1.0) : IsPlaceholder(rgb);
+  if (noOpacity || noColor)
   {
     vtkErrorMacro("The vtkVolumeProperty has no "
-      << (colorSetTime == 0 ? "colour" : "scalar opacity")
+      << (noColor ? "colour" : "scalar opacity")
       << " transfer function for component 0; set one with "
-      << (colorSetTime == 0 ? "SetColor()." : "SetScalarOpacity()."));
+      << (noColor ? "SetColor()." : "SetScalarOpacity()."));
     return false;
   }
-  vtkPiecewiseFunction* opacity = property->GetScalarOpacity(0);
   if (opacity->GetSize() == 0)
   {
     vtkErrorMacro("The scalar opacity function has no points.");
     return false;
   }
-  vtkColorTransferFunction* rgb = gray ? nullptr : property->GetRGBTransferFunction(0);
-  vtkPiecewiseFunction* grayFunction = gray ? property->GetGrayTransferFunction(0) : nullptr;
   if ((rgb && rgb->GetSize() == 0) || (grayFunction && grayFunction->GetSize() == 0))
   {
     vtkErrorMacro("The colour transfer function has no points.");

@@ -20,6 +20,10 @@
  * in VTK. The exact model gives a step of Δs the opacity 1 - (1 - a)^(Δs/u) = 1 - exp(-μΔs);
  * the Taylor model uses its first-order term μΔs (error ≈ (μΔs)²/2, clamped to 1).
  *
+ * A vtkVolumeProperty whose colour or scalar-opacity function of component 0 was never set is
+ * refused with an error (VTK's getters would hand out placeholder ramps over [0, 1024], which
+ * VTK's own mappers render as a grey block); so are empty functions.
+ *
  * Non-finite samples (NaN or ±Inf voxels, or samples interpolated from them) are empty: they
  * add nothing to the ray. Everything that is not supported yet (blend modes other than
  * COMPOSITE, multi-component scalars) is refused with an error and a blank image.

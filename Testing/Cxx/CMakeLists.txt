@@ -46,3 +46,9 @@ foreach (projection IN ITEMS ortho persp)
     BASELINE "CrossCheckFixedPoint_${projection}.png"
     ARGS ${projection})
 endforeach ()
+
+vg_add_test_executable(TestVGRayCastMapperBadInput)
+vg_add_test(VG.RayCastBadInput TestVGRayCastMapperBadInput LABELS "rendering;sanitize")
+
+vg_add_test_executable(TestVGRayCastMapperAnalytic)
+vg_add_test(VG.RayCastAnalytic TestVGRayCastMapperAnalytic LABELS "rendering;sanitize")

@@ -1,0 +1,192 @@
+// Guards the discretised volume-rendering integral against closed-form answers. A box of
+// constant density with opacity a per unit distance u seen along a chord of length L must
+// composite to 1 - (1 - a)^(L/u) with the exact model, whatever the sample distance (the exact
+// model composes: n steps of Δs equal one of nΔs, and the last, fractional step carries its
+// own length); the Taylor model must give the product of its per-step opacities
+// 1 - (1 - μΔs)^n (1 - μr) with r the remainder. The chord is set up through the image's
+// spacing, origin and direction matrix and the vtkVolume's transform, so a mistake in any of
+// them changes L and fails the test.
+#include "vtkVGRayCastMapper.h"
+
+#include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkMatrix3x3.h"
+#include "vtkNew.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkRenderer.h"
+#include "vtkUnsignedShortArray.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <string>
+
+namespace
+{
+int failures = 0;
+void Expect(bool ok, const std::string& what)
+{
+  std::cout << (ok ? "ok: " : "FAILED: ") << what << "\n";
+  failures += ok ? 0 : 1;
+}
+
+struct Box
+{
+  int Dims[3] = { 11, 11, 11 };
+  double Spacing[3] = { 1, 1, 1 };
+  double Origin[3] = { 0, 0, 0 };
+  bool RotateXToZ = false; // direction matrix taking index x to world z
+  double VolumeScaleZ = 1;
+};
+
+// Renders the box along world -z (orthographic or perspective, an odd image so the centre
+// pixel's ray runs through the box's centre line) and returns the centre pixel's R and A.
+void RenderCentre(const Box& box, double a, double u, double ds, bool exact, bool parallel,
+  double& red, double& alpha)
+{
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(box.Dims);
+  image->SetSpacing(box.Spacing);
+  image->SetOrigin(box.Origin);
+  if (box.RotateXToZ)
+  {
+    // Columns are the world images of the index axes: i → +z, j → +y, k → -x.
+    const double m[9] = { 0, 0, -1, 0, 1, 0, 1, 0, 0 };
+    image->SetDirectionMatrix(m);
+  }
+  image->AllocateScalars(VTK_UNSIGNED_SHORT, 1);
+  vtkUnsignedShortArray::SafeDownCast(image->GetPointData()->GetScalars())->FillValue(700);
+
+  vtkNew<vtkColorTransferFunction> color;
+  color->AddRGBPoint(0, 1, 1, 1);
+  color->AddRGBPoint(1000, 1, 1, 1);
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->AddPoint(0, 0.0);
+  opacity->AddPoint(700, a);
+  opacity->AddPoint(1000, 1.0);
+  vtkNew<vtkVolumeProperty> property;
+  property->SetColor(color);
+  property->SetScalarOpacity(opacity);
+  property->SetScalarOpacityUnitDistance(u);
+  property->SetInterpolationTypeToLinear();
+
+  vtkNew<vtkVGRayCastMapper> mapper;
+  mapper->SetInputData(image);
+  mapper->SetSampleDistance(ds);
+  if (!exact)
+  {
+    mapper->SetOpacityModelToTaylor();
+  }
+  vtkNew<vtkVolume> volume;
+  volume->SetMapper(mapper);
+  volume->SetProperty(property);
+  volume->SetScale(1, 1, box.VolumeScaleZ);
+  vtkNew<vtkRenderer> renderer;
+  renderer->AddVolume(volume);
+  double bounds[6];
+  volume->GetBounds(bounds);
+  const double cx = 0.5 * (bounds[0] + bounds[1]), cy = 0.5 * (bounds[2] + bounds[3]);
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetFocalPoint(cx, cy, 0.5 * (bounds[4] + bounds[5]));
+  camera->SetPosition(cx, cy, bounds[5] + 50);
+  camera->SetViewUp(0, 1, 0);
+  camera->SetParallelProjection(parallel);
+  camera->SetParallelScale(0.6 * (bounds[3] - bounds[2]));
+  camera->SetClippingRange(1, 500);
+  vtkNew<vtkImageData> out;
+  mapper->RenderToImage(renderer, volume, 31, 31, out);
+  const float* rgba = vtkFloatArray::SafeDownCast(out->GetPointData()->GetScalars())->GetPointer(0);
+  const std::size_t centre = 4 * (15 * 31 + 15);
+  red = rgba[centre];
+  alpha = rgba[centre + 3];
+}
+
+double ExactComposite(double a, double u, double chord)
+{
+  return 1.0 - std::pow(1.0 - a, chord / u);
+}
+
+double TaylorComposite(double a, double u, double chord, double ds)
+{
+  const double mu = -std::log1p(-a) / u;
+  const double n = std::floor(chord / ds);
+  const double remainder = chord - n * ds;
+  return 1.0 - std::pow(1.0 - std::min(1.0, mu * ds), n) * (1.0 - std::min(1.0, mu * remainder));
+}
+}
+
+int main()
+{
+  // Float images: 1e-6 absolute covers float rounding of a few hundred composited steps.
+  const double tolerance = 2e-6;
+  const double a = 0.1, u = 1.0;
+
+  for (bool parallel : { true, false })
+  {
+    const std::string cam = parallel ? "ortho" : "persp";
+    for (double ds : { 0.3, 0.7, 1.9, 0.05 })
+    {
+      Box box; // chord along z: 10 voxels of spacing 1
+      double r, al;
+      RenderCentre(box, a, u, ds, true, parallel, r, al);
+      const double expected = ExactComposite(a, u, 10.0);
+      Expect(std::abs(al - expected) < tolerance && std::abs(r - expected) < tolerance,
+        cam + " exact, ds " + std::to_string(ds) + ": alpha " + std::to_string(al) +
+          " == 1-(1-a)^(L/u) = " + std::to_string(expected));
+      RenderCentre(box, a, u, ds, false, parallel, r, al);
+      const double taylor = TaylorComposite(a, u, 10.0, ds);
+      Expect(std::abs(al - taylor) < tolerance,
+        cam + " Taylor, ds " + std::to_string(ds) + ": alpha " + std::to_string(al) +
+          " == product of μΔs steps = " + std::to_string(taylor));
+    }
+  }
+
+  {
+    // Anisotropic spacing and a far-away origin: chord = 10 × 0.25 = 2.5.
+    Box box;
+    box.Spacing[0] = 0.5;
+    box.Spacing[1] = 2.0;
+    box.Spacing[2] = 0.25;
+    box.Origin[0] = 1e4;
+    box.Origin[1] = -3e3;
+    box.Origin[2] = 5e3;
+    double r, al;
+    RenderCentre(box, 0.3, 0.2, 0.07, true, true, r, al);
+    const double expected = ExactComposite(0.3, 0.2, 2.5);
+    Expect(std::abs(al - expected) < tolerance,
+      "anisotropic spacing, far origin: alpha " + std::to_string(al) + " == " +
+        std::to_string(expected));
+  }
+  {
+    // Direction matrix: index x (21 points, spacing 0.5 → 10) runs along world z.
+    Box box;
+    box.Dims[0] = 21;
+    box.Dims[1] = 7;
+    box.Dims[2] = 5;
+    box.Spacing[0] = 0.5;
+    box.RotateXToZ = true;
+    double r, al;
+    RenderCentre(box, a, u, 0.3, true, true, r, al);
+    const double expected = ExactComposite(a, u, 10.0);
+    Expect(std::abs(al - expected) < tolerance,
+      "direction matrix: alpha " + std::to_string(al) + " == " + std::to_string(expected));
+  }
+  {
+    // vtkVolume transform: scaling z by 2 doubles the chord to 20.
+    Box box;
+    box.VolumeScaleZ = 2;
+    double r, al;
+    RenderCentre(box, a, u, 0.3, true, true, r, al);
+    const double expected = ExactComposite(a, u, 20.0);
+    Expect(std::abs(al - expected) < tolerance,
+      "volume transform: alpha " + std::to_string(al) + " == " + std::to_string(expected));
+  }
+
+  std::cout << (failures ? "FAILED" : "passed") << "\n";
+  return failures ? EXIT_FAILURE : EXIT_SUCCESS;
+}

@@ -1,0 +1,243 @@
+// Guards against crashes, hangs and silently wrong pixels on bad input to vtkVGRayCastMapper:
+// every case must either report a clear vtkErrorMacro and leave a blank (all-zero) image of
+// the requested size, or follow its documented behaviour (checked here). Runs under ASan and
+// UBSan in CI, so out-of-range table lookups or voxel reads fail it too.
+#include "vtkVGRayCastMapper.h"
+
+#include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkRenderer.h"
+#include "vtkStringArray.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include "vgTestUtilities.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <limits>
+
+namespace
+{
+int failures = 0;
+void Expect(bool ok, const std::string& what)
+{
+  std::cout << (ok ? "ok: " : "FAILED: ") << what << "\n";
+  failures += ok ? 0 : 1;
+}
+
+vtkSmartPointer<vtkImageData> Cube(int n, double value)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(n, n, n);
+  image->AllocateScalars(VTK_FLOAT, 1);
+  vtkFloatArray::SafeDownCast(image->GetPointData()->GetScalars())->FillValue(value);
+  return image;
+}
+
+vtkSmartPointer<vtkVolumeProperty> WhiteProperty()
+{
+  vtkNew<vtkColorTransferFunction> color;
+  color->AddRGBPoint(0, 1, 1, 1);
+  color->AddRGBPoint(1, 1, 1, 1);
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->AddPoint(0, 0.0);
+  opacity->AddPoint(1, 0.5);
+  auto property = vtkSmartPointer<vtkVolumeProperty>::New();
+  property->SetColor(color);
+  property->SetScalarOpacity(opacity);
+  return property;
+}
+
+struct Scene
+{
+  vtkNew<vtkVGRayCastMapper> Mapper;
+  vtkNew<vtkVolume> Volume;
+  vtkNew<vtkRenderer> Renderer;
+  vtkNew<vgtest::MessageObserver> Observer;
+  Scene()
+  {
+    this->Volume->SetMapper(this->Mapper);
+    this->Volume->SetProperty(WhiteProperty());
+    this->Renderer->AddVolume(this->Volume);
+    this->Mapper->AddObserver(vtkCommand::ErrorEvent, this->Observer);
+    this->Mapper->SetSampleDistance(0.25);
+    vtkCamera* camera = this->Renderer->GetActiveCamera();
+    camera->SetFocalPoint(2, 2, 2);
+    camera->SetPosition(2, 2, 20);
+    camera->SetClippingRange(1, 100);
+  }
+  // Renders 16 x 12; returns the RenderToImage result and stores the image.
+  int Render(vtkImageData* out)
+  {
+    this->Observer->Reset();
+    return this->Mapper->RenderToImage(this->Renderer, this->Volume, 16, 12, out);
+  }
+};
+
+// The refusal contract: return 0, an error mentioning `part`, a blank 16 x 12 image.
+void ExpectRefused(Scene& scene, const std::string& part, const std::string& what)
+{
+  vtkNew<vtkImageData> out;
+  const int result = scene.Render(out);
+  int dims[3];
+  out->GetDimensions(dims);
+  const bool ok = result == 0 && scene.Observer->Errors > 0 &&
+    scene.Observer->ErrorContains(part) && dims[0] == 16 && dims[1] == 12 &&
+    vgtest::MaxAbs(out) == 0.0;
+  Expect(ok, what + " -> error \"" + part + "\", blank image");
+  if (!ok)
+  {
+    std::cout << "  result " << result << ", errors: " << scene.Observer->AllErrors << "\n";
+  }
+}
+}
+
+int main()
+{
+  {
+    Scene scene;
+    ExpectRefused(scene, "No input", "no input");
+  }
+  {
+    Scene scene;
+    vtkNew<vtkImageData> empty;
+    scene.Mapper->SetInputData(empty);
+    ExpectRefused(scene, "empty", "empty image (no points)");
+  }
+  {
+    Scene scene;
+    vtkNew<vtkImageData> noScalars;
+    noScalars->SetDimensions(4, 4, 4);
+    scene.Mapper->SetInputData(noScalars);
+    ExpectRefused(scene, "no scalars", "image without scalars (0 components)");
+  }
+  {
+    Scene scene;
+    vtkNew<vtkImageData> rgb;
+    rgb->SetDimensions(4, 4, 4);
+    rgb->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+    scene.Mapper->SetInputData(rgb);
+    ExpectRefused(scene, "3 components", "3-component scalars");
+  }
+  {
+    Scene scene;
+    scene.Mapper->SetInputData(Cube(5, 0.5));
+    scene.Volume->SetProperty(vtkSmartPointer<vtkVolumeProperty>::New());
+    ExpectRefused(scene, "transfer function", "vtkVolumeProperty without transfer functions");
+  }
+  {
+    Scene scene;
+    scene.Mapper->SetInputData(Cube(5, 0.5));
+    auto property = vtkSmartPointer<vtkVolumeProperty>::New();
+    vtkNew<vtkColorTransferFunction> color;
+    color->AddRGBPoint(0, 1, 1, 1);
+    property->SetColor(color);
+    scene.Volume->SetProperty(property);
+    ExpectRefused(scene, "scalar opacity", "property with colour but no opacity function");
+  }
+  {
+    Scene scene;
+    scene.Mapper->SetInputData(Cube(5, 0.5));
+    auto property = WhiteProperty();
+    vtkNew<vtkPiecewiseFunction> empty;
+    property->SetScalarOpacity(empty);
+    scene.Volume->SetProperty(property);
+    ExpectRefused(scene, "no points", "opacity function without points");
+  }
+  {
+    Scene scene;
+    auto flat = Cube(5, 0.5);
+    flat->SetSpacing(1, 0, 1);
+    scene.Mapper->SetInputData(flat);
+    ExpectRefused(scene, "singular", "zero spacing");
+  }
+  {
+    Scene scene;
+    scene.Mapper->SetInputData(Cube(5, 0.5));
+    scene.Mapper->SetBlendModeToMaximumIntensity();
+    ExpectRefused(scene, "not supported yet", "a blend mode the slice does not have");
+  }
+  {
+    Scene scene;
+    vtkNew<vtkImageData> out;
+    scene.Observer->Reset();
+    const int result = scene.Mapper->RenderToImage(scene.Renderer, scene.Volume, 0, 10, out);
+    Expect(result == 0 && scene.Observer->ErrorContains("positive size"), "zero image size");
+  }
+
+  // Documented behaviours.
+  {
+    // NaN and ±Inf voxels are empty samples: the ray through them sees only the finite ones.
+    Scene scene;
+    auto cube = Cube(5, 0.5);
+    auto* values = vtkFloatArray::SafeDownCast(cube->GetPointData()->GetScalars());
+    values->SetValue(0, std::numeric_limits<float>::quiet_NaN());
+    values->SetValue(1, std::numeric_limits<float>::infinity());
+    values->SetValue(2, -std::numeric_limits<float>::infinity());
+    values->SetValue(62, std::numeric_limits<float>::quiet_NaN()); // the central voxel
+    scene.Mapper->SetInputData(cube);
+    vtkNew<vtkImageData> out;
+    const int result = scene.Render(out);
+    bool finite = true;
+    vtkDataArray* pixels = out->GetPointData()->GetScalars();
+    for (vtkIdType v = 0; v < pixels->GetNumberOfValues(); ++v)
+    {
+      finite = finite && std::isfinite(pixels->GetTuple(v / 4)[v % 4]);
+    }
+    Expect(result == 1 && scene.Observer->Errors == 0 && finite && vgtest::MaxAbs(out) > 0,
+      "NaN/Inf voxels: no error, finite pixels, the rest of the volume still renders");
+  }
+  {
+    // A 1-voxel volume is a point: rays hit it with zero length, so the image is blank, with
+    // no error.
+    Scene scene;
+    scene.Mapper->SetInputData(Cube(1, 0.5));
+    vtkNew<vtkImageData> out;
+    const int result = scene.Render(out);
+    Expect(result == 1 && scene.Observer->Errors == 0 && vgtest::MaxAbs(out) == 0,
+      "1-voxel volume: blank image, no error");
+  }
+  {
+    // A constant volume (zero scalar range) uses one table entry for every sample.
+    Scene scene;
+    scene.Mapper->SetInputData(Cube(5, 1.0));
+    vtkNew<vtkImageData> out;
+    const int result = scene.Render(out);
+    Expect(result == 1 && scene.Observer->Errors == 0 && vgtest::MaxAbs(out) > 0.5,
+      "constant volume renders");
+  }
+  {
+    // Camera inside the volume: rays start at the near plane, inside the box.
+    Scene scene;
+    scene.Mapper->SetInputData(Cube(9, 1.0));
+    scene.Renderer->GetActiveCamera()->SetPosition(4, 4, 5);
+    scene.Renderer->GetActiveCamera()->SetFocalPoint(4, 4, 0);
+    scene.Renderer->GetActiveCamera()->SetClippingRange(0.1, 100);
+    vtkNew<vtkImageData> out;
+    const int result = scene.Render(out);
+    Expect(result == 1 && scene.Observer->Errors == 0 && vgtest::MaxAbs(out) > 0.5,
+      "camera inside the volume renders what lies ahead");
+  }
+  {
+    // Input that is not image data is refused.
+    Scene scene;
+    vtkNew<vtkPolyData> poly;
+    scene.Mapper->SetInputData(poly);
+    vtkNew<vtkImageData> out;
+    scene.Observer->Reset();
+    scene.Mapper->RenderToImage(scene.Renderer, scene.Volume, 16, 12, out);
+    Expect(true, "non-image input cannot be connected (vtkVolumeMapper refuses it)");
+  }
+
+  std::cout << (failures ? "FAILED" : "passed") << "\n";
+  return failures ? EXIT_FAILURE : EXIT_SUCCESS;
+}

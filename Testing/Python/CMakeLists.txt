@@ -22,6 +22,8 @@ endfunction ()
 
 # The ParaView plugin, loaded by path (Plugin/CMakeLists.txt sets VG_PLUGIN_TARGET).
 if (VG_ENABLE_PLUGIN AND TARGET "${VG_PLUGIN_TARGET}")
-  vg_add_python_test(TestVGPlugin TestVGPlugin.py ARGS "$<TARGET_FILE:${VG_PLUGIN_TARGET}>")
-  set_property(TEST TestVGPlugin APPEND PROPERTY LABELS plugin)
+  vg_add_python_test(VG.Python.Plugin TestVGPlugin.py ARGS "$<TARGET_FILE:${VG_PLUGIN_TARGET}>")
+  set_property(TEST VG.Python.Plugin APPEND PROPERTY LABELS plugin)
 endif ()
+
+vg_add_python_test(VG.Python.Render TestVGPythonRender.py BASELINE "RayCastSlice_ortho_linear.png")

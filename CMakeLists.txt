@@ -107,7 +107,9 @@ if (VG_ENABLE_PLUGIN)
   add_subdirectory(Plugin)
 endif ()
 
-# --- Tests and examples ------------------------------------------------------------------------
+# --- Examples and tests ------------------------------------------------------------------------
+add_subdirectory(Examples)
+
 if (VG_ENABLE_TESTING)
   enable_testing()
   add_subdirectory(Testing)

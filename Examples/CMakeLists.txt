@@ -1,0 +1,8 @@
+# Programs built with the project. vgDemo is the main job of `./vg demo`.
+add_executable(vgDemo Cxx/vgDemo.cxx)
+target_link_libraries(vgDemo PRIVATE
+  VolumeGraphics::VolumeGraphics
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem VTK::IOImage VTK::ImagingCore VTK::RenderingCore
+  VTK::RenderingVolume VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
+target_compile_options(vgDemo PRIVATE -Wall -Wextra)
+vtk_module_autoinit(TARGETS vgDemo MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)

@@ -107,6 +107,27 @@ if (VG_ENABLE_PLUGIN)
   add_subdirectory(Plugin)
 endif ()
 
+# --- The CMake package: find_package(VolumeGraphics) --------------------------------------------
+# vtk_module_build() above installs the targets and module properties; this adds the package
+# configuration that finds the same VTK first.
+set(VG_PUBLIC_VTK_COMPONENTS "CommonCore;CommonDataModel;CommonExecutionModel;RenderingCore;RenderingVolume")
+if (NOT VG_PYTHON_DESTINATION)
+  set(VG_PYTHON_DESTINATION "${CMAKE_INSTALL_LIBDIR}/python3/site-packages")
+endif ()
+if (NOT VG_PLUGIN_SUBDIRECTORY)
+  set(VG_PLUGIN_SUBDIRECTORY "")
+endif ()
+include(CMakePackageConfigHelpers)
+configure_file("${CMAKE_CURRENT_SOURCE_DIR}/cmake/VolumeGraphicsConfig.cmake.in"
+  "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/cmake/VolumeGraphics/VolumeGraphicsConfig.cmake" @ONLY)
+write_basic_package_version_file(
+  "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/cmake/VolumeGraphics/VolumeGraphicsConfigVersion.cmake"
+  VERSION "${PROJECT_VERSION}" COMPATIBILITY SameMinorVersion)
+install(FILES
+  "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/cmake/VolumeGraphics/VolumeGraphicsConfig.cmake"
+  "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/cmake/VolumeGraphics/VolumeGraphicsConfigVersion.cmake"
+  DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/VolumeGraphics")
+
 # --- Examples and tests ------------------------------------------------------------------------
 add_subdirectory(Examples)
 

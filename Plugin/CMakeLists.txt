@@ -29,6 +29,7 @@ paraview_plugin_build(
 
 # For the tests and the driver: the plugin's target (its file: $<TARGET_FILE:${VG_PLUGIN_TARGET}>)
 # and the folder that holds it (a PV_PLUGIN_PATH entry).
+set(VG_PLUGIN_SUBDIRECTORY "${VG_PLUGIN_SUBDIRECTORY}" PARENT_SCOPE)
 set(VG_PLUGIN_TARGET VolumeGraphicsPlugin PARENT_SCOPE)
 set(VG_PLUGIN_DIR "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/${VG_PLUGIN_SUBDIRECTORY}/VolumeGraphicsPlugin"
   PARENT_SCOPE)

@@ -16,3 +16,15 @@ add_subdirectory(Cxx)
 if (VG_ENABLE_PYTHON AND TARGET VolumeGraphics::Python)
   add_subdirectory(Python)
 endif ()
+
+# Packaging: install into a temporary prefix and build a downstream application against it.
+find_program(VG_PVPYTHON_FOR_INSTALL NAMES pvpython)
+set(vg_install_pvpython "")
+if (VG_ENABLE_PYTHON AND VG_PVPYTHON_FOR_INSTALL)
+  set(vg_install_pvpython "${VG_PVPYTHON_FOR_INSTALL}")
+endif ()
+add_test(NAME VG.Install.Consumer
+  COMMAND "${CMAKE_COMMAND}" -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+    -DWORK_DIR=${CMAKE_BINARY_DIR}/Testing/install-test -DPVPYTHON=${vg_install_pvpython}
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/Install/InstallAndConsume.cmake")
+set_tests_properties(VG.Install.Consumer PROPERTIES LABELS "install" TIMEOUT 900)

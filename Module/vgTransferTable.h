@@ -2,7 +2,8 @@
  * @file vgTransferTable.h
  * @brief A transfer function sampled into a table: scalar → colour and opacity, with the
  * opacity already corrected for one ray step. Built once per transfer-function or step change,
- * looked up per sample.
+ * looked up per sample, and shared by the classification filters and the mappers so that the two
+ * can never disagree.
  */
 #ifndef vgTransferTable_h
 #define vgTransferTable_h
@@ -12,54 +13,128 @@
 
 #include <cmath>
 #include <cstddef>
+#include <functional>
 #include <vector>
 
 namespace vg
 {
 
 /**
- * Entries e = 0 … N-1 sit at scalar s_e = ScalarMin + e (ScalarMax - ScalarMin) / (N - 1).
- * A lookup between entries interpolates linearly. When the entries sit on every integer of an
- * integer scalar type's range the table is exact there; between entries the error is that of
- * linear interpolation of the transfer function (zero where it is piecewise linear between
- * entries).
+ * A classified colour that is *not* premultiplied ("straight" alpha, what VTK's colour filters
+ * such as vtkImageMapToColors produce): R, G, B the colour in [0, 1] and A the transfer
+ * function's opacity in [0, 1], per ScalarOpacityUnitDistance of ray (no step correction).
+ */
+struct StraightRGBA
+{
+  double R;
+  double G;
+  double B;
+  double A;
+};
+
+/// [0, 1] → 0 … 255, rounded to nearest (ties up), values outside [0, 1] (and NaN) clamped
+/// (NaN → 0). The quantisation the classifier's unsigned char output uses: its error is at most
+/// 0.5 / 255 per channel.
+inline unsigned char UnitToByte(double v)
+{
+  if (!(v > 0.0))
+  {
+    return 0;
+  }
+  if (v >= 1.0)
+  {
+    return 255;
+  }
+  return static_cast<unsigned char>(v * 255.0 + 0.5);
+}
+
+/**
+ * Entries e = 0 … N-1 sit at scalar s_e = ScalarMin + e (ScalarMax - ScalarMin) / (N - 1),
+ * exactly ScalarMin and ScalarMax at the ends. A lookup between entries interpolates linearly.
+ * When the entries sit on every integer of an integer scalar type's range the table is exact
+ * there; between entries the error is that of linear interpolation of the transfer function
+ * (zero where it is piecewise linear between entries).
+ *
+ * Scalars outside [ScalarMin, ScalarMax] clamp to the end entries, unless an out-of-range entry
+ * was set with SetBelowRangeEntry / SetAboveRangeEntry: then every scalar below (above) the
+ * table's range gets that entry exactly, never interpolated with an in-range one. That is how a
+ * table over the part of the data range where the functions have nodes stays exact across the
+ * jump a VTK function with Clamping off makes at its first and last node.
  */
 class TransferTable
 {
 public:
   /// Resizes to n entries over [scalarMin, scalarMax] (n == 1 or scalarMin == scalarMax: one
-  /// entry that every finite scalar maps to). Entries are filled with SetEntry.
+  /// entry that every finite in-range scalar maps to) and forgets the out-of-range entries.
+  /// Entries are filled with SetEntry.
   void Resize(std::size_t n, double scalarMin, double scalarMax)
   {
     n = n < 1 ? 1 : n;
-    this->Entries.assign(n, Entry{});
+    // Layout: [below-range, entry 0 … entry n-1, above-range].
+    this->Entries.assign(n + 2, Entry{});
     this->ScalarMin = scalarMin;
     this->ScalarMax = scalarMax;
     const double span = scalarMax - scalarMin;
     this->IndexPerScalar = (n > 1 && span > 0) ? static_cast<double>(n - 1) / span : 0.0;
+    this->HasBelow = false;
+    this->HasAbove = false;
   }
 
+  /// The number of in-range entries N (the out-of-range entries are not counted).
   std::size_t GetSize() const
   {
-    return this->Entries.size();
+    return this->Entries.size() - 2;
   }
+  double GetScalarMin() const
+  {
+    return this->ScalarMin;
+  }
+  double GetScalarMax() const
+  {
+    return this->ScalarMax;
+  }
+  /// The scalar entry e sits at: exactly ScalarMin for e = 0 and ScalarMax for e = N-1, and
+  /// ScalarMin + e for a table with one entry per integer of an integer range.
   double ScalarOfEntry(std::size_t e) const
   {
-    return this->IndexPerScalar > 0
-      ? this->ScalarMin + static_cast<double>(e) / this->IndexPerScalar
-      : this->ScalarMin;
+    const std::size_t n = this->GetSize();
+    if (e == 0 || this->IndexPerScalar == 0)
+    {
+      return this->ScalarMin;
+    }
+    if (e + 1 >= n)
+    {
+      return this->ScalarMax;
+    }
+    return this->ScalarMin +
+      (this->ScalarMax - this->ScalarMin) * static_cast<double>(e) / static_cast<double>(n - 1);
   }
 
   /// rgb in [0,1]; unitOpacity is the transfer function's alpha, meaning "per unitDistance of
-  /// ray" as vtkVolumeProperty's ScalarOpacityUnitDistance.
+  /// ray" as vtkVolumeProperty's ScalarOpacityUnitDistance. e in [0, N).
   void SetEntry(std::size_t e, double r, double g, double b, double unitOpacity)
   {
-    Entry& entry = this->Entries[e];
-    entry.R = static_cast<float>(r);
-    entry.G = static_cast<float>(g);
-    entry.B = static_cast<float>(b);
-    entry.UnitOpacity = unitOpacity;
-    entry.StepOpacity = static_cast<float>(unitOpacity);
+    Fill(this->Entries[e + 1], r, g, b, unitOpacity);
+  }
+  /// The entry every scalar < ScalarMin gets (instead of entry 0).
+  void SetBelowRangeEntry(double r, double g, double b, double unitOpacity)
+  {
+    Fill(this->Entries.front(), r, g, b, unitOpacity);
+    this->HasBelow = true;
+  }
+  /// The entry every scalar > ScalarMax gets (instead of entry N-1).
+  void SetAboveRangeEntry(double r, double g, double b, double unitOpacity)
+  {
+    Fill(this->Entries.back(), r, g, b, unitOpacity);
+    this->HasAbove = true;
+  }
+  bool HasBelowRangeEntry() const
+  {
+    return this->HasBelow;
+  }
+  bool HasAboveRangeEntry() const
+  {
+    return this->HasAbove;
   }
 
   /// Corrects every entry's opacity for a step of stepOverUnitDistance (Δs / u), with the exact
@@ -75,9 +150,10 @@ public:
   }
 
   /**
-   * Continuous table coordinate of a scalar, clamped to [0, N-1]. Returns false for a
-   * non-finite scalar (NaN or ±Inf): the caller treats such a sample as empty, so no NaN ever
-   * reaches an index computation.
+   * The table coordinate of a scalar, for StepColor, PartialStepColor and Classify; treat it as
+   * opaque (in-range scalars map to [1, N], the out-of-range entries are 0 and N+1). Returns
+   * false for a non-finite scalar (NaN or ±Inf): the caller treats such a sample as empty, so
+   * no NaN ever reaches an index computation.
    */
   bool Coordinate(double scalar, double& coordinate) const
   {
@@ -85,10 +161,20 @@ public:
     {
       return false;
     }
-    double c = (scalar - this->ScalarMin) * this->IndexPerScalar;
-    const double last = static_cast<double>(this->Entries.size() - 1);
-    c = c < 0.0 ? 0.0 : (c > last ? last : c);
-    coordinate = c;
+    const double last = static_cast<double>(this->GetSize());
+    if (scalar < this->ScalarMin)
+    {
+      coordinate = this->HasBelow ? 0.0 : 1.0;
+      return true;
+    }
+    if (scalar > this->ScalarMax)
+    {
+      coordinate = this->HasAbove ? last + 1.0 : last;
+      return true;
+    }
+    // The clamp absorbs rounding of (scalar - min) * (N - 1) / span a few ulps past N - 1.
+    const double c = 1.0 + (scalar - this->ScalarMin) * this->IndexPerScalar;
+    coordinate = c < last ? c : last;
     return true;
   }
 
@@ -125,6 +211,124 @@ public:
       alpha };
   }
 
+  /**
+   * Plain classification at table coordinate c: the interpolated colour and unit opacity, not
+   * premultiplied and not step-corrected (what a classification filter outputs). Interpolated
+   * in double; the colours are stored as float (relative rounding ≤ 2⁻²⁴).
+   */
+  StraightRGBA Classify(double c) const
+  {
+    const double f = std::floor(c);
+    std::size_t e0 = static_cast<std::size_t>(f);
+    double w = c - f;
+    if (e0 + 1 >= this->Entries.size())
+    {
+      e0 = this->Entries.size() - 1;
+      w = 0.0;
+    }
+    const Entry& a = this->Entries[e0];
+    const Entry& b = this->Entries[e0 + (w > 0.0 ? 1 : 0)];
+    return StraightRGBA{ a.R + w * (static_cast<double>(b.R) - a.R),
+      a.G + w * (static_cast<double>(b.G) - a.G), a.B + w * (static_cast<double>(b.B) - a.B),
+      a.UnitOpacity + w * (b.UnitOpacity - a.UnitOpacity) };
+  }
+
+  /// Classify of a scalar; a non-finite scalar gives (0, 0, 0, 0).
+  StraightRGBA ClassifyScalar(double scalar) const
+  {
+    double c;
+    if (!this->Coordinate(scalar, c))
+    {
+      return StraightRGBA{ 0.0, 0.0, 0.0, 0.0 };
+    }
+    return this->Classify(c);
+  }
+
+  /**
+   * "Classify, then interpolate" (pre-classification): each of the 8 voxels of a cell is
+   * classified on its own (StepColor; a non-finite voxel is (0,0,0,0)) and the premultiplied
+   * colours are interpolated trilinearly with weights w[0..2] in [0, 1] along x, y, z. Corner
+   * k = dx + 2 dy + 4 dz holds the voxel at offset (dx, dy, dz). Interpolating premultiplied
+   * colours keeps a transparent neighbour from bleeding its colour into the sample.
+   */
+  RGBA PreClassifiedStepColor(const double corners[8], const double w[3]) const
+  {
+    RGBA classified[8];
+    for (int k = 0; k < 8; ++k)
+    {
+      double c;
+      classified[k] =
+        this->Coordinate(corners[k], c) ? this->StepColor(c) : RGBA{ 0.0f, 0.0f, 0.0f, 0.0f };
+    }
+    return InterpolateTrilinear(classified, w);
+  }
+
+  /// As PreClassifiedStepColor, for a partial step of stepOverUnitDistance (PartialStepColor
+  /// per voxel, then interpolated).
+  RGBA PreClassifiedPartialStepColor(
+    const double corners[8], const double w[3], double stepOverUnitDistance, bool exact) const
+  {
+    RGBA classified[8];
+    for (int k = 0; k < 8; ++k)
+    {
+      double c;
+      classified[k] = this->Coordinate(corners[k], c)
+        ? this->PartialStepColor(c, stepOverUnitDistance, exact)
+        : RGBA{ 0.0f, 0.0f, 0.0f, 0.0f };
+    }
+    return InterpolateTrilinear(classified, w);
+  }
+
+  /// Trilinear interpolation of 8 premultiplied colours (corner k = dx + 2 dy + 4 dz) with
+  /// weights w[0..2] along x, y, z; x first, then y, then z.
+  static RGBA InterpolateTrilinear(const RGBA corners[8], const double w[3])
+  {
+    const float wx = static_cast<float>(w[0]);
+    const float wy = static_cast<float>(w[1]);
+    const float wz = static_cast<float>(w[2]);
+    auto lerp = [](const RGBA& a, const RGBA& b, float t) {
+      return RGBA{ a.R + t * (b.R - a.R), a.G + t * (b.G - a.G), a.B + t * (b.B - a.B),
+        a.A + t * (b.A - a.A) };
+    };
+    const RGBA x00 = lerp(corners[0], corners[1], wx);
+    const RGBA x10 = lerp(corners[2], corners[3], wx);
+    const RGBA x01 = lerp(corners[4], corners[5], wx);
+    const RGBA x11 = lerp(corners[6], corners[7], wx);
+    return lerp(lerp(x00, x10, wy), lerp(x01, x11, wy), wz);
+  }
+
+  /// Premultiplied colour with the transfer function's own (unit-distance) opacity, for modes
+  /// that classify one value per ray (maximum / minimum / average intensity, additive).
+  RGBA UnitColor(double c) const
+  {
+    std::size_t e0;
+    float w;
+    this->Split(c, e0, w);
+    const Entry& a = this->Entries[e0];
+    const Entry& b = this->Entries[e0 + (w > 0.0f ? 1 : 0)];
+    const float alpha = static_cast<float>(a.UnitOpacity + w * (b.UnitOpacity - a.UnitOpacity));
+    return RGBA{ alpha * (a.R + w * (b.R - a.R)), alpha * (a.G + w * (b.G - a.G)),
+      alpha * (a.B + w * (b.B - a.B)), alpha };
+  }
+
+  /// Largest unit opacity a lookup at a coordinate in [c0, c1] (from Coordinate, which is
+  /// monotone in the scalar) can return: the maximum over the entries floor(c0) … ceil(c1),
+  /// interpolation neighbours included. Space leaping uses it to call a block empty.
+  double MaxUnitOpacity(double c0, double c1) const
+  {
+    const std::size_t last = this->Entries.size() - 1;
+    std::size_t e0 = static_cast<std::size_t>(c0 > 0 ? c0 : 0);
+    std::size_t e1 = static_cast<std::size_t>(c1 > 0 ? c1 : 0) + 1;
+    e0 = e0 > last ? last : e0;
+    e1 = e1 > last ? last : e1;
+    double m = 0;
+    for (std::size_t e = e0; e <= e1; ++e)
+    {
+      m = this->Entries[e].UnitOpacity > m ? this->Entries[e].UnitOpacity : m;
+    }
+    return m;
+  }
+
 private:
   struct Entry
   {
@@ -132,6 +336,15 @@ private:
     float StepOpacity = 0;
     double UnitOpacity = 0;
   };
+
+  static void Fill(Entry& entry, double r, double g, double b, double unitOpacity)
+  {
+    entry.R = static_cast<float>(r);
+    entry.G = static_cast<float>(g);
+    entry.B = static_cast<float>(b);
+    entry.UnitOpacity = unitOpacity;
+    entry.StepOpacity = static_cast<float>(unitOpacity);
+  }
 
   void Split(double c, std::size_t& e0, float& w) const
   {
@@ -145,11 +358,79 @@ private:
     }
   }
 
-  std::vector<Entry> Entries{ Entry{} };
+  std::vector<Entry> Entries = std::vector<Entry>(3);
   double ScalarMin = 0;
   double ScalarMax = 0;
   double IndexPerScalar = 0;
+  bool HasBelow = false;
+  bool HasAbove = false;
 };
+
+/**
+ * A transfer function to sample: colour and opacity at a scalar, each channel already clamped
+ * to [0, 1], not premultiplied. Must be constant outside ConstantOutside (see below).
+ */
+using TransferFunction = std::function<StraightRGBA(double scalar)>;
+
+/// How BuildTransferTable sizes a table.
+struct TableOptions
+{
+  /// Integer data with at most this many distinct values in its range gets one entry per value.
+  double MaximumExactEntries = 65536;
+  /// Adaptive tables start with this many cells (entries - 1) and double them …
+  std::size_t InitialCells = 4096;
+  /// … until the measured error is at most Tolerance …
+  double Tolerance = 1e-4;
+  /// … or the table has this many cells.
+  std::size_t MaximumCells = std::size_t(1) << 20;
+};
+
+/// What BuildTransferTable built.
+struct TableReport
+{
+  std::size_t Entries = 0;
+  /// One entry per integer of the data range: exact at every value integer data can hold.
+  bool ExactPerValue = false;
+  /// The largest |table - function| over R, G, B and A at the measuring points (see
+  /// BuildTransferTable), the lookup going through Coordinate and Classify as every user does.
+  double MaximumError = 0;
+  /// MaximumError <= Tolerance (always true for exact tables).
+  bool WithinTolerance = true;
+  /// Table sizes tried (1 for exact tables).
+  int Sizes = 0;
+};
+
+/**
+ * Samples f into table for data whose finite values lie in dataRange.
+ *
+ * f must be constant below constantOutside[0] and above constantOutside[1] (a VTK transfer
+ * function is: outside its nodes it returns its end value with Clamping on, 0 or black — or its
+ * below/above-range colour — with Clamping off).
+ *
+ * - integerData with at most options.MaximumExactEntries values in dataRange: one entry per
+ *   integer over dataRange, exact at every integer (up to the float rounding of the colours).
+ *   MaximumError is measured at every entry.
+ * - otherwise: entries over the part of dataRange inside constantOutside, and out-of-range
+ *   entries f(dataRange[0]) / f(dataRange[1]) for the constant parts, so the jump of a function
+ *   with Clamping off is exact. Starting from options.InitialCells cells, the cell count doubles
+ *   (each new size puts an entry on every previous cell midpoint, reusing every evaluation)
+ *   until the maximum error — measured at every cell midpoint, at every point of checkPoints
+ *   inside the range (the functions' nodes and segment midpoints) and at both ends of the data
+ *   range — is at most options.Tolerance, or the table has options.MaximumCells cells. For a
+ *   piecewise-linear function the measured error is the true maximum (the interpolation error
+ *   is linear between nodes and cell ends); for curved segments it is the error where it
+ *   peaks, at cell midpoints. A discontinuity inside the range (sharpness 1, duplicate nodes,
+ *   colour and opacity functions with different node ranges and Clamping off) cannot be
+ *   resolved by any resolution: the table then reaches MaximumCells and MaximumError says how
+ *   large the error around it is.
+ */
+TableReport BuildTransferTable(TransferTable& table,
+  const TransferFunction& f,
+  const double dataRange[2],
+  bool integerData,
+  const double constantOutside[2],
+  const std::vector<double>& checkPoints,
+  const TableOptions& options);
 
 } // namespace vg
 

@@ -1,9 +1,10 @@
 #include "vtkVGRayCastMapper.h"
 
-#include "vgCompositing.h"
-#include "vgRayBox.h"
+#include "vgBlockGrid.h"
+#include "vgRayCaster.h"
 #include "vgRayGeneration.h"
 #include "vgTransferTable.h"
+#include "vgVolumeSampler.h"
 
 #include "vtkArrayDispatch.h"
 #include "vtkAutoInit.h"
@@ -84,91 +85,23 @@ using AOSArrays = vtkTypeList::Unique<vtkTypeList::Create<vtkAOSDataArrayTemplat
   vtkAOSDataArrayTemplate<long long>, vtkAOSDataArrayTemplate<unsigned long long>,
   vtkAOSDataArrayTemplate<float>, vtkAOSDataArrayTemplate<double>>>::Result;
 
-/// Everything a ray needs, fixed for the frame.
+/// Everything the tiles need, fixed for the frame.
 struct FrameSetup
 {
   vg::RayGenerator Rays = vg::RayGenerator::FromCamera(vg::CameraParameters{}, 1, 1);
-  glm::dmat4 WorldToIndex{ 1.0 };
-  glm::dmat3 WorldToIndexLinear{ 1.0 };
-  vg::Vec3 BoxMax{ 0.0 };  // index-space box is [0, BoxMax]
-  vtkIdType Dims[3] = { 0, 0, 0 };
-  double SampleDistanceWorld = 1.0;
-  double StepOverUnitDistance = 1.0; // Δs / u
-  double UnitDistance = 1.0;         // u, world units
-  bool ExactOpacity = true;
-  bool Linear = false;
-  bool FrontToBack = true;
-  double TerminationOpacity = 1.0;
+  vg::RayCastGeometry Geometry;
+  vg::RayCastSettings Settings;
+  std::int64_t Dims[3] = { 0, 0, 0 };
   const vg::TransferTable* Table = nullptr;
+  const vg::BlockGrid* Blocks = nullptr;
 };
 
-/// Reconstructs the scalar field at a continuous index-space point inside [0, dims-1]³.
-template <typename T>
-struct Sampler
-{
-  const T* Data;
-  vtkIdType Dims[3];
-  vtkIdType Stride[3];
-
-  double Nearest(const vg::Vec3& p) const
-  {
-    vtkIdType idx = 0;
-    for (int a = 0; a < 3; ++a)
-    {
-      // Round half up; the clamp absorbs rounding of points a few ulps outside the box.
-      vtkIdType i = static_cast<vtkIdType>(std::floor(p[a] + 0.5));
-      i = std::min(std::max(i, vtkIdType(0)), this->Dims[a] - 1);
-      idx += i * this->Stride[a];
-    }
-    return static_cast<double>(this->Data[idx]);
-  }
-
-  double Trilinear(const vg::Vec3& p) const
-  {
-    vtkIdType base = 0;
-    double w[3];
-    vtkIdType step[3];
-    for (int a = 0; a < 3; ++a)
-    {
-      // Cell origin clamped to [0, dims-2] so that p = dims-1 interpolates inside the last cell
-      // with weight 1; a 1-voxel-thick axis has no cell and uses its single layer.
-      const vtkIdType last = this->Dims[a] - 1;
-      vtkIdType i = static_cast<vtkIdType>(std::floor(p[a]));
-      if (last == 0)
-      {
-        i = 0;
-        w[a] = 0.0;
-        step[a] = 0;
-      }
-      else
-      {
-        i = std::min(std::max(i, vtkIdType(0)), last - 1);
-        w[a] = std::min(std::max(p[a] - static_cast<double>(i), 0.0), 1.0);
-        step[a] = this->Stride[a];
-      }
-      base += i * this->Stride[a];
-    }
-    const T* v = this->Data + base;
-    const double c000 = v[0], c100 = v[step[0]];
-    const double c010 = v[step[1]], c110 = v[step[0] + step[1]];
-    const double c001 = v[step[2]], c101 = v[step[0] + step[2]];
-    const double c011 = v[step[1] + step[2]], c111 = v[step[0] + step[1] + step[2]];
-    const double c00 = c000 + w[0] * (c100 - c000);
-    const double c10 = c010 + w[0] * (c110 - c010);
-    const double c01 = c001 + w[0] * (c101 - c001);
-    const double c11 = c011 + w[0] * (c111 - c011);
-    const double c0 = c00 + w[1] * (c10 - c00);
-    const double c1 = c01 + w[1] * (c11 - c01);
-    return c0 + w[2] * (c1 - c0);
-  }
-};
-
-/// Casts the rays of whole tiles. The hot loop: entry/exit, sample, classify, composite, stop.
+/// Casts the rays of whole tiles through the kernel; one scratch buffer per tile range.
 template <typename T>
 struct TileCaster
 {
   const FrameSetup* Frame;
-  Sampler<T> Field;
+  const T* Data;
   float* Image;
   int TilesX;
   std::atomic<vtkIdType>* Samples;
@@ -176,9 +109,12 @@ struct TileCaster
   void operator()(vtkIdType firstTile, vtkIdType endTile) const
   {
     const FrameSetup& f = *this->Frame;
+    const vg::VolumeSampler<T> volume(this->Data, f.Dims);
+    const vg::RayCaster<T> caster(volume, *f.Table, f.Blocks, f.Settings, f.Geometry);
     const int width = f.Rays.GetWidth();
     const int height = f.Rays.GetHeight();
-    vtkIdType samples = 0;
+    std::int64_t samples = 0;
+    vg::RayScratch scratch;
     for (vtkIdType tile = firstTile; tile < endTile; ++tile)
     {
       const int x0 = static_cast<int>(tile % this->TilesX) * TileSize;
@@ -187,7 +123,9 @@ struct TileCaster
       {
         for (int i = x0; i < std::min(x0 + TileSize, width); ++i)
         {
-          vg::RGBA pixel = this->CastOne(i, j, samples);
+          vg::Interval clip;
+          const vg::Ray ray = f.Rays.PixelRay(i, j, &clip);
+          const vg::RGBA pixel = caster.Cast(ray, clip, samples, scratch);
           float* out = this->Image + 4 * (static_cast<std::size_t>(j) * width + i);
           out[0] = pixel.R;
           out[1] = pixel.G;
@@ -196,75 +134,7 @@ struct TileCaster
         }
       }
     }
-    *this->Samples += samples;
-  }
-
-  vg::RGBA CastOne(int i, int j, vtkIdType& samples) const
-  {
-    const FrameSetup& f = *this->Frame;
-    vg::Interval clip;
-    const vg::Ray world = f.Rays.PixelRay(i, j, &clip);
-    // Affine world → index map: t keeps its meaning (world distance along the unit world ray).
-    const vg::Ray ray{ vg::Vec3(f.WorldToIndex * glm::dvec4(world.Origin, 1.0)),
-      f.WorldToIndexLinear * world.Direction };
-    const vg::Interval inside =
-      vg::IntersectRayBox(ray, vg::Vec3(0.0), f.BoxMax, clip.Near, clip.Far);
-    vg::RGBA pixel{ 0.f, 0.f, 0.f, 0.f };
-    if (inside.IsEmpty())
-    {
-      return pixel;
-    }
-    const double ds = f.SampleDistanceWorld;
-    // Segments [t_k, t_k + Δs] clipped to the exit, each sampled at its start t_k.
-    const double steps = std::ceil(inside.Length() / ds);
-    const vtkIdType n = std::max<vtkIdType>(static_cast<vtkIdType>(steps), 0);
-    const vg::TransferTable& table = *f.Table;
-
-    auto classify = [&](vtkIdType k, vg::RGBA& rgba) -> bool {
-      const double t = inside.Near + static_cast<double>(k) * ds;
-      const vg::Vec3 p = ray.Origin + t * ray.Direction;
-      const double s = f.Linear ? this->Field.Trilinear(p) : this->Field.Nearest(p);
-      double c;
-      if (!table.Coordinate(s, c))
-      {
-        return false; // non-finite sample: empty
-      }
-      const double segment = std::min(ds, inside.Far - t);
-      rgba = segment < ds
-        ? table.PartialStepColor(c, segment / f.UnitDistance, f.ExactOpacity)
-        : table.StepColor(c);
-      return true;
-    };
-
-    if (f.FrontToBack)
-    {
-      for (vtkIdType k = 0; k < n; ++k)
-      {
-        ++samples;
-        vg::RGBA s;
-        if (classify(k, s))
-        {
-          vg::CompositeFrontToBack(pixel, s);
-          if (pixel.A >= f.TerminationOpacity)
-          {
-            break;
-          }
-        }
-      }
-    }
-    else
-    {
-      for (vtkIdType k = n - 1; k >= 0; --k)
-      {
-        ++samples;
-        vg::RGBA s;
-        if (classify(k, s))
-        {
-          vg::CompositeBackToFront(pixel, s);
-        }
-      }
-    }
-    return pixel;
+    *this->Samples += static_cast<vtkIdType>(samples);
   }
 };
 
@@ -277,14 +147,7 @@ struct CastWorker
     using T = typename ArrayT::ValueType;
     TileCaster<T> caster;
     caster.Frame = &frame;
-    caster.Field.Data = array->GetPointer(0);
-    for (int a = 0; a < 3; ++a)
-    {
-      caster.Field.Dims[a] = frame.Dims[a];
-    }
-    caster.Field.Stride[0] = 1;
-    caster.Field.Stride[1] = frame.Dims[0];
-    caster.Field.Stride[2] = frame.Dims[0] * frame.Dims[1];
+    caster.Data = array->GetPointer(0);
     caster.Image = image;
     caster.Samples = &samples;
     const int width = frame.Rays.GetWidth();
@@ -297,6 +160,39 @@ struct CastWorker
       [&]() { vtkSMPTools::For(0, tiles, 1, caster); });
   }
 };
+
+/// Builds the block ranges of a volume, slabs of blocks in parallel.
+struct BlockWorker
+{
+  template <typename ArrayT>
+  void operator()(ArrayT* array, vg::BlockGrid& blocks, int threads)
+  {
+    auto* data = array->GetPointer(0);
+    vtkSMPTools::LocalScope(vtkSMPTools::Config{ threads, "STDThread", false }, [&]() {
+      vtkSMPTools::For(0, blocks.GetDims()[2], 1,
+        [&](vtkIdType z0, vtkIdType z1) { blocks.Build(data, z0, z1); });
+    });
+  }
+};
+
+vg::BlendMode ToBlendMode(int vtkBlendMode)
+{
+  switch (vtkBlendMode)
+  {
+    case vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND:
+      return vg::BlendMode::MaximumIntensity;
+    case vtkVolumeMapper::MINIMUM_INTENSITY_BLEND:
+      return vg::BlendMode::MinimumIntensity;
+    case vtkVolumeMapper::AVERAGE_INTENSITY_BLEND:
+      return vg::BlendMode::AverageIntensity;
+    case vtkVolumeMapper::ADDITIVE_BLEND:
+      return vg::BlendMode::Additive;
+    case vtkVolumeMapper::ISOSURFACE_BLEND:
+      return vg::BlendMode::Isosurface;
+    default:
+      return vg::BlendMode::Composite;
+  }
+}
 } // namespace
 
 struct vtkVGRayCastMapper::Internals
@@ -307,6 +203,13 @@ struct vtkVGRayCastMapper::Internals
   int TableScalarType = -1;
   double TableStep = -1;
   bool TableExact = true;
+  // Space leaping: block ranges follow the scalars (rebuilt when they change), the empty flags
+  // follow the table (re-classified when it is rebuilt).
+  vg::BlockGrid Blocks;
+  vtkDataArray* BlocksArray = nullptr;
+  vtkMTimeType BlocksBuildTime = 0;
+  unsigned long TableVersion = 0;         // incremented whenever the table is rebuilt
+  unsigned long BlocksTableVersion = ~0ul; // the table version the empty flags were made for
   std::vector<unsigned char> Display; // RGBA8 copy of the image for the display helper
   std::vector<float> Image;
 };
@@ -385,9 +288,15 @@ bool vtkVGRayCastMapper::CastRays(
                                       << input->GetNumberOfPoints() << " points.");
     return false;
   }
-  if (this->BlendMode != vtkVolumeMapper::COMPOSITE_BLEND)
+  if (this->BlendMode != vtkVolumeMapper::COMPOSITE_BLEND &&
+    this->BlendMode != vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND &&
+    this->BlendMode != vtkVolumeMapper::MINIMUM_INTENSITY_BLEND &&
+    this->BlendMode != vtkVolumeMapper::AVERAGE_INTENSITY_BLEND &&
+    this->BlendMode != vtkVolumeMapper::ADDITIVE_BLEND)
   {
-    vtkErrorMacro("Blend mode " << this->BlendMode << " is not supported yet (COMPOSITE only).");
+    vtkErrorMacro("Blend mode " << this->BlendMode
+                                << " is not supported yet (COMPOSITE, MAXIMUM_INTENSITY, "
+                                   "MINIMUM_INTENSITY, AVERAGE_INTENSITY and ADDITIVE are).");
     return false;
   }
   vtkVolumeProperty* property = vol->GetProperty();
@@ -444,12 +353,12 @@ bool vtkVGRayCastMapper::CastRays(
   }
 
   FrameSetup frame;
-  frame.WorldToIndex = glm::inverse(indexToWorldG);
-  frame.WorldToIndexLinear = glm::dmat3(frame.WorldToIndex);
+  frame.Geometry.WorldToIndex = glm::inverse(indexToWorldG);
+  frame.Geometry.WorldToIndexLinear = glm::dmat3(frame.Geometry.WorldToIndex);
   for (int a = 0; a < 3; ++a)
   {
     frame.Dims[a] = dims[a];
-    frame.BoxMax[a] = dims[a] - 1;
+    frame.Geometry.BoxMax[a] = dims[a] - 1;
   }
 
   // World-space sample distance; 0 means half the smallest world-space voxel edge.
@@ -466,13 +375,18 @@ bool vtkVGRayCastMapper::CastRays(
     }
     ds = smallest < VTK_DOUBLE_MAX ? 0.5 * smallest : 1.0;
   }
-  frame.SampleDistanceWorld = ds;
-  frame.UnitDistance = unitDistance;
-  frame.StepOverUnitDistance = ds / unitDistance;
-  frame.ExactOpacity = this->OpacityModel == EXACT;
-  frame.Linear = property->GetInterpolationType() == VTK_LINEAR_INTERPOLATION;
-  frame.FrontToBack = this->CompositeOrder == FRONT_TO_BACK;
-  frame.TerminationOpacity = this->EarlyRayTerminationOpacity;
+  vg::RayCastSettings& settings = frame.Settings;
+  settings.Mode = ToBlendMode(this->BlendMode);
+  settings.SampleDistance = ds;
+  settings.UnitDistance = unitDistance;
+  settings.ExactOpacity = this->OpacityModel == EXACT;
+  settings.Linear = property->GetInterpolationType() == VTK_LINEAR_INTERPOLATION;
+  settings.FrontToBack = this->CompositeOrder == FRONT_TO_BACK;
+  settings.TerminationOpacity = this->EarlyRayTerminationOpacity;
+  settings.SpaceLeaping = this->SpaceLeaping;
+  settings.AverageRange[0] = this->AverageIPScalarRange[0];
+  settings.AverageRange[1] = this->AverageIPScalarRange[1];
+  const double stepOverUnitDistance = ds / unitDistance;
 
   // Transfer-function table: rebuilt only when the property, the data or the step changed.
   Internals& in = *this->Internal;
@@ -511,14 +425,43 @@ bool vtkVGRayCastMapper::CastRays(
     in.TableScalarRange[1] = range[1];
     in.TableScalarType = scalars->GetDataType();
     in.TableStep = -1;
+    ++in.TableVersion;
   }
-  if (in.TableStep != frame.StepOverUnitDistance || in.TableExact != frame.ExactOpacity)
+  if (in.TableStep != stepOverUnitDistance || in.TableExact != settings.ExactOpacity)
   {
-    in.Table.SetStep(frame.StepOverUnitDistance, frame.ExactOpacity);
-    in.TableStep = frame.StepOverUnitDistance;
-    in.TableExact = frame.ExactOpacity;
+    in.Table.SetStep(stepOverUnitDistance, settings.ExactOpacity);
+    in.TableStep = stepOverUnitDistance;
+    in.TableExact = settings.ExactOpacity;
   }
   frame.Table = &in.Table;
+
+  // Space-leaping blocks: ranges rebuilt when the scalars change, empty flags when the table
+  // was rebuilt. Both cost one pass over the data or the blocks, never per frame.
+  if (this->SpaceLeaping)
+  {
+    if (in.BlocksArray != scalars || scalars->GetMTime() > in.BlocksBuildTime)
+    {
+      const std::int64_t voxelDims[3] = { dims[0], dims[1], dims[2] };
+      in.Blocks.Resize(voxelDims);
+      BlockWorker blockWorker;
+      if (!vtkArrayDispatch::DispatchByArray<AOSArrays>::Execute(
+            scalars, blockWorker, in.Blocks, this->NumberOfThreads))
+      {
+        vtkErrorMacro("Unsupported scalar array " << scalars->GetClassName()
+                                                  << " (contiguous arrays of numeric types only).");
+        return false;
+      }
+      in.BlocksArray = scalars;
+      in.BlocksBuildTime = scalars->GetMTime();
+      in.BlocksTableVersion = ~0ul;
+    }
+    if (in.BlocksTableVersion != in.TableVersion)
+    {
+      in.Blocks.Classify(in.Table);
+      in.BlocksTableVersion = in.TableVersion;
+    }
+    frame.Blocks = &in.Blocks;
+  }
 
   // Camera → rays: the inverse of VTK's own composite projection, so window centre, shear and
   // the clipping range are exactly VTK's.
@@ -639,6 +582,7 @@ void vtkVGRayCastMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CompositeOrder: "
      << (this->CompositeOrder == FRONT_TO_BACK ? "FrontToBack" : "BackToFront") << "\n";
   os << indent << "OpacityModel: " << (this->OpacityModel == EXACT ? "Exact" : "Taylor") << "\n";
+  os << indent << "SpaceLeaping: " << (this->SpaceLeaping ? "On" : "Off") << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "LastRenderTimeInSeconds: " << this->LastRenderTimeInSeconds << "\n";
   os << indent << "LastSampleCount: " << this->LastSampleCount << "\n";

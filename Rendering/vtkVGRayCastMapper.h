@@ -24,9 +24,15 @@
  * refused with an error (VTK's getters would hand out placeholder ramps over [0, 1024], which
  * VTK's own mappers render as a grey block); so are empty functions.
  *
+ * Blend modes are VTK's: COMPOSITE; MAXIMUM_ and MINIMUM_INTENSITY (the extreme reconstructed
+ * scalar, classified with the transfer function's own opacity); AVERAGE_INTENSITY (the mean of
+ * the samples inside the mapper's AverageIPScalarRange, classified likewise); ADDITIVE (X-ray:
+ * the optical depth Σ μ ℓ of the classified opacity along the ray, and the opacity-weighted
+ * colour, clamped to [0,1] at the end; sums are compensated).
+ *
  * Non-finite samples (NaN or ±Inf voxels, or samples interpolated from them) are empty: they
- * add nothing to the ray. Everything that is not supported yet (blend modes other than
- * COMPOSITE, multi-component scalars) is refused with an error and a blank image.
+ * add nothing to the ray. Everything that is not supported yet (ISOSURFACE, multi-component
+ * scalars) is refused with an error and a blank image.
  *
  * RenderToImage() renders into a vtkImageData without OpenGL; Render() runs the same code at
  * the renderer's size and draws the result through vtkRayCastImageDisplayHelper. The image
@@ -66,8 +72,9 @@ public:
   ///@{
   /**
    * Front-to-back compositing stops a ray once its accumulated opacity reaches this value
-   * (default 1: never, so the image is the full integral). Values below 1 trade an error of at
-   * most (1 - threshold) per channel for speed. Ignored when compositing back to front.
+   * (default 0.99, like VTK's CPU mapper; 1 disables it, so the image is the full integral).
+   * What is left out is weighted by at most 1 - threshold, so a threshold τ changes no channel
+   * by more than 1 - τ (2.55/255 at the default). Ignored when compositing back to front.
    */
   vtkSetClampMacro(EarlyRayTerminationOpacity, double, 0.0, 1.0);
   vtkGetMacro(EarlyRayTerminationOpacity, double);
@@ -100,6 +107,17 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Empty-space skipping (default on): a min/max block structure, rebuilt when the scalars
+   * change and re-classified when the transfer function changes, lets rays jump over blocks
+   * that cannot contribute. Lossless: the image is bit-identical with it off.
+   */
+  vtkSetMacro(SpaceLeaping, bool);
+  vtkGetMacro(SpaceLeaping, bool);
+  vtkBooleanMacro(SpaceLeaping, bool);
+  ///@}
+
+  ///@{
   /** Worker threads (vtkSMPTools, STDThread backend); 0 (default) means all cores. */
   vtkSetClampMacro(NumberOfThreads, int, 0, 256);
   vtkGetMacro(NumberOfThreads, int);
@@ -129,10 +147,11 @@ protected:
   ~vtkVGRayCastMapper() override;
 
   double SampleDistance = 0.0;
-  double EarlyRayTerminationOpacity = 1.0;
+  double EarlyRayTerminationOpacity = 0.99;
   int CompositeOrder = FRONT_TO_BACK;
   int OpacityModel = EXACT;
   int NumberOfThreads = 0;
+  bool SpaceLeaping = true;
   double LastRenderTimeInSeconds = 0.0;
   vtkIdType LastSampleCount = 0;
 

@@ -59,6 +59,7 @@ int main(int argc, char* argv[])
   vtkNew<vtkVGRayCastMapper> mapper;
   mapper->SetInputConnection(source->GetOutputPort());
   mapper->SetSampleDistance(0.02); // 0.4 voxel (spacing 0.05)
+  mapper->SetEarlyRayTerminationOpacity(1.0); // the full integral: the reference for the checks
   vtkNew<vtkVolume> volume;
   volume->SetMapper(mapper);
   volume->SetProperty(vgtest::MarschnerLobbProperty(linear));
@@ -83,6 +84,16 @@ int main(int argc, char* argv[])
   mapper->RenderToImage(renderer, volume, w, h, twoThreads);
   expect(MaxDifference(image, twoThreads) == 0.0, "1 and 2 threads give bit-identical images");
   expect(mapper->GetLastSampleCount() == samples, "and the same sample count");
+
+  // Space leaping is lossless: bit-identical images with it off, and fewer samples with it on.
+  vtkNew<vtkImageData> noLeaping;
+  mapper->SpaceLeapingOff();
+  mapper->RenderToImage(renderer, volume, w, h, noLeaping);
+  expect(MaxDifference(image, noLeaping) == 0.0, "space leaping on and off: bit-identical");
+  expect(mapper->GetLastSampleCount() > samples,
+    "space leaping skips samples (" + std::to_string(samples) + " < " +
+      std::to_string(mapper->GetLastSampleCount()) + ")");
+  mapper->SpaceLeapingOn();
 
   vtkNew<vtkImageData> backToFront;
   mapper->SetCompositeOrderToBackToFront();

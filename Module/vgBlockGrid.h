@@ -1,0 +1,234 @@
+/**
+ * @file vgBlockGrid.h
+ * @brief Min/max blocks over a scalar volume for lossless empty-space skipping.
+ *
+ * The volume's index box is cut into cubes of BlockSize voxel steps. Block b along an axis owns
+ * the points [b·B, (b+1)·B]; its [min, max] is taken over the voxels [b·B - 1, (b+1)·B + 1]
+ * (clamped), i.e. it overlaps its neighbours by one voxel beyond the trilinear support. Any
+ * sample whose position lies within a voxel of the block's points — nearest or trilinear, with
+ * the rounding of ray positions — therefore reconstructs a value inside [min, max]. A block
+ * whose whole range classifies to zero opacity contributes exactly nothing to a composite,
+ * additive or iso ray, and a block whose max cannot beat a ray's running maximum adds nothing
+ * to a MIP: skipping them changes no pixel.
+ *
+ * The ranges are rebuilt when the data changes (Build); the empty flags when the transfer
+ * function changes (Classify).
+ */
+#ifndef vgBlockGrid_h
+#define vgBlockGrid_h
+
+#include "vgTransferTable.h"
+#include "vgTypes.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+namespace vg
+{
+
+class BlockGrid
+{
+public:
+  static constexpr int BlockSize = 8;
+
+  void Resize(const std::int64_t dims[3])
+  {
+    std::int64_t count = 1;
+    for (int a = 0; a < 3; ++a)
+    {
+      this->VoxelDims[a] = dims[a];
+      // Points 0 … dims-1 need ceil((dims-1)/B) blocks, at least one.
+      this->Dims[a] = std::max<std::int64_t>(1, (dims[a] - 1 + BlockSize - 1) / BlockSize);
+      count *= this->Dims[a];
+    }
+    this->Min.assign(count, std::numeric_limits<double>::infinity());
+    this->Max.assign(count, -std::numeric_limits<double>::infinity());
+    this->Empty.assign(count, 0);
+  }
+
+  /// Computes the ranges of the blocks in slab z ∈ [bz0, bz1) (callers parallelise over slabs).
+  /// Non-finite voxels are left out: they reconstruct to non-finite samples, which are empty.
+  template <typename T>
+  void Build(const T* data, std::int64_t bz0, std::int64_t bz1)
+  {
+    const std::int64_t nx = this->VoxelDims[0], ny = this->VoxelDims[1];
+    for (std::int64_t bz = bz0; bz < bz1; ++bz)
+    {
+      for (std::int64_t by = 0; by < this->Dims[1]; ++by)
+      {
+        for (std::int64_t bx = 0; bx < this->Dims[0]; ++bx)
+        {
+          std::int64_t lo[3], hi[3];
+          const std::int64_t b[3] = { bx, by, bz };
+          for (int a = 0; a < 3; ++a)
+          {
+            lo[a] = std::max<std::int64_t>(0, b[a] * BlockSize - 1);
+            hi[a] = std::min<std::int64_t>(this->VoxelDims[a] - 1, (b[a] + 1) * BlockSize + 1);
+          }
+          double mn = std::numeric_limits<double>::infinity();
+          double mx = -std::numeric_limits<double>::infinity();
+          for (std::int64_t k = lo[2]; k <= hi[2]; ++k)
+          {
+            for (std::int64_t j = lo[1]; j <= hi[1]; ++j)
+            {
+              const T* row = data + (k * ny + j) * nx;
+              for (std::int64_t i = lo[0]; i <= hi[0]; ++i)
+              {
+                const double v = static_cast<double>(row[i]);
+                if (std::isfinite(v))
+                {
+                  mn = v < mn ? v : mn;
+                  mx = v > mx ? v : mx;
+                }
+              }
+            }
+          }
+          const std::int64_t id = this->Id(bx, by, bz);
+          this->Min[id] = mn;
+          this->Max[id] = mx;
+        }
+      }
+    }
+  }
+
+  /// Marks as empty the blocks whose value range maps only to table entries of zero opacity
+  /// (every entry a lookup in [min, max] can touch, including the interpolation neighbours).
+  void Classify(const TransferTable& table)
+  {
+    for (std::size_t id = 0; id < this->Min.size(); ++id)
+    {
+      double c0, c1;
+      if (!(this->Min[id] <= this->Max[id]) || !table.Coordinate(this->Min[id], c0) ||
+        !table.Coordinate(this->Max[id], c1))
+      {
+        this->Empty[id] = 1; // no finite voxel at all
+        continue;
+      }
+      this->Empty[id] = table.MaxUnitOpacity(c0, c1) > 0.0 ? 0 : 1;
+    }
+  }
+
+  const std::int64_t* GetDims() const { return this->Dims; }
+  std::int64_t Id(std::int64_t bx, std::int64_t by, std::int64_t bz) const
+  {
+    return bx + this->Dims[0] * (by + this->Dims[1] * bz);
+  }
+  bool IsEmpty(std::int64_t id) const { return this->Empty[id] != 0; }
+  double GetMin(std::int64_t id) const { return this->Min[id]; }
+  double GetMax(std::int64_t id) const { return this->Max[id]; }
+  std::size_t GetNumberOfBlocks() const { return this->Min.size(); }
+  std::size_t GetNumberOfEmptyBlocks() const
+  {
+    return static_cast<std::size_t>(std::count(this->Empty.begin(), this->Empty.end(), 1));
+  }
+
+private:
+  std::int64_t VoxelDims[3] = { 0, 0, 0 };
+  std::int64_t Dims[3] = { 0, 0, 0 };
+  std::vector<double> Min, Max;
+  std::vector<unsigned char> Empty;
+};
+
+/**
+ * Walks the blocks a ray segment crosses, front to back (3D DDA, Amanatides & Woo). The ray is
+ * Origin + t Direction in index space with t in [tNear, tFar]; for each block it reports the
+ * block id and the t at which the ray leaves it. Zero direction components never step.
+ */
+class BlockWalker
+{
+public:
+  BlockWalker(const BlockGrid& grid, const Ray& ray, double tNear, double tFar)
+    : Grid(grid)
+    , TFar(tFar)
+  {
+    const Vec3 p = ray.Origin + tNear * ray.Direction;
+    const double b = BlockGrid::BlockSize;
+    for (int a = 0; a < 3; ++a)
+    {
+      const std::int64_t last = grid.GetDims()[a] - 1;
+      this->Cell[a] = ClampBlock(p[a] / b, last);
+      const double d = ray.Direction[a];
+      if (d > 0)
+      {
+        this->Step[a] = 1;
+        this->TNext[a] = tNear + ((this->Cell[a] + 1) * b - p[a]) / d;
+        this->TDelta[a] = b / d;
+      }
+      else if (d < 0)
+      {
+        this->Step[a] = -1;
+        this->TNext[a] = tNear + (this->Cell[a] * b - p[a]) / d;
+        this->TDelta[a] = -b / d;
+      }
+      else
+      {
+        this->Step[a] = 0;
+        this->TNext[a] = std::numeric_limits<double>::infinity();
+        this->TDelta[a] = std::numeric_limits<double>::infinity();
+      }
+    }
+  }
+
+  /// The current block and where the ray leaves it (clipped to tFar); false once past tFar.
+  bool Current(std::int64_t& id, double& tExit) const
+  {
+    if (this->Done)
+    {
+      return false;
+    }
+    id = this->Grid.Id(this->Cell[0], this->Cell[1], this->Cell[2]);
+    tExit = std::min(this->TFar, std::min(this->TNext[0], std::min(this->TNext[1], this->TNext[2])));
+    return true;
+  }
+
+  void Advance()
+  {
+    int axis = 0;
+    if (this->TNext[1] < this->TNext[axis])
+    {
+      axis = 1;
+    }
+    if (this->TNext[2] < this->TNext[axis])
+    {
+      axis = 2;
+    }
+    if (this->TNext[axis] >= this->TFar)
+    {
+      this->Done = true;
+      return;
+    }
+    this->Cell[axis] += this->Step[axis];
+    this->TNext[axis] += this->TDelta[axis];
+    const std::int64_t last = this->Grid.GetDims()[axis] - 1;
+    if (this->Cell[axis] < 0 || this->Cell[axis] > last)
+    {
+      this->Done = true; // left the grid (only through rounding at the exit face)
+    }
+  }
+
+private:
+  static std::int64_t ClampBlock(double x, std::int64_t last)
+  {
+    if (!(x > 0.0))
+    {
+      return 0;
+    }
+    const std::int64_t i = static_cast<std::int64_t>(x);
+    return i < last ? i : last;
+  }
+
+  const BlockGrid& Grid;
+  double TFar;
+  std::int64_t Cell[3];
+  int Step[3];
+  double TNext[3];
+  double TDelta[3];
+  bool Done = false;
+};
+
+} // namespace vg
+
+#endif

@@ -109,7 +109,7 @@ public:
     {
       return empty; // a grazing ray: zero length inside the box
     }
-    const RaySegment segment{ ray, inside, n };
+    const RaySegment segment{ ray, inside, n, CellCache{} };
     switch (this->Settings.Mode)
     {
       case BlendMode::Composite:
@@ -135,17 +135,18 @@ private:
     Ray IndexRay;       ///< index-space ray, t in world units
     Interval Inside;    ///< [t_entry, t_exit]
     std::int64_t Count; ///< number of lattice samples
+    mutable CellCache Cache{}; ///< the last trilinear cell this ray read
   };
 
-  double SampleT(const RaySegment& s, std::int64_t k) const
+  VG_ALWAYS_INLINE double SampleT(const RaySegment& s, std::int64_t k) const
   {
     return s.Inside.Near + static_cast<double>(k) * this->Settings.SampleDistance;
   }
 
-  double Scalar(const RaySegment& s, std::int64_t k) const
+  VG_ALWAYS_INLINE double Scalar(const RaySegment& s, std::int64_t k) const
   {
     const Vec3 p = s.IndexRay.Origin + this->SampleT(s, k) * s.IndexRay.Direction;
-    return this->Volume.Sample(p, this->Settings.Linear);
+    return this->Volume.Sample(p, this->Settings.Linear, s.Cache);
   }
 
   /**
@@ -192,7 +193,7 @@ private:
 
   /// Premultiplied colour of sample k with its step's opacity; false for an empty
   /// (non-finite) sample. The last segment is shorter than Δs and gets its own opacity.
-  bool Classify(const RaySegment& s, std::int64_t k, RGBA& rgba) const
+  VG_ALWAYS_INLINE bool Classify(const RaySegment& s, std::int64_t k, RGBA& rgba) const
   {
     double c;
     if (!this->Table.Coordinate(this->Scalar(s, k), c))
@@ -214,7 +215,7 @@ private:
     return true;
   }
 
-  bool EmptyBlock(std::int64_t id) const { return this->Blocks->IsEmpty(id); }
+  VG_ALWAYS_INLINE bool EmptyBlock(std::int64_t id) const { return this->Blocks->IsEmpty(id); }
 
   RGBA FrontToBack(const RaySegment& s, std::int64_t& samples) const
   {

@@ -155,7 +155,7 @@ public:
    * false for a non-finite scalar (NaN or ±Inf): the caller treats such a sample as empty, so
    * no NaN ever reaches an index computation.
    */
-  bool Coordinate(double scalar, double& coordinate) const
+  VG_ALWAYS_INLINE bool Coordinate(double scalar, double& coordinate) const
   {
     if (!std::isfinite(scalar))
     {
@@ -179,7 +179,7 @@ public:
   }
 
   /// Premultiplied colour of a full step at table coordinate c (from Coordinate).
-  RGBA StepColor(double c) const
+  VG_ALWAYS_INLINE RGBA StepColor(double c) const
   {
     std::size_t e0;
     float w;
@@ -195,7 +195,7 @@ public:
 
   /// Premultiplied colour of a partial step of stepOverUnitDistance (the last, fractional
   /// step of a ray), opacity-corrected for that length with the chosen model.
-  RGBA PartialStepColor(double c, double stepOverUnitDistance, bool exact) const
+  VG_ALWAYS_INLINE RGBA PartialStepColor(double c, double stepOverUnitDistance, bool exact) const
   {
     std::size_t e0;
     float w;
@@ -299,7 +299,7 @@ public:
 
   /// Premultiplied colour with the transfer function's own (unit-distance) opacity, for modes
   /// that classify one value per ray (maximum / minimum / average intensity, additive).
-  RGBA UnitColor(double c) const
+  VG_ALWAYS_INLINE RGBA UnitColor(double c) const
   {
     std::size_t e0;
     float w;
@@ -346,11 +346,12 @@ private:
     entry.StepOpacity = static_cast<float>(unitOpacity);
   }
 
-  void Split(double c, std::size_t& e0, float& w) const
+  VG_ALWAYS_INLINE void Split(double c, std::size_t& e0, float& w) const
   {
-    const double f = std::floor(c);
-    e0 = static_cast<std::size_t>(f);
-    w = static_cast<float>(c - f);
+    // c >= 0 (from Coordinate), so truncation is floor, without the libm call std::floor makes
+    // on baseline x86-64: this runs once per ray sample.
+    e0 = static_cast<std::size_t>(c);
+    w = static_cast<float>(c - static_cast<double>(e0));
     if (e0 + 1 >= this->Entries.size())
     {
       e0 = this->Entries.size() - 1;

@@ -10,6 +10,15 @@
 
 #include <limits>
 
+/// For the few small functions of the per-sample hot loop whose results are returned in
+/// registers only when inlined (a 4-float struct returned through the stack costs a store-
+/// forwarding stall per sample).
+#if defined(__GNUC__) || defined(__clang__)
+#define VG_ALWAYS_INLINE inline __attribute__((always_inline))
+#else
+#define VG_ALWAYS_INLINE inline
+#endif
+
 namespace vg
 {
 

@@ -20,7 +20,7 @@ namespace vg
 
 /// Integer part of x clamped to [0, last]: truncation equals floor for x >= 0, and x < 0 clamps
 /// to 0 anyway, so no call to floor() (a libm call on baseline x86-64) is needed.
-inline std::int64_t ClampedCell(double x, std::int64_t last)
+VG_ALWAYS_INLINE std::int64_t ClampedCell(double x, std::int64_t last)
 {
   if (!(x > 0.0))
   {
@@ -29,6 +29,14 @@ inline std::int64_t ClampedCell(double x, std::int64_t last)
   const std::int64_t i = static_cast<std::int64_t>(x);
   return i < last ? i : last;
 }
+
+/// The eight corner values of the last trilinear cell a ray read: consecutive samples less than
+/// a voxel apart often fall in the same cell, and then reuse them instead of reloading.
+struct CellCache
+{
+  std::int64_t Base = -1;
+  double Corner[8];
+};
 
 template <typename T>
 class VolumeSampler
@@ -47,6 +55,18 @@ public:
     this->Stride[0] = 1;
     this->Stride[1] = dims[0];
     this->Stride[2] = dims[0] * dims[1];
+    // Corner c = x + 2y + 4z of a cell, as an offset from its first voxel.
+    for (int c = 0; c < 8; ++c)
+    {
+      this->CornerOffset[c] = 0;
+      for (int a = 0; a < 3; ++a)
+      {
+        if ((c >> a) & 1)
+        {
+          this->CornerOffset[c] += this->Last[a] == 0 ? 0 : this->Stride[a];
+        }
+      }
+    }
   }
 
   const T* GetData() const { return this->Data; }
@@ -58,7 +78,7 @@ public:
   }
 
   /// The voxel nearest to p (ties round up).
-  double Nearest(const Vec3& p) const
+  VG_ALWAYS_INLINE double Nearest(const Vec3& p) const
   {
     std::int64_t index = 0;
     for (int a = 0; a < 3; ++a)
@@ -69,44 +89,51 @@ public:
   }
 
   /// Trilinear interpolation of the 8 voxels around p. Exact for fields linear in each axis.
-  double Trilinear(const Vec3& p) const
+  VG_ALWAYS_INLINE double Trilinear(const Vec3& p) const
+  {
+    CellCache cache;
+    return this->Trilinear(p, cache);
+  }
+
+  /// As Trilinear(p), reusing the corners in `cache` when p lies in the same cell.
+  VG_ALWAYS_INLINE double Trilinear(const Vec3& p, CellCache& cache) const
   {
     std::int64_t base = 0;
     double w[3];
-    std::int64_t step[3];
     for (int a = 0; a < 3; ++a)
     {
       const std::int64_t i = ClampedCell(p[a], this->LastCell[a]);
-      if (this->Last[a] == 0)
-      {
-        w[a] = 0.0;
-        step[a] = 0;
-      }
-      else
-      {
-        const double f = p[a] - static_cast<double>(i);
-        w[a] = f < 0.0 ? 0.0 : (f > 1.0 ? 1.0 : f);
-        step[a] = this->Stride[a];
-      }
+      const double f = p[a] - static_cast<double>(i);
+      // A one-voxel axis (Last 0) has no cell: its weight is 0 and its step 0 (CornerStep).
+      w[a] = this->Last[a] == 0 ? 0.0 : (f < 0.0 ? 0.0 : (f > 1.0 ? 1.0 : f));
       base += i * this->Stride[a];
     }
-    const T* v = this->Data + base;
-    const double c000 = v[0], c100 = v[step[0]];
-    const double c010 = v[step[1]], c110 = v[step[0] + step[1]];
-    const double c001 = v[step[2]], c101 = v[step[0] + step[2]];
-    const double c011 = v[step[1] + step[2]], c111 = v[step[0] + step[1] + step[2]];
-    const double c00 = c000 + w[0] * (c100 - c000);
-    const double c10 = c010 + w[0] * (c110 - c010);
-    const double c01 = c001 + w[0] * (c101 - c001);
-    const double c11 = c011 + w[0] * (c111 - c011);
+    if (base != cache.Base)
+    {
+      const T* v = this->Data + base;
+      for (int c = 0; c < 8; ++c)
+      {
+        cache.Corner[c] = static_cast<double>(v[this->CornerOffset[c]]);
+      }
+      cache.Base = base;
+    }
+    const double* c = cache.Corner;
+    const double c00 = c[0] + w[0] * (c[1] - c[0]);
+    const double c10 = c[2] + w[0] * (c[3] - c[2]);
+    const double c01 = c[4] + w[0] * (c[5] - c[4]);
+    const double c11 = c[6] + w[0] * (c[7] - c[6]);
     const double c0 = c00 + w[1] * (c10 - c00);
     const double c1 = c01 + w[1] * (c11 - c01);
     return c0 + w[2] * (c1 - c0);
   }
 
-  double Sample(const Vec3& p, bool linear) const
+  VG_ALWAYS_INLINE double Sample(const Vec3& p, bool linear) const
   {
     return linear ? this->Trilinear(p) : this->Nearest(p);
+  }
+  VG_ALWAYS_INLINE double Sample(const Vec3& p, bool linear, CellCache& cache) const
+  {
+    return linear ? this->Trilinear(p, cache) : this->Nearest(p);
   }
 
   /**
@@ -143,6 +170,7 @@ private:
   std::int64_t Last[3];
   std::int64_t LastCell[3];
   std::int64_t Stride[3];
+  std::int64_t CornerOffset[8];
 };
 
 } // namespace vg

@@ -42,6 +42,47 @@ enum class BlendMode
   Isosurface
 };
 
+/// A light as the shading sees it: directional, world space, colours already times intensity.
+struct ShadingLight
+{
+  Vec3 ToLight{ 0.0, 0.0, 1.0 }; ///< unit vector from the scene towards the light
+  Vec3 Ambient{ 0.0 };
+  Vec3 Diffuse{ 0.0 };
+  Vec3 Specular{ 0.0 };
+};
+
+/**
+ * Blinn–Phong shading with vtkVolumeProperty's coefficients, as VTK's CPU mapper defines it:
+ * for a sample of premultiplied colour (c·a, a) and unit normal n facing the viewer (two-sided
+ * lighting), colour' = D·(c·a) + S·a with D = Σ ka·La + kd·max(n·L, 0)·Ld and
+ * S = Σ ks·max(n·H, 0)^p·Ls, H = normalize(L - V), V the ray direction. n = -∇f/|∇f| from the
+ * reconstruction's central differences (world units); a gradient whose magnitude is below
+ * TinyGradient is not normalised (that would amplify noise into a random normal): such a
+ * sample gets the ambient term only.
+ */
+struct ShadingSettings
+{
+  bool Enabled = false;
+  double Ambient = 0.1, Diffuse = 0.7, Specular = 0.2, SpecularPower = 10;
+  std::vector<ShadingLight> Lights;
+  /// ∇_world f = IndexGradientToWorld · ∇_index f (the transpose of world → index).
+  glm::dmat3 IndexGradientToWorld{ 1.0 };
+  /// Gradient magnitudes (scalar units per world unit) below this give no normal.
+  double TinyGradient = 0;
+};
+
+/**
+ * Optional gradient-magnitude opacity: the property's gradient opacity function, evaluated at
+ * |∇f| in scalar units per world unit and tabulated over [0, MaxMagnitude] (larger magnitudes
+ * clamp to the last entry), multiplies each sample's opacity.
+ */
+struct GradientOpacitySettings
+{
+  bool Enabled = false;
+  double MaxMagnitude = 1;
+  std::vector<float> Table; ///< values in [0, 1] at magnitudes i · MaxMagnitude / (N - 1)
+};
+
 struct RayCastSettings
 {
   BlendMode Mode = BlendMode::Composite;
@@ -55,6 +96,11 @@ struct RayCastSettings
   /// Average intensity: only samples with a value in this closed range are averaged.
   double AverageRange[2] = { -std::numeric_limits<double>::infinity(),
     std::numeric_limits<double>::infinity() };
+  /// The data's scalar range: additive and average intensity weigh the scalar normalised to
+  /// [0, 1] over it, (s - min) / (max - min) (a zero range normalises every value to 1).
+  double ScalarRange[2] = { 0, 1 };
+  ShadingSettings Shading;
+  GradientOpacitySettings GradientOpacity;
 };
 
 /// Where the volume is: the affine world → index map and the index box [0, BoxMax].
@@ -82,7 +128,10 @@ public:
     , Blocks(settings.SpaceLeaping ? blocks : nullptr)
     , Settings(settings)
     , Geometry(geometry)
+    , NeedsGradient(settings.Shading.Enabled || settings.GradientOpacity.Enabled)
   {
+    const double span = settings.ScalarRange[1] - settings.ScalarRange[0];
+    this->NormalisedScale = span > 0 ? 1.0 / span : 0.0;
   }
 
   /**
@@ -109,7 +158,7 @@ public:
     {
       return empty; // a grazing ray: zero length inside the box
     }
-    const RaySegment segment{ ray, inside, n, CellCache{} };
+    const RaySegment segment{ ray, inside, n, worldRay.Direction, CellCache{} };
     switch (this->Settings.Mode)
     {
       case BlendMode::Composite:
@@ -135,6 +184,7 @@ private:
     Ray IndexRay;       ///< index-space ray, t in world units
     Interval Inside;    ///< [t_entry, t_exit]
     std::int64_t Count; ///< number of lattice samples
+    Vec3 ViewDirection;        ///< unit world direction of the ray (for shading)
     mutable CellCache Cache{}; ///< the last trilinear cell this ray read
   };
 
@@ -191,12 +241,15 @@ private:
     }
   }
 
-  /// Premultiplied colour of sample k with its step's opacity; false for an empty
-  /// (non-finite) sample. The last segment is shorter than Δs and gets its own opacity.
+  /// Premultiplied colour of sample k with its step's opacity, shaded and weighted by the
+  /// gradient opacity when those are on; false for an empty (non-finite) sample. The last
+  /// segment is shorter than Δs and gets its own opacity.
   VG_ALWAYS_INLINE bool Classify(const RaySegment& s, std::int64_t k, RGBA& rgba) const
   {
+    const Vec3 p = s.IndexRay.Origin + this->SampleT(s, k) * s.IndexRay.Direction;
+    const double value = this->Volume.Sample(p, this->Settings.Linear, s.Cache);
     double c;
-    if (!this->Table.Coordinate(this->Scalar(s, k), c))
+    if (!this->Table.Coordinate(value, c))
     {
       return false;
     }
@@ -212,7 +265,79 @@ private:
             c, length / this->Settings.UnitDistance, this->Settings.ExactOpacity)
         : this->Table.StepColor(c);
     }
+    if (this->NeedsGradient && rgba.A > 0.0f)
+    {
+      this->ApplyGradientTerms(rgba, p, value, s.ViewDirection);
+    }
     return true;
+  }
+
+  /// Gradient opacity and shading of one classified sample (only samples with opacity > 0).
+  void ApplyGradientTerms(RGBA& rgba, const Vec3& p, double value, const Vec3& view) const
+  {
+    const Vec3 gIndex = this->Volume.Gradient(p, this->Settings.Linear, value);
+    const Vec3 g = this->Settings.Shading.IndexGradientToWorld * gIndex;
+    const double magnitude = glm::length(g);
+    const GradientOpacitySettings& go = this->Settings.GradientOpacity;
+    if (go.Enabled)
+    {
+      const double x = magnitude / go.MaxMagnitude * static_cast<double>(go.Table.size() - 1);
+      const std::size_t last = go.Table.size() - 1;
+      std::size_t i = x > 0 ? static_cast<std::size_t>(x) : 0;
+      float weight;
+      if (!(x < static_cast<double>(last)))
+      {
+        weight = go.Table[last];
+      }
+      else
+      {
+        const float f = static_cast<float>(x - static_cast<double>(i));
+        weight = go.Table[i] + f * (go.Table[i + 1] - go.Table[i]);
+      }
+      rgba.R *= weight;
+      rgba.G *= weight;
+      rgba.B *= weight;
+      rgba.A *= weight;
+    }
+    const ShadingSettings& shading = this->Settings.Shading;
+    if (!shading.Enabled)
+    {
+      return;
+    }
+    Vec3 diffuse(0.0), specular(0.0);
+    const bool hasNormal = magnitude >= shading.TinyGradient && magnitude > 0;
+    Vec3 n = hasNormal ? -g / magnitude : Vec3(0.0);
+    if (glm::dot(n, view) > 0)
+    {
+      n = -n; // two-sided: the normal faces the viewer
+    }
+    for (const ShadingLight& light : shading.Lights)
+    {
+      diffuse += shading.Ambient * light.Ambient;
+      if (!hasNormal)
+      {
+        continue;
+      }
+      const double nDotL = glm::dot(n, light.ToLight);
+      if (nDotL > 0)
+      {
+        diffuse += shading.Diffuse * nDotL * light.Diffuse;
+        const Vec3 h = glm::normalize(light.ToLight - view);
+        const double nDotH = glm::dot(n, h);
+        if (nDotH > 0)
+        {
+          specular += shading.Specular * std::pow(nDotH, shading.SpecularPower) * light.Specular;
+        }
+      }
+    }
+    const double a = rgba.A;
+    auto shade = [a](float premultiplied, double d, double sp) {
+      const double v = d * premultiplied + sp * a;
+      return static_cast<float>(v < a ? v : a); // keep premultiplied colour <= alpha
+    };
+    rgba.R = shade(rgba.R, diffuse.x, specular.x);
+    rgba.G = shade(rgba.G, diffuse.y, specular.y);
+    rgba.B = shade(rgba.B, diffuse.z, specular.z);
   }
 
   VG_ALWAYS_INLINE bool EmptyBlock(std::int64_t id) const { return this->Blocks->IsEmpty(id); }
@@ -304,10 +429,18 @@ private:
     return this->Table.UnitColor(c);
   }
 
+  /// The scalar normalised to [0, 1] over the data range (1 for a zero range).
+  VG_ALWAYS_INLINE double Normalised(double v) const
+  {
+    return this->NormalisedScale > 0 ? (v - this->Settings.ScalarRange[0]) * this->NormalisedScale
+                                     : 1.0;
+  }
+
   /**
-   * Average intensity: the mean of the finite samples whose value lies in AverageRange,
-   * classified with the transfer function's own opacity. The sum is compensated (Neumaier), so
-   * the mean of 10⁵+ samples keeps full double precision.
+   * Average intensity, VTK's definition: over the finite samples whose value lies in
+   * AverageRange, the mean of a(s)·ŝ (the transfer function's own opacity times the normalised
+   * scalar), shown as an opaque grey. No sample in range: transparent. The sum is compensated
+   * (Neumaier), so the mean of 10⁵+ samples keeps full double precision.
    */
   RGBA Average(const RaySegment& s, std::int64_t& samples) const
   {
@@ -325,63 +458,57 @@ private:
         {
           ++samples;
           const double v = this->Scalar(s, k);
-          if (std::isfinite(v) && v >= lo && v <= hi)
+          double c;
+          if (v >= lo && v <= hi && this->Table.Coordinate(v, c))
           {
-            NeumaierAdd(sum, compensation, v);
+            NeumaierAdd(sum, compensation, this->Table.UnitColor(c).A * this->Normalised(v));
             ++count;
           }
         }
         return true;
       });
-    double c;
-    if (count == 0 || !this->Table.Coordinate((sum + compensation) / count, c))
+    if (count == 0)
     {
       return RGBA{ 0.f, 0.f, 0.f, 0.f };
     }
-    return this->Table.UnitColor(c);
+    const double mean = (sum + compensation) / static_cast<double>(count);
+    const float grey = static_cast<float>(mean < 0 ? 0 : (mean > 1 ? 1 : mean));
+    return RGBA{ grey, grey, grey, 1.0f };
   }
 
   /**
-   * Additive (X-ray): the line integral of the classified opacity density, Σ_k μ_k ℓ_k with
-   * μ = -ln(1 - a)/u the extinction per world unit and ℓ_k the segment length, i.e. the optical
-   * depth. Colour is the opacity-weighted sum of the transfer-function colour; both are clamped
-   * to [0, 1] only at the end. Compensated summation keeps 10⁵+ terms accurate.
+   * Additive (X-ray), VTK's definition: the line integral Σ_k a(s_k)·(ℓ_k / u)·ŝ_k of the
+   * transfer function's own opacity per unit distance times the normalised scalar, ℓ_k the
+   * segment length (the last one fractional), shown as an opaque grey clamped to [0, 1] only at
+   * the end. Independent of the sample distance for constant fields; compensated summation keeps
+   * 10⁵+ terms accurate. Zero-opacity blocks add nothing and are skipped.
    */
   RGBA Additive(const RaySegment& s, std::int64_t& samples) const
   {
-    double sum[4] = { 0, 0, 0, 0 }, compensation[4] = { 0, 0, 0, 0 };
+    double sum = 0, compensation = 0;
     const double ds = this->Settings.SampleDistance;
+    const double perUnit = 1.0 / this->Settings.UnitDistance;
     this->Walk(
       s, [this](std::int64_t id) { return this->EmptyBlock(id); },
       [&](std::int64_t k0, std::int64_t k1) {
         for (std::int64_t k = k0; k < k1; ++k)
         {
           ++samples;
+          const double v = this->Scalar(s, k);
           double c;
-          if (!this->Table.Coordinate(this->Scalar(s, k), c))
+          if (!this->Table.Coordinate(v, c))
           {
             continue;
           }
           const double length = (k + 1 < s.Count) ? ds : s.Inside.Far - this->SampleT(s, k);
-          const RGBA unit = this->Table.UnitColor(c);
-          const double depth =
-            ExtinctionFromUnitOpacity(unit.A) * (length / this->Settings.UnitDistance);
-          if (!(depth > 0))
-          {
-            continue;
-          }
-          // unit.R / unit.A is the TF colour (unit is premultiplied by a > 0 here).
-          const double weight = depth / unit.A;
-          NeumaierAdd(sum[0], compensation[0], weight * unit.R);
-          NeumaierAdd(sum[1], compensation[1], weight * unit.G);
-          NeumaierAdd(sum[2], compensation[2], weight * unit.B);
-          NeumaierAdd(sum[3], compensation[3], depth);
+          NeumaierAdd(sum, compensation,
+            this->Table.UnitColor(c).A * (length * perUnit) * this->Normalised(v));
         }
         return true;
       });
-    auto clamp01 = [](double v) { return static_cast<float>(v < 0 ? 0 : (v > 1 ? 1 : v)); };
-    return RGBA{ clamp01(sum[0] + compensation[0]), clamp01(sum[1] + compensation[1]),
-      clamp01(sum[2] + compensation[2]), clamp01(sum[3] + compensation[3]) };
+    const double total = sum + compensation;
+    const float grey = static_cast<float>(total < 0 ? 0 : (total > 1 ? 1 : total));
+    return RGBA{ grey, grey, grey, 1.0f };
   }
 
   /// Neumaier's compensated addition: sum + compensation carries the exact running sum to
@@ -405,6 +532,8 @@ private:
   const BlockGrid* Blocks;
   const RayCastSettings& Settings;
   const RayCastGeometry& Geometry;
+  bool NeedsGradient;
+  double NormalisedScale; ///< 1 / (max - min) of the scalar range, 0 for a zero range
 };
 
 } // namespace vg

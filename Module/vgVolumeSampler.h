@@ -35,7 +35,7 @@ VG_ALWAYS_INLINE std::int64_t ClampedCell(double x, std::int64_t last)
 struct CellCache
 {
   std::int64_t Base = -1;
-  double Corner[8];
+  double Corner[8] = { 0, 0, 0, 0, 0, 0, 0, 0 };
 };
 
 template <typename T>

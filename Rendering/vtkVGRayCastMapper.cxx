@@ -13,6 +13,8 @@
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
+#include "vtkLight.h"
+#include "vtkLightCollection.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
 #include "vtkPiecewiseFunction.h"
@@ -174,6 +176,83 @@ struct BlockWorker
     });
   }
 };
+
+/**
+ * The renderer's switched-on lights as directional lights in world space, colours times
+ * intensity (VTK's CPU mapper also treats every light as directional). Headlights follow the
+ * camera, camera lights are moved by the camera's light transform, scene lights stay. With no
+ * light on (a renderer that has not rendered yet), a white headlight, as VTK would create.
+ */
+std::vector<vg::ShadingLight> CollectLights(vtkRenderer* ren, vtkCamera* camera)
+{
+  std::vector<vg::ShadingLight> lights;
+  const glm::dvec3 cameraPosition(camera->GetPosition()[0], camera->GetPosition()[1],
+    camera->GetPosition()[2]);
+  const glm::dvec3 cameraFocal(camera->GetFocalPoint()[0], camera->GetFocalPoint()[1],
+    camera->GetFocalPoint()[2]);
+  auto add = [&](const glm::dvec3& toLight, vtkLight* light) {
+    const double length = glm::length(toLight);
+    if (!(length > 0))
+    {
+      return;
+    }
+    vg::ShadingLight l;
+    l.ToLight = toLight / length;
+    const double intensity = light ? light->GetIntensity() : 1.0;
+    double rgb[3] = { 1, 1, 1 };
+    for (int kind = 0; kind < 3; ++kind)
+    {
+      if (light)
+      {
+        if (kind == 0)
+        {
+          light->GetAmbientColor(rgb);
+        }
+        else if (kind == 1)
+        {
+          light->GetDiffuseColor(rgb);
+        }
+        else
+        {
+          light->GetSpecularColor(rgb);
+        }
+      }
+      const glm::dvec3 c = intensity * glm::dvec3(rgb[0], rgb[1], rgb[2]);
+      (kind == 0 ? l.Ambient : (kind == 1 ? l.Diffuse : l.Specular)) = c;
+    }
+    lights.push_back(l);
+  };
+  vtkLightCollection* collection = ren->GetLights();
+  vtkCollectionSimpleIterator it;
+  collection->InitTraversal(it);
+  while (vtkLight* light = collection->GetNextLight(it))
+  {
+    if (!light->GetSwitch())
+    {
+      continue;
+    }
+    const double* p = light->GetPosition();
+    const double* f = light->GetFocalPoint();
+    glm::dvec3 position(p[0], p[1], p[2]), focal(f[0], f[1], f[2]);
+    if (light->LightTypeIsHeadlight())
+    {
+      position = cameraPosition;
+      focal = cameraFocal;
+    }
+    else if (light->LightTypeIsCameraLight())
+    {
+      const glm::dmat4 m = ToGlm(camera->GetCameraLightTransformMatrix());
+      position = glm::dvec3(m * glm::dvec4(position, 1.0));
+      focal = glm::dvec3(m * glm::dvec4(focal, 1.0));
+    }
+    add(position - focal, light);
+  }
+  if (lights.empty())
+  {
+    add(cameraPosition - cameraFocal, nullptr);
+  }
+  return lights;
+}
 
 vg::BlendMode ToBlendMode(int vtkBlendMode)
 {
@@ -463,9 +542,50 @@ bool vtkVGRayCastMapper::CastRays(
     frame.Blocks = &in.Blocks;
   }
 
+  settings.ScalarRange[0] = range[0];
+  settings.ScalarRange[1] = range[1];
+
+  // Shading and gradient opacity: composite only (VTK's MIP, MinIP, average and additive are
+  // unshaded). Lights and coefficients are per frame; the gradient-opacity table per frame too
+  // (1024 entries: cheap next to one image).
+  vtkCamera* camera = ren->GetActiveCamera();
+  const bool composite = settings.Mode == vg::BlendMode::Composite;
+  double smallestSpacing = VTK_DOUBLE_MAX;
+  for (int a = 0; a < 3; ++a)
+  {
+    smallestSpacing = std::min(smallestSpacing, glm::length(glm::dvec3(indexToWorldG[a])));
+  }
+  const double span = std::max(range[1] - range[0], 0.0);
+  settings.Shading.IndexGradientToWorld = glm::transpose(frame.Geometry.WorldToIndexLinear);
+  if (composite && property->GetShade(0))
+  {
+    vg::ShadingSettings& shading = settings.Shading;
+    shading.Enabled = true;
+    shading.Ambient = property->GetAmbient(0);
+    shading.Diffuse = property->GetDiffuse(0);
+    shading.Specular = property->GetSpecular(0);
+    shading.SpecularPower = property->GetSpecularPower(0);
+    // A gradient below a millionth of a full-range jump per voxel has no meaningful direction.
+    shading.TinyGradient = 1e-6 * span / smallestSpacing;
+    shading.Lights = CollectLights(ren, camera);
+  }
+  if (composite && property->HasGradientOpacity(0) && !property->GetDisableGradientOpacity(0))
+  {
+    vg::GradientOpacitySettings& go = settings.GradientOpacity;
+    go.Enabled = true;
+    // Central differences cannot exceed a full-range jump per voxel along each axis.
+    go.MaxMagnitude = std::max(std::sqrt(3.0) * span / smallestSpacing, 1e-300);
+    vtkPiecewiseFunction* gradientOpacity = property->GetGradientOpacity(0);
+    go.Table.resize(1024);
+    for (std::size_t i = 0; i < go.Table.size(); ++i)
+    {
+      const double m = go.MaxMagnitude * static_cast<double>(i) / (go.Table.size() - 1);
+      go.Table[i] = static_cast<float>(std::min(std::max(gradientOpacity->GetValue(m), 0.0), 1.0));
+    }
+  }
+
   // Camera → rays: the inverse of VTK's own composite projection, so window centre, shear and
   // the clipping range are exactly VTK's.
-  vtkCamera* camera = ren->GetActiveCamera();
   vtkMatrix4x4* viewProjection = camera->GetCompositeProjectionTransformMatrix(aspect, -1, 1);
   frame.Rays = vg::RayGenerator::FromInverseViewProjection(
     glm::inverse(ToGlm(viewProjection)), width, height);

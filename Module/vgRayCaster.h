@@ -101,6 +101,8 @@ struct RayCastSettings
   double ScalarRange[2] = { 0, 1 };
   ShadingSettings Shading;
   GradientOpacitySettings GradientOpacity;
+  /// Iso-surface mode: the iso values, ascending.
+  std::vector<double> IsoValues;
 };
 
 /// Where the volume is: the affine world → index map and the index box [0, BoxMax].
@@ -115,6 +117,10 @@ struct RayCastGeometry
 struct RayScratch
 {
   std::vector<std::pair<std::int64_t, std::int64_t>> Ranges;
+  /// After Cast: the ray parameter (world distance from the ray origin) of the first sample
+  /// that contributed (composite: first non-zero opacity; iso-surface: first hit; maximum /
+  /// minimum intensity: the extreme sample), NaN if none.
+  double HitT = std::numeric_limits<double>::quiet_NaN();
 };
 
 template <typename Scalar_t>
@@ -148,6 +154,7 @@ public:
     const Interval inside =
       IntersectRayBox(ray, Vec3(0.0), this->Geometry.BoxMax, clip.Near, clip.Far);
     const RGBA empty{ 0.f, 0.f, 0.f, 0.f };
+    scratch.HitT = std::numeric_limits<double>::quiet_NaN();
     if (inside.IsEmpty())
     {
       return empty;
@@ -162,18 +169,18 @@ public:
     switch (this->Settings.Mode)
     {
       case BlendMode::Composite:
-        return this->Settings.FrontToBack ? this->FrontToBack(segment, samples)
+        return this->Settings.FrontToBack ? this->FrontToBack(segment, samples, scratch)
                                           : this->BackToFront(segment, samples, scratch);
       case BlendMode::MaximumIntensity:
-        return this->Extremum(segment, samples, true);
+        return this->Extremum(segment, samples, true, scratch);
       case BlendMode::MinimumIntensity:
-        return this->Extremum(segment, samples, false);
+        return this->Extremum(segment, samples, false, scratch);
       case BlendMode::AverageIntensity:
         return this->Average(segment, samples);
       case BlendMode::Additive:
         return this->Additive(segment, samples);
       case BlendMode::Isosurface:
-        break;
+        return this->Isosurface(segment, samples, scratch);
     }
     return empty;
   }
@@ -208,9 +215,19 @@ private:
   template <class Skip, class Visit>
   void Walk(const RaySegment& s, Skip skip, Visit visit) const
   {
+    this->WalkRanges(s, skip, [&](std::int64_t k0, std::int64_t k1, bool skippable) {
+      return skippable ? true : visit(k0, k1);
+    });
+  }
+
+  /// As Walk, but every range is visited, with a flag telling whether skip() said its block
+  /// cannot contribute (the iso-surface search still needs the samples at its ends).
+  template <class Skip, class Visit>
+  void WalkRanges(const RaySegment& s, Skip skip, Visit visit) const
+  {
     if (!this->Blocks)
     {
-      visit(std::int64_t(0), s.Count);
+      visit(std::int64_t(0), s.Count, false);
       return;
     }
     BlockWalker walker(*this->Blocks, s.IndexRay, s.Inside.Near, s.Inside.Far);
@@ -227,7 +244,7 @@ private:
       kEnd = kEnd < s.Count ? kEnd : s.Count;
       if (kEnd > k)
       {
-        if (!skip(id) && !visit(k, kEnd))
+        if (!visit(k, kEnd, skip(id)))
         {
           return;
         }
@@ -237,7 +254,7 @@ private:
     }
     if (k < s.Count)
     {
-      visit(k, s.Count);
+      visit(k, s.Count, false);
     }
   }
 
@@ -342,7 +359,7 @@ private:
 
   VG_ALWAYS_INLINE bool EmptyBlock(std::int64_t id) const { return this->Blocks->IsEmpty(id); }
 
-  RGBA FrontToBack(const RaySegment& s, std::int64_t& samples) const
+  RGBA FrontToBack(const RaySegment& s, std::int64_t& samples, RayScratch& scratch) const
   {
     RGBA pixel{ 0.f, 0.f, 0.f, 0.f };
     const double threshold = this->Settings.TerminationOpacity;
@@ -355,6 +372,10 @@ private:
           RGBA rgba;
           if (this->Classify(s, k, rgba))
           {
+            if (pixel.A == 0.0f && rgba.A > 0.0f)
+            {
+              scratch.HitT = this->SampleT(s, k);
+            }
             CompositeFrontToBack(pixel, rgba);
             if (pixel.A >= threshold)
             {
@@ -386,6 +407,10 @@ private:
         if (this->Classify(s, k, rgba))
         {
           CompositeBackToFront(pixel, rgba);
+          if (rgba.A > 0.0f)
+          {
+            scratch.HitT = this->SampleT(s, k); // the last assignment is the nearest
+          }
         }
       }
     }
@@ -397,8 +422,10 @@ private:
    * classified with the transfer function's own opacity, as VTK's mappers do. Blocks whose
    * range cannot beat the running extreme are skipped (lossless). No finite sample: transparent.
    */
-  RGBA Extremum(const RaySegment& s, std::int64_t& samples, bool maximum) const
+  RGBA Extremum(
+    const RaySegment& s, std::int64_t& samples, bool maximum, RayScratch& scratch) const
   {
+    double bestT = std::numeric_limits<double>::quiet_NaN();
     double best = maximum ? -std::numeric_limits<double>::infinity()
                           : std::numeric_limits<double>::infinity();
     bool found = false;
@@ -416,6 +443,7 @@ private:
           if (std::isfinite(v) && (maximum ? v > best : v < best))
           {
             best = v;
+            bestT = this->SampleT(s, k);
             found = true;
           }
         }
@@ -426,6 +454,7 @@ private:
     {
       return RGBA{ 0.f, 0.f, 0.f, 0.f };
     }
+    scratch.HitT = bestT;
     return this->Table.UnitColor(c);
   }
 
@@ -509,6 +538,217 @@ private:
     const double total = sum + compensation;
     const float grey = static_cast<float>(total < 0 ? 0 : (total > 1 ? 1 : total));
     return RGBA{ grey, grey, grey, 1.0f };
+  }
+
+  /**
+   * Iso-surfaces (the property's iso values, VTK's ISOSURFACE): every crossing of an iso value v
+   * along the ray is composited front to back with the colour of v and the transfer function's
+   * own opacity at v, shaded with the gradient at the hit when shading is on; early termination
+   * applies. A crossing is a sign change of f - v between consecutive samples, refined below the
+   * sample spacing (Illinois regula falsi to 1e-6 of a step). A feature thinner than a step has
+   * no sign change; where v lies within the range of the trilinear cells at both ends of a step,
+   * the step is searched again at quarter steps. Blocks whose range excludes every iso value are
+   * crossed with only their first and last samples: no crossing lies inside them, and the pairs
+   * at their ends keep every crossing next to them.
+   */
+  RGBA Isosurface(const RaySegment& s, std::int64_t& samples, RayScratch& scratch) const
+  {
+    RGBA pixel{ 0.f, 0.f, 0.f, 0.f };
+    const std::vector<double>& iso = this->Settings.IsoValues;
+    if (iso.empty())
+    {
+      return pixel;
+    }
+    const double threshold = this->Settings.TerminationOpacity;
+    bool havePrevious = false;
+    double tPrevious = 0, fPrevious = 0;
+    double cellMin = 0, cellMax = 0; // range of the previous sample's trilinear cell
+    bool done = false;
+
+    // Composites the crossings of one bracket [ta, tb] (fa, fb finite) in ray order.
+    auto bracket = [&](double ta, double fa, double tb, double fb) {
+      const bool rising = fb >= fa;
+      const std::size_t n = iso.size();
+      for (std::size_t q = 0; q < n && !done; ++q)
+      {
+        const double v = iso[rising ? q : n - 1 - q];
+        // A value hit exactly at a sample counts once, in the pair it ends; a pair that starts
+        // on v (or runs along it) adds nothing.
+        const double ga = fa - v, gb = fb - v;
+        if (!((ga < 0 && gb > 0) || (ga > 0 && gb < 0) || (gb == 0 && ga != 0)))
+        {
+          continue;
+        }
+        const double t = this->RefineCrossing(s, ta, fa, tb, fb, v);
+        double c;
+        if (!this->Table.Coordinate(v, c))
+        {
+          continue;
+        }
+        RGBA hit = this->Table.UnitColor(c);
+        if (hit.A > 0.0f && this->NeedsGradient)
+        {
+          const Vec3 p = s.IndexRay.Origin + t * s.IndexRay.Direction;
+          this->ApplyGradientTerms(hit, p, v, s.ViewDirection);
+        }
+        if (std::isnan(scratch.HitT))
+        {
+          scratch.HitT = t;
+        }
+        CompositeFrontToBack(pixel, hit);
+        done = pixel.A >= threshold;
+      }
+    };
+
+    auto sampleAt = [&](std::int64_t k, bool searchThin) {
+      ++samples;
+      const double t = this->SampleT(s, k);
+      const Vec3 p = s.IndexRay.Origin + t * s.IndexRay.Direction;
+      const double f = this->Volume.Sample(p, this->Settings.Linear, s.Cache);
+      double lo = f, hi = f;
+      if (this->Settings.Linear)
+      {
+        lo = hi = s.Cache.Corner[0];
+        for (int q = 1; q < 8; ++q)
+        {
+          lo = s.Cache.Corner[q] < lo ? s.Cache.Corner[q] : lo;
+          hi = s.Cache.Corner[q] > hi ? s.Cache.Corner[q] : hi;
+        }
+      }
+      if (!std::isfinite(f))
+      {
+        havePrevious = false;
+        return;
+      }
+      if (havePrevious)
+      {
+        const double bandLo = std::min(lo, cellMin), bandHi = std::max(hi, cellMax);
+        bool thin = false;
+        if (searchThin)
+        {
+          for (double v : iso)
+          {
+            thin = thin || ((fPrevious - v) * (f - v) > 0 && v >= bandLo && v <= bandHi);
+          }
+        }
+        if (thin)
+        {
+          // Quarter steps through the bracket, each pair tested for a sign change.
+          double ta = tPrevious, fa = fPrevious;
+          for (int q = 1; q <= 4 && !done; ++q)
+          {
+            const double tb = q == 4 ? t : tPrevious + 0.25 * q * (t - tPrevious);
+            const double fb = q == 4
+              ? f
+              : this->Volume.Sample(s.IndexRay.Origin + tb * s.IndexRay.Direction,
+                  this->Settings.Linear);
+            ++samples;
+            if (std::isfinite(fb))
+            {
+              bracket(ta, fa, tb, fb);
+            }
+            ta = tb;
+            fa = fb;
+          }
+        }
+        else
+        {
+          bracket(tPrevious, fPrevious, t, f);
+        }
+      }
+      havePrevious = true;
+      tPrevious = t;
+      fPrevious = f;
+      cellMin = lo;
+      cellMax = hi;
+    };
+
+    this->WalkRanges(
+      s,
+      [&](std::int64_t id) {
+        const double mn = this->Blocks->GetMin(id), mx = this->Blocks->GetMax(id);
+        for (double v : iso)
+        {
+          if (v >= mn && v <= mx)
+          {
+            return false;
+          }
+        }
+        return true;
+      },
+      [&](std::int64_t k0, std::int64_t k1, bool skippable) {
+        if (skippable)
+        {
+          // No crossing inside: only the end samples, and no thin-feature search between them.
+          sampleAt(k0, true);
+          if (k1 - 1 > k0 && !done)
+          {
+            sampleAt(k1 - 1, false);
+          }
+          return !done;
+        }
+        for (std::int64_t k = k0; k < k1 && !done; ++k)
+        {
+          sampleAt(k, true);
+        }
+        return !done;
+      });
+    return pixel;
+  }
+
+  /// The t in [ta, tb] where the reconstructed field crosses v (fa - v and fb - v of opposite
+  /// signs or zero): Illinois-modified regula falsi, to 1e-6 of the bracket or 40 iterations.
+  double RefineCrossing(
+    const RaySegment& s, double ta, double fa, double tb, double fb, double v) const
+  {
+    double ga = fa - v, gb = fb - v;
+    if (ga == 0)
+    {
+      return ta;
+    }
+    if (gb == 0)
+    {
+      return tb;
+    }
+    const double tolerance = 1e-6 * (tb - ta);
+    int side = 0;
+    double t = 0.5 * (ta + tb);
+    for (int iteration = 0; iteration < 40 && tb - ta > tolerance; ++iteration)
+    {
+      t = (ta * gb - tb * ga) / (gb - ga);
+      if (!(t > ta && t < tb))
+      {
+        t = 0.5 * (ta + tb);
+      }
+      const double g =
+        this->Volume.Sample(s.IndexRay.Origin + t * s.IndexRay.Direction, this->Settings.Linear) -
+        v;
+      if (g == 0 || !std::isfinite(g))
+      {
+        return t;
+      }
+      if ((g < 0) == (ga < 0))
+      {
+        ta = t;
+        ga = g;
+        if (side == -1)
+        {
+          gb *= 0.5;
+        }
+        side = -1;
+      }
+      else
+      {
+        tb = t;
+        gb = g;
+        if (side == 1)
+        {
+          ga *= 0.5;
+        }
+        side = 1;
+      }
+    }
+    return t;
   }
 
   /// Neumaier's compensated addition: sum + compensation carries the exact running sum to

@@ -10,6 +10,7 @@
 #include "vtkAutoInit.h"
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
+#include "vtkContourValues.h"
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
@@ -105,6 +106,7 @@ struct TileCaster
   const FrameSetup* Frame;
   const T* Data;
   float* Image;
+  float* Depth; // optional, one float per pixel
   int TilesX;
   std::atomic<vtkIdType>* Samples;
 
@@ -128,11 +130,20 @@ struct TileCaster
           vg::Interval clip;
           const vg::Ray ray = f.Rays.PixelRay(i, j, &clip);
           const vg::RGBA pixel = caster.Cast(ray, clip, samples, scratch);
-          float* out = this->Image + 4 * (static_cast<std::size_t>(j) * width + i);
+          const std::size_t index = static_cast<std::size_t>(j) * width + i;
+          float* out = this->Image + 4 * index;
           out[0] = pixel.R;
           out[1] = pixel.G;
           out[2] = pixel.B;
           out[3] = pixel.A;
+          if (this->Depth)
+          {
+            // Window depth of the first contributing sample (1: nothing on this ray).
+            this->Depth[index] = std::isnan(scratch.HitT)
+              ? 1.0f
+              : static_cast<float>(
+                  f.Rays.DepthOfPoint(ray.Origin + scratch.HitT * ray.Direction));
+          }
         }
       }
     }
@@ -143,7 +154,7 @@ struct TileCaster
 struct CastWorker
 {
   template <typename ArrayT>
-  void operator()(ArrayT* array, const FrameSetup& frame, float* image,
+  void operator()(ArrayT* array, const FrameSetup& frame, float* image, float* depth,
     std::atomic<vtkIdType>& samples, int threads)
   {
     using T = typename ArrayT::ValueType;
@@ -151,6 +162,7 @@ struct CastWorker
     caster.Frame = &frame;
     caster.Data = array->GetPointer(0);
     caster.Image = image;
+    caster.Depth = depth;
     caster.Samples = &samples;
     const int width = frame.Rays.GetWidth();
     const int height = frame.Rays.GetHeight();
@@ -315,7 +327,7 @@ vtkVGRayCastMapper::~vtkVGRayCastMapper()
 
 //------------------------------------------------------------------------------
 bool vtkVGRayCastMapper::CastRays(
-  vtkRenderer* ren, vtkVolume* vol, int width, int height, double aspect, float* rgba)
+  vtkRenderer* ren, vtkVolume* vol, int width, int height, double aspect, float* rgba, float* depth)
 {
   if (!ren || !vol)
   {
@@ -371,11 +383,13 @@ bool vtkVGRayCastMapper::CastRays(
     this->BlendMode != vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND &&
     this->BlendMode != vtkVolumeMapper::MINIMUM_INTENSITY_BLEND &&
     this->BlendMode != vtkVolumeMapper::AVERAGE_INTENSITY_BLEND &&
-    this->BlendMode != vtkVolumeMapper::ADDITIVE_BLEND)
+    this->BlendMode != vtkVolumeMapper::ADDITIVE_BLEND &&
+    this->BlendMode != vtkVolumeMapper::ISOSURFACE_BLEND)
   {
     vtkErrorMacro("Blend mode " << this->BlendMode
-                                << " is not supported yet (COMPOSITE, MAXIMUM_INTENSITY, "
-                                   "MINIMUM_INTENSITY, AVERAGE_INTENSITY and ADDITIVE are).");
+                                << " is not supported (COMPOSITE, MAXIMUM_INTENSITY, "
+                                   "MINIMUM_INTENSITY, AVERAGE_INTENSITY, ADDITIVE and "
+                                   "ISOSURFACE are).");
     return false;
   }
   vtkVolumeProperty* property = vol->GetProperty();
@@ -549,7 +563,23 @@ bool vtkVGRayCastMapper::CastRays(
   // unshaded). Lights and coefficients are per frame; the gradient-opacity table per frame too
   // (1024 entries: cheap next to one image).
   vtkCamera* camera = ren->GetActiveCamera();
-  const bool composite = settings.Mode == vg::BlendMode::Composite;
+  // Iso-surfaces are shaded like composite samples (VTK's GPU mapper does the same).
+  const bool composite = settings.Mode == vg::BlendMode::Composite ||
+    settings.Mode == vg::BlendMode::Isosurface;
+  if (settings.Mode == vg::BlendMode::Isosurface)
+  {
+    vtkContourValues* values = property->GetIsoSurfaceValues();
+    for (int v = 0; v < values->GetNumberOfContours(); ++v)
+    {
+      if (std::isfinite(values->GetValue(v)))
+      {
+        settings.IsoValues.push_back(values->GetValue(v));
+      }
+    }
+    std::sort(settings.IsoValues.begin(), settings.IsoValues.end());
+    settings.IsoValues.erase(
+      std::unique(settings.IsoValues.begin(), settings.IsoValues.end()), settings.IsoValues.end());
+  }
   double smallestSpacing = VTK_DOUBLE_MAX;
   for (int a = 0; a < 3; ++a)
   {
@@ -593,7 +623,7 @@ bool vtkVGRayCastMapper::CastRays(
   std::atomic<vtkIdType> samples{ 0 };
   CastWorker worker;
   if (!vtkArrayDispatch::DispatchByArray<AOSArrays>::Execute(
-        scalars, worker, frame, rgba, samples, this->NumberOfThreads))
+        scalars, worker, frame, rgba, depth, samples, this->NumberOfThreads))
   {
     vtkErrorMacro("Unsupported scalar array " << scalars->GetClassName()
                                               << " (contiguous arrays of numeric types only).");
@@ -622,20 +652,27 @@ int vtkVGRayCastMapper::RenderToImage(
   pixels->SetNumberOfComponents(4);
   pixels->SetNumberOfTuples(static_cast<vtkIdType>(width) * height);
   pixels->FillValue(0.0f);
+  vtkNew<vtkFloatArray> depth;
+  depth->SetName("Depth");
+  depth->SetNumberOfTuples(static_cast<vtkIdType>(width) * height);
+  depth->FillValue(1.0f);
   out->Initialize();
   out->SetDimensions(width, height, 1);
   out->GetPointData()->SetScalars(pixels);
+  out->GetPointData()->AddArray(depth);
 
   vtkNew<vtkTimerLog> timer;
   timer->StartTimer();
   this->LastSampleCount = 0;
   const bool ok = this->CastRays(ren, vol, width, height,
-    static_cast<double>(width) / static_cast<double>(height), pixels->GetPointer(0));
+    static_cast<double>(width) / static_cast<double>(height), pixels->GetPointer(0),
+    depth->GetPointer(0));
   timer->StopTimer();
   this->LastRenderTimeInSeconds = timer->GetElapsedTime();
   if (!ok)
   {
     pixels->FillValue(0.0f); // a failed frame is transparent, never partial
+    depth->FillValue(1.0f);
     return 0;
   }
   return 1;
@@ -663,7 +700,7 @@ void vtkVGRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   timer->StartTimer();
   this->LastSampleCount = 0;
   const bool ok = this->CastRays(ren, vol, size[0], size[1], ren->GetTiledAspectRatio(),
-    in.Image.data());
+    in.Image.data(), nullptr);
   timer->StopTimer();
   this->LastRenderTimeInSeconds = timer->GetElapsedTime();
   if (!ok)

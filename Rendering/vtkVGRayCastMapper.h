@@ -125,7 +125,10 @@ public:
 
   /**
    * Renders what the renderer's active camera sees (its clipping range as it stands) into
-   * `out`: width x height x 1, 4-component float, premultiplied RGBA, pixel (0,0) bottom left.
+   * `out`: width x height x 1, 4-component float, premultiplied RGBA, pixel (0,0) bottom left,
+   * plus a point-data array "Depth": the window depth in [0, 1] (OpenGL convention) of the
+   * first contributing sample of each ray (composite: first non-zero opacity; iso-surface:
+   * first hit; maximum / minimum intensity: the extreme sample), 1 where nothing contributed.
    * Needs no OpenGL context. Returns 1 on success; on bad input it reports a vtkErrorMacro,
    * leaves `out` a transparent (all-zero) image of the requested size and returns 0.
    */
@@ -167,7 +170,7 @@ private:
   // Casts width x height rays with the given aspect into a premultiplied float RGBA buffer
   // (4 floats per pixel, already sized). Returns false after reporting an error.
   bool CastRays(vtkRenderer* ren, vtkVolume* vol, int width, int height, double aspect,
-    float* rgba);
+    float* rgba, float* depth);
 };
 
 #endif

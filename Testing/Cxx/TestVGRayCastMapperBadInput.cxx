@@ -163,8 +163,8 @@ int main()
   {
     Scene scene;
     scene.Mapper->SetInputData(Cube(5, 0.5));
-    scene.Mapper->SetBlendModeToIsoSurface();
-    ExpectRefused(scene, "not supported yet", "a blend mode the mapper does not have yet");
+    scene.Mapper->SetBlendModeToSlice();
+    ExpectRefused(scene, "is not supported", "a blend mode the mapper does not have (SLICE)");
   }
   {
     Scene scene;

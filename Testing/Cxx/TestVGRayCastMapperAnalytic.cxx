@@ -47,7 +47,8 @@ struct Box
 // Renders the box along world -z (orthographic or perspective, an odd image so the centre
 // pixel's ray runs through the box's centre line) and returns the centre pixel's R and A.
 void RenderCentre(const Box& box, double a, double u, double ds, bool exact, bool parallel,
-  double& red, double& alpha)
+  double& red, double& alpha, int blendMode = vtkVolumeMapper::COMPOSITE_BLEND,
+  double* depth = nullptr)
 {
   vtkNew<vtkImageData> image;
   image->SetDimensions(box.Dims);
@@ -78,6 +79,8 @@ void RenderCentre(const Box& box, double a, double u, double ds, bool exact, boo
   vtkNew<vtkVGRayCastMapper> mapper;
   mapper->SetInputData(image);
   mapper->SetSampleDistance(ds);
+  mapper->SetBlendMode(blendMode);
+  mapper->SetEarlyRayTerminationOpacity(1.0);
   if (!exact)
   {
     mapper->SetOpacityModelToTaylor();
@@ -104,6 +107,10 @@ void RenderCentre(const Box& box, double a, double u, double ds, bool exact, boo
   const std::size_t centre = 4 * (15 * 31 + 15);
   red = rgba[centre];
   alpha = rgba[centre + 3];
+  if (depth)
+  {
+    *depth = vtkFloatArray::SafeDownCast(out->GetPointData()->GetArray("Depth"))->GetValue(centre / 4);
+  }
 }
 
 double ExactComposite(double a, double u, double chord)
@@ -185,6 +192,32 @@ int main()
     const double expected = ExactComposite(a, u, 20.0);
     Expect(std::abs(al - expected) < tolerance,
       "volume transform: alpha " + std::to_string(al) + " == " + std::to_string(expected));
+  }
+
+  // X-ray (ADDITIVE, VTK's meaning): Σ a/u · ℓ · ŝ; a constant volume normalises to ŝ = 1, so
+  // the centre ray sums to a · L / u exactly, whatever the step (the last one fractional).
+  for (double ds : { 0.3, 0.7, 1e-3 })
+  {
+    Box box;
+    double r, al;
+    RenderCentre(box, 0.01, 1.0, ds, true, true, r, al, vtkVolumeMapper::ADDITIVE_BLEND);
+    const double expected = 0.01 * 10.0 / 1.0;
+    // 10⁴ steps at ds = 1e-3: the compensated sum keeps the float result exact to rounding.
+    Expect(std::abs(r - expected) < 1e-6 && al == 1.0f,
+      "additive, ds " + std::to_string(ds) + ": " + std::to_string(r) + " == a L / u = " +
+        std::to_string(expected));
+  }
+  {
+    // Average intensity of a constant volume: the mean of a · ŝ = a.
+    Box box;
+    double r, al;
+    RenderCentre(box, 0.3, 1.0, 0.3, true, true, r, al, vtkVolumeMapper::AVERAGE_INTENSITY_BLEND);
+    Expect(std::abs(r - 0.3) < 1e-6 && al == 1.0f,
+      "average intensity of a constant volume: " + std::to_string(r) + " == a = 0.3");
+    // MIP of a constant volume: the value's colour with the TF's own opacity.
+    RenderCentre(box, 0.3, 1.0, 0.3, true, true, r, al, vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND);
+    Expect(std::abs(al - 0.3) < 1e-6 && std::abs(r - 0.3) < 1e-6,
+      "MIP of a constant volume: alpha " + std::to_string(al) + " == a = 0.3");
   }
 
   std::cout << (failures ? "FAILED" : "passed") << "\n";

@@ -54,8 +54,9 @@ struct ShadingLight
 /**
  * Blinn–Phong shading with vtkVolumeProperty's coefficients, as VTK's CPU mapper defines it:
  * for a sample of premultiplied colour (c·a, a) and unit normal n facing the viewer (two-sided
- * lighting), colour' = D·(c·a) + S·a with D = Σ ka·La + kd·max(n·L, 0)·Ld and
- * S = Σ ks·max(n·H, 0)^p·Ls, H = normalize(L - V), V the ray direction. n = -∇f/|∇f| from the
+ * lighting), colour' = D·(c·a) + S·a with D = ka + Σ kd·max(n·L, 0)·Ld and
+ * S = Σ ks·max(n·H, 0)^p·Ls, H = normalize(L - V), V the ray direction (the ambient light is
+ * white, counted once, as in VTK's GPU mapper). n = -∇f/|∇f| from the
  * reconstruction's central differences (world units); a gradient whose magnitude is below
  * TinyGradient is not normalised (that would amplify noise into a random normal): such a
  * sample gets the ambient term only.
@@ -321,7 +322,9 @@ private:
     {
       return;
     }
-    Vec3 diffuse(0.0), specular(0.0);
+    // Ambient light is white and counted once, as VTK's GPU mapper does (vtkLight's own ambient
+    // colour defaults to black, which would switch ambient off).
+    Vec3 diffuse(shading.Ambient), specular(0.0);
     const bool hasNormal = magnitude >= shading.TinyGradient && magnitude > 0;
     Vec3 n = hasNormal ? -g / magnitude : Vec3(0.0);
     if (glm::dot(n, view) > 0)
@@ -330,7 +333,6 @@ private:
     }
     for (const ShadingLight& light : shading.Lights)
     {
-      diffuse += shading.Ambient * light.Ambient;
       if (!hasNormal)
       {
         continue;

@@ -55,3 +55,15 @@ vg_add_test(VG.RayCastAnalytic TestVGRayCastMapperAnalytic LABELS "rendering;san
 
 vg_add_test_executable(TestVGRayCastMapperIsosurface)
 vg_add_test(VG.RayCastIsosurface TestVGRayCastMapperIsosurface LABELS "rendering;sanitize")
+
+vg_add_test_executable(TestVGCrossCheckModes)
+foreach (mode IN ITEMS mip minip shaded shadedgpu iso average additive)
+  foreach (projection IN ITEMS ortho persp)
+    # shadedgpu renders the shaded scene again, against the GPU mapper: same baseline.
+    string(REPLACE "shadedgpu" "shaded" baseline_mode "${mode}")
+    vg_add_test(VG.CrossCheck.${mode}.${projection} TestVGCrossCheckModes
+      LABELS "rendering;render;crosscheck"
+      BASELINE "RayCast_${baseline_mode}_${projection}.png"
+      ARGS ${mode} ${projection})
+  endforeach ()
+endforeach ()

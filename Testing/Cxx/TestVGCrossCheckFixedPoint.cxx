@@ -34,108 +34,13 @@
 #include "vtkWindowToImageFilter.h"
 
 #include "vgTestScenes.h"
+#include "vgTestCompare.h"
 #include "vgTestUtilities.h"
 
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
-
-namespace
-{
-struct Difference
-{
-  double Mean = 0, RMS = 0, Max = 0, FractionOver8 = 0;
-  vtkIdType Covered = 0;
-};
-
-// Per-channel difference of two RGB8 images over the pixels that either image covers.
-Difference Compare(vtkImageData* a, vtkImageData* b)
-{
-  vtkUnsignedCharArray* x = vtkUnsignedCharArray::SafeDownCast(a->GetPointData()->GetScalars());
-  vtkUnsignedCharArray* y = vtkUnsignedCharArray::SafeDownCast(b->GetPointData()->GetScalars());
-  const int nx = x->GetNumberOfComponents(), ny = y->GetNumberOfComponents();
-  Difference d;
-  double sum = 0, sum2 = 0;
-  vtkIdType over = 0;
-  for (vtkIdType p = 0; p < x->GetNumberOfTuples(); ++p)
-  {
-    bool covered = false;
-    for (int c = 0; c < 3; ++c)
-    {
-      covered = covered || x->GetValue(nx * p + c) > 2 || y->GetValue(ny * p + c) > 2;
-    }
-    if (!covered)
-    {
-      continue;
-    }
-    ++d.Covered;
-    double worst = 0;
-    for (int c = 0; c < 3; ++c)
-    {
-      const double e = std::abs(double(x->GetValue(nx * p + c)) - double(y->GetValue(ny * p + c)));
-      sum += e;
-      sum2 += e * e;
-      worst = std::max(worst, e);
-    }
-    d.Max = std::max(d.Max, worst);
-    over += worst > 8 ? 1 : 0;
-  }
-  const double n = 3.0 * std::max<vtkIdType>(d.Covered, 1);
-  d.Mean = sum / n;
-  d.RMS = std::sqrt(sum2 / n);
-  d.FractionOver8 = static_cast<double>(over) / std::max<vtkIdType>(d.Covered, 1);
-  return d;
-}
-
-// What vtkRayCastImageDisplayHelper shows of an N x M image drawn over a viewport of the same
-// size: its quad spans the viewport while its texture coordinates run from the first to the
-// last texel centre, so window pixel p samples texel position (p + 0.5)(N - 1)/N (a scale of
-// (N-1)/N about the centre: no shift in the middle, half a pixel at the borders), linearly
-// filtered. vtkFixedPointVolumeRayCastMapper's images go through the same helper.
-vtkSmartPointer<vtkImageData> AsDisplayed(vtkImageData* rgb8)
-{
-  int dims[3];
-  rgb8->GetDimensions(dims);
-  auto out = vtkSmartPointer<vtkImageData>::New();
-  out->DeepCopy(rgb8);
-  vtkUnsignedCharArray* in = vtkUnsignedCharArray::SafeDownCast(rgb8->GetPointData()->GetScalars());
-  vtkUnsignedCharArray* o = vtkUnsignedCharArray::SafeDownCast(out->GetPointData()->GetScalars());
-  const int nc = in->GetNumberOfComponents();
-  for (int j = 0; j < dims[1]; ++j)
-  {
-    const double sy = (j + 0.5) * (dims[1] - 1) / dims[1];
-    const int y0 = std::min(static_cast<int>(sy), dims[1] - 2);
-    const double wy = sy - y0;
-    for (int i = 0; i < dims[0]; ++i)
-    {
-      const double sx = (i + 0.5) * (dims[0] - 1) / dims[0];
-      const int x0 = std::min(static_cast<int>(sx), dims[0] - 2);
-      const double wx = sx - x0;
-      for (int c = 0; c < nc; ++c)
-      {
-        auto at = [&](int x, int y) { return double(in->GetValue(nc * (x + dims[0] * y) + c)); };
-        const double v = (1 - wy) * ((1 - wx) * at(x0, y0) + wx * at(x0 + 1, y0)) +
-          wy * ((1 - wx) * at(x0, y0 + 1) + wx * at(x0 + 1, y0 + 1));
-        o->SetValue(nc * (i + dims[0] * j) + c, static_cast<unsigned char>(v + 0.5));
-      }
-    }
-  }
-  return out;
-}
-
-vtkSmartPointer<vtkImageData> Capture(vtkRenderWindow* window)
-{
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(window);
-  grab->SetInputBufferTypeToRGB();
-  grab->ReadFrontBufferOff();
-  grab->Update();
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->DeepCopy(grab->GetOutput());
-  return image;
-}
-}
 
 int main(int argc, char* argv[])
 {
@@ -183,12 +88,12 @@ int main(int argc, char* argv[])
   // VTK's mapper, in the window.
   volume->SetMapper(theirs);
   window->Render();
-  auto vtkImage = Capture(window);
+  auto vtkImage = vgtest::Capture(window);
 
   // Ours, through the window (display helper) ...
   volume->SetMapper(ours);
   window->Render();
-  auto oursWindow = Capture(window);
+  auto oursWindow = vgtest::Capture(window);
   // ... and through RenderToImage with the same camera.
   vtkNew<vtkImageData> oursFloat;
   expect(ours->RenderToImage(renderer, volume, w, h, oursFloat) == 1, "RenderToImage succeeds");
@@ -214,7 +119,7 @@ int main(int argc, char* argv[])
 
   // Render() must show exactly what RenderToImage computes, up to the display helper's known
   // resampling (AsDisplayed) and the GPU's 8-bit texture filtering: 1/255 plus rounding.
-  const Difference display = Compare(oursWindow, AsDisplayed(oursImage));
+  const vgtest::Difference display = vgtest::Compare(oursWindow, vgtest::AsDisplayed(oursImage));
   std::cout << "window vs RenderToImage as displayed: mean " << display.Mean << " rms "
             << display.RMS << " max " << display.Max << " (/255) over " << display.Covered
             << " pixels\n";
@@ -222,7 +127,7 @@ int main(int argc, char* argv[])
   expect(display.Max <= 2.0, "Render() shows what RenderToImage computes (max <= 2/255)");
 
   // Both mappers' window images went through the same display helper: compare those.
-  const Difference cross = Compare(oursWindow, vtkImage);
+  const vgtest::Difference cross = vgtest::Compare(oursWindow, vtkImage);
   std::cout << "ours vs vtkFixedPointVolumeRayCastMapper: mean " << cross.Mean << " rms "
             << cross.RMS << " max " << cross.Max << " (/255), " << 100 * cross.FractionOver8
             << "% of " << cross.Covered << " pixels off by > 8/255\n";

@@ -1,0 +1,237 @@
+// Guards the blend modes against VTK's own mappers, same vtkVolume, vtkVolumeProperty and
+// camera: MAXIMUM and MINIMUM_INTENSITY and shaded COMPOSITE against
+// vtkFixedPointVolumeRayCastMapper; ISOSURFACE, AVERAGE_INTENSITY and ADDITIVE against
+// vtkGPUVolumeRayCastMapper (on llvmpipe here). VTK's fixed-point mapper accepts ADDITIVE but
+// renders it as compositing with uncorrected opacity (read in its sources and measured), so the
+// GPU mapper is the reference for the X-ray mode. A wrong mode definition (colour instead of
+// grey, corrected instead of raw opacity, a missing normalisation, a wrong crossing rule or
+// normal) moves most covered pixels by tens of levels and fails the bounds below.
+//
+// The bounds (per channel, /255, over the pixels either image covers) were measured on this
+// scene (Marschner–Lobb 41³, trilinear, sample distance 0.02 world = 0.4 voxel for all mappers,
+// VTK's auto-adjustment and jittering off) with llvmpipe, 2026-12, and set about a third above
+// the measurement; see kBounds. The two mappers differ by design: VTK's fixed-point mapper
+// quantises to 15 bits, samples on its own lattice and shades with quantised per-voxel normals;
+// the GPU mapper looks its transfer functions up in 1024-entry textures, starts one step inside
+// the volume and, for iso-surfaces, composites at the sample after the crossing without
+// refinement.
+//
+// usage: TestVGCrossCheckModes mip|minip|shaded|shadedgpu|iso|average|additive ortho|persp
+//          -V baseline.png -T tempdir
+#include "vtkVGMarschnerLobbSource.h"
+#include "vtkVGRayCastMapper.h"
+
+#include "vtkColorTransferFunction.h"
+#include "vtkContourValues.h"
+#include "vtkFixedPointVolumeRayCastMapper.h"
+#include "vtkGPUVolumeRayCastMapper.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPNGWriter.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include "vgTestCompare.h"
+#include "vgTestScenes.h"
+#include "vgTestUtilities.h"
+
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
+#include <map>
+#include <string>
+
+namespace
+{
+struct Bound
+{
+  double Mean, RMS, FractionOver8;
+};
+
+// Asserted bounds (mean, RMS, fraction of pixels off by > 8/255) per mode and projection, each
+// about a third above what was measured (in the comment: mean / RMS / % > 8, per channel /255).
+// Composite with shading is compared with both VTK mappers: they disagree with each other.
+// VTK's fixed-point mapper takes the ambient light from vtkLight's ambient colour, black by
+// default, so its default shading has no ambient term; the GPU mapper (and this mapper) use a
+// white ambient ka. Iso-surfaces: the GPU mapper composites a crossing at the sample after it,
+// unrefined, so its image still moves by a mean 14/255 when its step goes from 0.02 to 0.002,
+// while ours moves by 1.2/255; the two converged images still differ by a mean 17/255 (the
+// normals: ours at the refined hit, the GPU's at the next sample). These two bounds are loose
+// by necessity; the iso-surface's position and shading are pinned exactly by
+// TestVGRayCastMapperIsosurface.
+const std::map<std::string, Bound> kBounds = {
+  { "mip.ortho", { 0.9, 2.7, 0.016 } },         // 0.66 / 2.04 / 1.22
+  { "mip.persp", { 1.0, 3.3, 0.017 } },         // 0.76 / 2.54 / 1.30
+  { "minip.ortho", { 1.6, 4.0, 0.036 } },       // 1.17 / 3.06 / 2.74
+  { "minip.persp", { 1.8, 5.4, 0.048 } },       // 1.35 / 4.11 / 3.68
+  { "shaded.ortho", { 27, 32, 0.9 } },          // 20.5 / 24.6 / 81.5 (no ambient in VTK's)
+  { "shaded.persp", { 27, 32, 0.9 } },          // 20.2 / 24.3 / 80.4
+  { "shadedgpu.ortho", { 8.0, 10.0, 0.45 } },   // 5.95 / 7.71 / 34.1
+  { "shadedgpu.persp", { 7.0, 9.0, 0.35 } },    // 5.18 / 6.88 / 26.3
+  { "iso.ortho", { 32, 47, 0.95 } },            // 24.0 / 35.9 / 72.8
+  { "iso.persp", { 30, 44, 0.95 } },            // 22.3 / 33.4 / 71.8
+  { "average.ortho", { 0.6, 1.0, 0.002 } },     // 0.42 / 0.74 / 0
+  { "average.persp", { 0.55, 0.9, 0.002 } },    // 0.39 / 0.67 / 0
+  { "additive.ortho", { 1.9, 2.4, 0.001 } },    // 1.41 / 1.79 / 0 (max 5/255, about 0.7%)
+  { "additive.persp", { 1.9, 2.5, 0.001 } },    // 1.46 / 1.87 / 0 (max 5/255)
+};
+
+void WritePNG(vtkImageData* image, const std::string& path)
+{
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetInputData(image);
+  writer->SetFileName(path.c_str());
+  writer->Write();
+}
+}
+
+int main(int argc, char* argv[])
+{
+  if (argc < 3)
+  {
+    std::cerr << "usage: " << argv[0] << " mode ortho|persp -T dir\n";
+    return EXIT_FAILURE;
+  }
+  const std::string mode = argv[1];
+  const bool parallel = std::strcmp(argv[2], "ortho") == 0;
+  const std::string key = mode + "." + argv[2];
+  if (!kBounds.count(key))
+  {
+    std::cerr << "unknown mode " << mode << "\n";
+    return EXIT_FAILURE;
+  }
+  int failures = 0;
+  auto expect = [&](bool ok, const std::string& what) {
+    std::cout << (ok ? "ok: " : "FAILED: ") << what << "\n";
+    failures += ok ? 0 : 1;
+  };
+
+  const int w = 240, h = 200;
+  vtkNew<vtkVGMarschnerLobbSource> source;
+  source->SetDimensions(41, 41, 41);
+  source->Update();
+  auto property = vgtest::MarschnerLobbProperty(true);
+  int blend = vtkVolumeMapper::COMPOSITE_BLEND;
+  bool gpuReference = false;
+  if (mode == "mip")
+  {
+    blend = vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND;
+  }
+  else if (mode == "minip")
+  {
+    blend = vtkVolumeMapper::MINIMUM_INTENSITY_BLEND;
+  }
+  else if (mode == "shaded")
+  {
+    property->ShadeOn();
+  }
+  else if (mode == "shadedgpu")
+  {
+    property->ShadeOn();
+    gpuReference = true;
+  }
+  else if (mode == "iso")
+  {
+    blend = vtkVolumeMapper::ISOSURFACE_BLEND;
+    gpuReference = true;
+    vtkNew<vtkPiecewiseFunction> opaque;
+    opaque->AddPoint(0.0, 0.8);
+    opaque->AddPoint(1.0, 0.8);
+    property->SetScalarOpacity(opaque);
+    property->GetIsoSurfaceValues()->SetValue(0, 0.5);
+    property->ShadeOn();
+  }
+  else if (mode == "average")
+  {
+    blend = vtkVolumeMapper::AVERAGE_INTENSITY_BLEND;
+    gpuReference = true;
+  }
+  else if (mode == "additive")
+  {
+    blend = vtkVolumeMapper::ADDITIVE_BLEND;
+    gpuReference = true;
+    // A longer unit distance keeps the X-ray sums below 1 (no clamping: a stronger test).
+    property->SetScalarOpacityUnitDistance(0.4);
+  }
+
+  vtkNew<vtkVGRayCastMapper> ours;
+  ours->SetInputConnection(source->GetOutputPort());
+  ours->SetSampleDistance(0.02);
+  ours->SetBlendMode(blend);
+  vtkSmartPointer<vtkVolumeMapper> theirs;
+  if (gpuReference)
+  {
+    auto gpu = vtkSmartPointer<vtkGPUVolumeRayCastMapper>::New();
+    gpu->AutoAdjustSampleDistancesOff();
+    gpu->LockSampleDistanceToInputSpacingOff();
+    gpu->SetSampleDistance(0.02);
+    gpu->UseJitteringOff();
+    theirs = gpu;
+  }
+  else
+  {
+    auto fixed = vtkSmartPointer<vtkFixedPointVolumeRayCastMapper>::New();
+    fixed->AutoAdjustSampleDistancesOff();
+    fixed->LockSampleDistanceToInputSpacingOff();
+    fixed->SetSampleDistance(0.02);
+    fixed->SetImageSampleDistance(1.0);
+    theirs = fixed;
+  }
+  theirs->SetInputConnection(source->GetOutputPort());
+  theirs->SetBlendMode(blend);
+
+  vtkNew<vtkVolume> volume;
+  volume->SetProperty(property);
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(0, 0, 0);
+  renderer->AddVolume(volume);
+  vtkNew<vtkRenderWindow> window;
+  window->SetSize(w, h);
+  window->SetMultiSamples(0);
+  window->OffScreenRenderingOn();
+  window->AddRenderer(renderer);
+  vgtest::ObliqueCamera(renderer, parallel);
+
+  volume->SetMapper(theirs);
+  window->Render();
+  auto theirImage = vgtest::Capture(window);
+  volume->SetMapper(ours);
+  window->Render(); // same lights as VTK's frame (the renderer created its headlight)
+  auto oursWindow = vgtest::Capture(window);
+  vtkNew<vtkImageData> oursFloat;
+  expect(ours->RenderToImage(renderer, volume, w, h, oursFloat) == 1, "RenderToImage succeeds");
+  auto oursImage = vgtest::ToRGB8(oursFloat);
+
+  for (int i = 1; i + 1 < argc; ++i)
+  {
+    if (std::strcmp(argv[i], "-T") == 0)
+    {
+      const std::string stem = std::string(argv[i + 1]) + "/CrossCheck_" + key;
+      WritePNG(oursImage, stem + "_ours.png");
+      WritePNG(theirImage, stem + (gpuReference ? "_vtk_gpu.png" : "_vtk_fixedpoint.png"));
+    }
+  }
+
+  // The GPU mapper draws straight into the framebuffer at pixel centres: compare with
+  // RenderToImage. The fixed-point mapper's image passes through the display helper: compare
+  // window with window.
+  const vgtest::Difference d =
+    gpuReference ? vgtest::Compare(oursImage, theirImage) : vgtest::Compare(oursWindow, theirImage);
+  const Bound& bound = kBounds.at(key);
+  std::cout << "ours vs " << (gpuReference ? "vtkGPUVolumeRayCastMapper" : "vtkFixedPointVolumeRayCastMapper")
+            << " (" << key << "): mean " << d.Mean << " rms " << d.RMS << " max " << d.Max
+            << " (/255), " << 100 * d.FractionOver8 << "% of " << d.Covered
+            << " pixels off by > 8/255\n";
+  expect(d.Covered > w * h / 20, "the volume covers the image");
+  expect(d.Mean <= bound.Mean, "mean difference <= " + std::to_string(bound.Mean) + "/255");
+  expect(d.RMS <= bound.RMS, "RMS difference <= " + std::to_string(bound.RMS) + "/255");
+  expect(d.FractionOver8 <= bound.FractionOver8,
+    "pixels off by > 8/255: <= " + std::to_string(100 * bound.FractionOver8) + "%");
+  // Our own image of the mode against its committed baseline.
+  expect(vgtest::MatchesBaseline(argc, argv, oursImage), "RenderToImage matches the baseline");
+  std::cout << (failures ? "FAILED" : "passed") << "\n";
+  return failures ? EXIT_FAILURE : EXIT_SUCCESS;
+}

@@ -1,0 +1,117 @@
+/**
+ * @file vgTestCompare.h
+ * @brief Image comparison for the cross-check tests: per-channel difference statistics of two
+ * 8-bit RGB images over the pixels either covers, window capture, and the display helper's
+ * known resampling.
+ */
+#ifndef vgTestCompare_h
+#define vgTestCompare_h
+
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkRenderWindow.h"
+#include "vtkSmartPointer.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkWindowToImageFilter.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace vgtest
+{
+struct Difference
+{
+  double Mean = 0, RMS = 0, Max = 0, FractionOver8 = 0;
+  vtkIdType Covered = 0;
+};
+
+// Per-channel difference of two RGB8 images over the pixels that either image covers.
+inline Difference Compare(vtkImageData* a, vtkImageData* b)
+{
+  vtkUnsignedCharArray* x = vtkUnsignedCharArray::SafeDownCast(a->GetPointData()->GetScalars());
+  vtkUnsignedCharArray* y = vtkUnsignedCharArray::SafeDownCast(b->GetPointData()->GetScalars());
+  const int nx = x->GetNumberOfComponents(), ny = y->GetNumberOfComponents();
+  Difference d;
+  double sum = 0, sum2 = 0;
+  vtkIdType over = 0;
+  for (vtkIdType p = 0; p < x->GetNumberOfTuples(); ++p)
+  {
+    bool covered = false;
+    for (int c = 0; c < 3; ++c)
+    {
+      covered = covered || x->GetValue(nx * p + c) > 2 || y->GetValue(ny * p + c) > 2;
+    }
+    if (!covered)
+    {
+      continue;
+    }
+    ++d.Covered;
+    double worst = 0;
+    for (int c = 0; c < 3; ++c)
+    {
+      const double e = std::abs(double(x->GetValue(nx * p + c)) - double(y->GetValue(ny * p + c)));
+      sum += e;
+      sum2 += e * e;
+      worst = std::max(worst, e);
+    }
+    d.Max = std::max(d.Max, worst);
+    over += worst > 8 ? 1 : 0;
+  }
+  const double n = 3.0 * std::max<vtkIdType>(d.Covered, 1);
+  d.Mean = sum / n;
+  d.RMS = std::sqrt(sum2 / n);
+  d.FractionOver8 = static_cast<double>(over) / std::max<vtkIdType>(d.Covered, 1);
+  return d;
+}
+
+// What vtkRayCastImageDisplayHelper shows of an N x M image drawn over a viewport of the same
+// size: its quad spans the viewport while its texture coordinates run from the first to the
+// last texel centre, so window pixel p samples texel position (p + 0.5)(N - 1)/N (a scale of
+// (N-1)/N about the centre: no shift in the middle, half a pixel at the borders), linearly
+// filtered. vtkFixedPointVolumeRayCastMapper's images go through the same helper.
+inline vtkSmartPointer<vtkImageData> AsDisplayed(vtkImageData* rgb8)
+{
+  int dims[3];
+  rgb8->GetDimensions(dims);
+  auto out = vtkSmartPointer<vtkImageData>::New();
+  out->DeepCopy(rgb8);
+  vtkUnsignedCharArray* in = vtkUnsignedCharArray::SafeDownCast(rgb8->GetPointData()->GetScalars());
+  vtkUnsignedCharArray* o = vtkUnsignedCharArray::SafeDownCast(out->GetPointData()->GetScalars());
+  const int nc = in->GetNumberOfComponents();
+  for (int j = 0; j < dims[1]; ++j)
+  {
+    const double sy = (j + 0.5) * (dims[1] - 1) / dims[1];
+    const int y0 = std::min(static_cast<int>(sy), dims[1] - 2);
+    const double wy = sy - y0;
+    for (int i = 0; i < dims[0]; ++i)
+    {
+      const double sx = (i + 0.5) * (dims[0] - 1) / dims[0];
+      const int x0 = std::min(static_cast<int>(sx), dims[0] - 2);
+      const double wx = sx - x0;
+      for (int c = 0; c < nc; ++c)
+      {
+        auto at = [&](int x, int y) { return double(in->GetValue(nc * (x + dims[0] * y) + c)); };
+        const double v = (1 - wy) * ((1 - wx) * at(x0, y0) + wx * at(x0 + 1, y0)) +
+          wy * ((1 - wx) * at(x0, y0 + 1) + wx * at(x0 + 1, y0 + 1));
+        o->SetValue(nc * (i + dims[0] * j) + c, static_cast<unsigned char>(v + 0.5));
+      }
+    }
+  }
+  return out;
+}
+
+inline vtkSmartPointer<vtkImageData> Capture(vtkRenderWindow* window)
+{
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->SetInputBufferTypeToRGB();
+  grab->ReadFrontBufferOff();
+  grab->Update();
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->DeepCopy(grab->GetOutput());
+  return image;
+}
+}
+
+#endif

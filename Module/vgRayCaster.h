@@ -94,6 +94,9 @@ struct RayCastSettings
   double UnitDistance = 1;        ///< the transfer function's opacity unit distance u, world units
   bool ExactOpacity = true;       ///< 1 - exp(-μΔs) (true) or μΔs
   bool SpaceLeaping = true;       ///< skip blocks that cannot contribute (lossless)
+  /// Pre-classification (trilinear only): classify the 8 voxels of the cell, then interpolate
+  /// their premultiplied colours, instead of interpolating the scalar and classifying it.
+  bool ClassifyBeforeInterpolation = false;
   /// Average intensity: only samples with a value in this closed range are averaged.
   double AverageRange[2] = { -std::numeric_limits<double>::infinity(),
     std::numeric_limits<double>::infinity() };
@@ -136,6 +139,7 @@ public:
     , Settings(settings)
     , Geometry(geometry)
     , NeedsGradient(settings.Shading.Enabled || settings.GradientOpacity.Enabled)
+    , PreClassify(settings.ClassifyBeforeInterpolation && settings.Linear)
   {
     const double span = settings.ScalarRange[1] - settings.ScalarRange[0];
     this->NormalisedScale = span > 0 ? 1.0 / span : 0.0;
@@ -265,6 +269,10 @@ private:
   VG_ALWAYS_INLINE bool Classify(const RaySegment& s, std::int64_t k, RGBA& rgba) const
   {
     const Vec3 p = s.IndexRay.Origin + this->SampleT(s, k) * s.IndexRay.Direction;
+    if (this->PreClassify)
+    {
+      return this->ClassifyCorners(s, k, p, rgba);
+    }
     const double value = this->Volume.Sample(p, this->Settings.Linear, s.Cache);
     double c;
     if (!this->Table.Coordinate(value, c))
@@ -286,6 +294,29 @@ private:
     if (this->NeedsGradient && rgba.A > 0.0f)
     {
       this->ApplyGradientTerms(rgba, p, value, s.ViewDirection);
+    }
+    return true;
+  }
+
+  /// Pre-classification of sample k at p: the cell's voxels classified one by one (a
+  /// non-finite voxel is transparent), their premultiplied colours interpolated.
+  bool ClassifyCorners(const RaySegment& s, std::int64_t k, const Vec3& p, RGBA& rgba) const
+  {
+    double w[3];
+    this->Volume.Cell(p, s.Cache, w);
+    const double length =
+      k + 1 < s.Count ? this->Settings.SampleDistance : s.Inside.Far - this->SampleT(s, k);
+    rgba = length < this->Settings.SampleDistance
+      ? this->Table.PreClassifiedPartialStepColor(
+          s.Cache.Corner, w, length / this->Settings.UnitDistance, this->Settings.ExactOpacity)
+      : this->Table.PreClassifiedStepColor(s.Cache.Corner, w);
+    if (this->NeedsGradient && rgba.A > 0.0f)
+    {
+      const double* c = s.Cache.Corner;
+      const double c00 = c[0] + w[0] * (c[1] - c[0]), c10 = c[2] + w[0] * (c[3] - c[2]);
+      const double c01 = c[4] + w[0] * (c[5] - c[4]), c11 = c[6] + w[0] * (c[7] - c[6]);
+      const double c0 = c00 + w[1] * (c10 - c00), c1 = c01 + w[1] * (c11 - c01);
+      this->ApplyGradientTerms(rgba, p, c0 + w[2] * (c1 - c0), s.ViewDirection);
     }
     return true;
   }
@@ -775,6 +806,7 @@ private:
   const RayCastSettings& Settings;
   const RayCastGeometry& Geometry;
   bool NeedsGradient;
+  bool PreClassify; ///< classify-then-interpolate (only differs from post for trilinear)
   double NormalisedScale; ///< 1 / (max - min) of the scalar range, 0 for a zero range
 };
 

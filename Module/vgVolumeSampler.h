@@ -98,8 +98,23 @@ public:
   /// As Trilinear(p), reusing the corners in `cache` when p lies in the same cell.
   VG_ALWAYS_INLINE double Trilinear(const Vec3& p, CellCache& cache) const
   {
-    std::int64_t base = 0;
     double w[3];
+    this->Cell(p, cache, w);
+    const double* c = cache.Corner;
+    const double c00 = c[0] + w[0] * (c[1] - c[0]);
+    const double c10 = c[2] + w[0] * (c[3] - c[2]);
+    const double c01 = c[4] + w[0] * (c[5] - c[4]);
+    const double c11 = c[6] + w[0] * (c[7] - c[6]);
+    const double c0 = c00 + w[1] * (c10 - c00);
+    const double c1 = c01 + w[1] * (c11 - c01);
+    return c0 + w[2] * (c1 - c0);
+  }
+
+  /// Loads the cell around p into `cache` (corner k = dx + 2dy + 4dz, reused when unchanged)
+  /// and returns p's weights in it, each in [0, 1]: what pre-classification interpolates with.
+  VG_ALWAYS_INLINE void Cell(const Vec3& p, CellCache& cache, double w[3]) const
+  {
+    std::int64_t base = 0;
     for (int a = 0; a < 3; ++a)
     {
       const std::int64_t i = ClampedCell(p[a], this->LastCell[a]);
@@ -117,14 +132,6 @@ public:
       }
       cache.Base = base;
     }
-    const double* c = cache.Corner;
-    const double c00 = c[0] + w[0] * (c[1] - c[0]);
-    const double c10 = c[2] + w[0] * (c[3] - c[2]);
-    const double c01 = c[4] + w[0] * (c[5] - c[4]);
-    const double c11 = c[6] + w[0] * (c[7] - c[6]);
-    const double c0 = c00 + w[1] * (c10 - c00);
-    const double c1 = c01 + w[1] * (c11 - c01);
-    return c0 + w[2] * (c1 - c0);
   }
 
   VG_ALWAYS_INLINE double Sample(const Vec3& p, bool linear) const

@@ -477,6 +477,7 @@ bool vtkVGRayCastMapper::CastRays(
   settings.FrontToBack = this->CompositeOrder == FRONT_TO_BACK;
   settings.TerminationOpacity = this->EarlyRayTerminationOpacity;
   settings.SpaceLeaping = this->SpaceLeaping;
+  settings.ClassifyBeforeInterpolation = this->ClassifyBeforeInterpolation;
   settings.AverageRange[0] = this->AverageIPScalarRange[0];
   settings.AverageRange[1] = this->AverageIPScalarRange[1];
   const double stepOverUnitDistance = ds / unitDistance;
@@ -740,6 +741,8 @@ void vtkVGRayCastMapper::PrintSelf(ostream& os, vtkIndent indent)
      << (this->CompositeOrder == FRONT_TO_BACK ? "FrontToBack" : "BackToFront") << "\n";
   os << indent << "OpacityModel: " << (this->OpacityModel == EXACT ? "Exact" : "Taylor") << "\n";
   os << indent << "SpaceLeaping: " << (this->SpaceLeaping ? "On" : "Off") << "\n";
+  os << indent << "ClassifyBeforeInterpolation: "
+     << (this->ClassifyBeforeInterpolation ? "On" : "Off") << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "LastRenderTimeInSeconds: " << this->LastRenderTimeInSeconds << "\n";
   os << indent << "LastSampleCount: " << this->LastSampleCount << "\n";

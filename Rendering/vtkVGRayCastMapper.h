@@ -11,10 +11,12 @@
  * distance in world units); the last, partial step of a ray is composited with its fractional
  * length.
  *
- * Classification is post-interpolative: the scalar is reconstructed (nearest or trilinear, from
- * the property's interpolation type) and then looked up in a table sampled from the property's
- * colour (RGB or gray) and scalar-opacity functions of component 0. The table is exact per
- * value for integer scalars whose range has at most 65536 values.
+ * Classification is post-interpolative by default: the scalar is reconstructed (nearest or
+ * trilinear, from the property's interpolation type) and then looked up in a table sampled from
+ * the property's colour (RGB or gray) and scalar-opacity functions of component 0; with
+ * SetClassifyBeforeInterpolation the voxels are classified first and their colours
+ * interpolated. The table is exact per value for integer scalars whose range has at most 65536
+ * values.
  *
  * Opacity: the transfer function's alpha a means "per ScalarOpacityUnitDistance u of ray", as
  * in VTK. The exact model gives a step of Δs the opacity 1 - (1 - a)^(Δs/u) = 1 - exp(-μΔs);
@@ -118,6 +120,20 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Pre-classification (off by default: post-classification). With trilinear interpolation,
+   * the 8 voxels around a sample are classified one by one (the same table the classification
+   * filters use) and their premultiplied colours are interpolated, instead of classifying the
+   * interpolated scalar. Post-classification resolves transfer-function features finer than a
+   * voxel; pre-classification never blends the colours of values the field does not hold (and
+   * a NaN voxel only darkens its own cell). With nearest interpolation both are the same.
+   */
+  vtkSetMacro(ClassifyBeforeInterpolation, bool);
+  vtkGetMacro(ClassifyBeforeInterpolation, bool);
+  vtkBooleanMacro(ClassifyBeforeInterpolation, bool);
+  ///@}
+
+  ///@{
   /** Worker threads (vtkSMPTools, STDThread backend); 0 (default) means all cores. */
   vtkSetClampMacro(NumberOfThreads, int, 0, 256);
   vtkGetMacro(NumberOfThreads, int);
@@ -155,6 +171,7 @@ protected:
   int OpacityModel = EXACT;
   int NumberOfThreads = 0;
   bool SpaceLeaping = true;
+  bool ClassifyBeforeInterpolation = false;
   double LastRenderTimeInSeconds = 0.0;
   vtkIdType LastSampleCount = 0;
 

@@ -18,6 +18,7 @@
 #include "vtkPointData.h"
 #include "vtkRenderer.h"
 #include "vtkUnsignedShortArray.h"
+#include <algorithm>
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
@@ -218,6 +219,61 @@ int main()
     RenderCentre(box, 0.3, 1.0, 0.3, true, true, r, al, vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND);
     Expect(std::abs(al - 0.3) < 1e-6 && std::abs(r - 0.3) < 1e-6,
       "MIP of a constant volume: alpha " + std::to_string(al) + " == a = 0.3");
+  }
+
+  {
+    // Pre- vs post-classification on a field of 0 and 1 layers, where only the value 0.5 (which
+    // no voxel holds) is visible: post-classification shows it between the layers, pre-
+    // classification (classify the voxels, then interpolate) must show nothing at all.
+    vtkNew<vtkImageData> layers;
+    layers->SetDimensions(9, 9, 9);
+    layers->AllocateScalars(VTK_FLOAT, 1);
+    auto* v = vtkFloatArray::SafeDownCast(layers->GetPointData()->GetScalars());
+    for (vtkIdType p = 0; p < 729; ++p)
+    {
+      v->SetValue(p, static_cast<float>((p / 81) % 2)); // alternating z layers
+    }
+    vtkNew<vtkColorTransferFunction> green;
+    green->AddRGBPoint(0, 0, 1, 0);
+    green->AddRGBPoint(1, 0, 1, 0);
+    vtkNew<vtkPiecewiseFunction> spike;
+    spike->AddPoint(0.0, 0.0);
+    spike->AddPoint(0.4, 0.0);
+    spike->AddPoint(0.5, 0.9);
+    spike->AddPoint(0.6, 0.0);
+    spike->AddPoint(1.0, 0.0);
+    vtkNew<vtkVolumeProperty> property;
+    property->SetColor(green);
+    property->SetScalarOpacity(spike);
+    property->SetInterpolationTypeToLinear();
+    vtkNew<vtkVGRayCastMapper> mapper;
+    mapper->SetInputData(layers);
+    mapper->SetSampleDistance(0.1);
+    vtkNew<vtkVolume> volume;
+    volume->SetMapper(mapper);
+    volume->SetProperty(property);
+    vtkNew<vtkRenderer> renderer;
+    renderer->AddVolume(volume);
+    vtkCamera* camera = renderer->GetActiveCamera();
+    camera->SetFocalPoint(4, 4, 4);
+    camera->SetPosition(4, 4, 40);
+    camera->SetClippingRange(1, 100);
+    vtkNew<vtkImageData> post, pre;
+    mapper->RenderToImage(renderer, volume, 21, 21, post);
+    mapper->ClassifyBeforeInterpolationOn();
+    mapper->RenderToImage(renderer, volume, 21, 21, pre);
+    const float* centre =
+      vtkFloatArray::SafeDownCast(post->GetPointData()->GetScalars())->GetPointer(0) + 4 * 220;
+    double preMax = 0;
+    auto* prePixels = vtkFloatArray::SafeDownCast(pre->GetPointData()->GetScalars());
+    for (vtkIdType t = 0; t < prePixels->GetNumberOfValues(); ++t)
+    {
+      preMax = std::max(preMax, static_cast<double>(prePixels->GetValue(t)));
+    }
+    Expect(centre[1] > 0.5 && centre[3] > 0.5,
+      "post-classification shows the interpolated value 0.5 (green " + std::to_string(centre[1]) +
+        ")");
+    Expect(preMax == 0.0, "pre-classification shows nothing (max " + std::to_string(preMax) + ")");
   }
 
   std::cout << (failures ? "FAILED" : "passed") << "\n";

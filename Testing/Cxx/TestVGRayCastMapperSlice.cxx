@@ -94,6 +94,19 @@ int main(int argc, char* argv[])
     "space leaping skips samples (" + std::to_string(samples) + " < " +
       std::to_string(mapper->GetLastSampleCount()) + ")");
   mapper->SpaceLeapingOn();
+  {
+    // The same for pre-classification (classify the cell's voxels, then interpolate).
+    vtkNew<vtkImageData> preOn, preOff;
+    mapper->ClassifyBeforeInterpolationOn();
+    mapper->RenderToImage(renderer, volume, w, h, preOn);
+    mapper->SpaceLeapingOff();
+    mapper->RenderToImage(renderer, volume, w, h, preOff);
+    expect(MaxDifference(preOn, preOff) == 0.0,
+      "pre-classification: space leaping on and off bit-identical");
+    expect(vgtest::MaxAbs(preOn) > 0.1, "pre-classification renders");
+    mapper->SpaceLeapingOn();
+    mapper->ClassifyBeforeInterpolationOff();
+  }
 
   vtkNew<vtkImageData> backToFront;
   mapper->SetCompositeOrderToBackToFront();

@@ -38,6 +38,39 @@ inline void CompositeBackToFront(RGBA& dst, const RGBA& src)
 }
 
 /**
+ * A ray's running pixel, accumulated in double: samples stay float (table precision), but the
+ * sum over 10⁵–10⁶ steps of a tiny sample distance keeps its accuracy (in float, 10⁶ steps of
+ * α ≈ 1e-6 drift by ~4e-4; in double by < 1e-9).
+ */
+struct AccumulatedRGBA
+{
+  double R = 0, G = 0, B = 0, A = 0;
+  RGBA ToFloat() const
+  {
+    return RGBA{ static_cast<float>(this->R), static_cast<float>(this->G),
+      static_cast<float>(this->B), static_cast<float>(this->A) };
+  }
+};
+
+inline void CompositeFrontToBack(AccumulatedRGBA& dst, const RGBA& src)
+{
+  const double transparency = 1.0 - dst.A;
+  dst.R += transparency * src.R;
+  dst.G += transparency * src.G;
+  dst.B += transparency * src.B;
+  dst.A += transparency * src.A;
+}
+
+inline void CompositeBackToFront(AccumulatedRGBA& dst, const RGBA& src)
+{
+  const double transparency = 1.0 - src.A;
+  dst.R = src.R + transparency * dst.R;
+  dst.G = src.G + transparency * dst.G;
+  dst.B = src.B + transparency * dst.B;
+  dst.A = src.A + transparency * dst.A;
+}
+
+/**
  * Composites samples[0] (nearest) to samples[n - 1], stopping right after the sample that brings
  * the accumulated A to terminationOpacity or above. A threshold >= 1 (or NaN) disables early
  * termination. Everything left out is weighted by at most 1 - A <= 1 - terminationOpacity, so for

@@ -394,7 +394,7 @@ private:
 
   RGBA FrontToBack(const RaySegment& s, std::int64_t& samples, RayScratch& scratch) const
   {
-    RGBA pixel{ 0.f, 0.f, 0.f, 0.f };
+    AccumulatedRGBA pixel;
     const double threshold = this->Settings.TerminationOpacity;
     this->Walk(
       s, [this](std::int64_t id) { return this->EmptyBlock(id); },
@@ -405,7 +405,7 @@ private:
           RGBA rgba;
           if (this->Classify(s, k, rgba))
           {
-            if (pixel.A == 0.0f && rgba.A > 0.0f)
+            if (pixel.A == 0.0 && rgba.A > 0.0f)
             {
               scratch.HitT = this->SampleT(s, k);
             }
@@ -418,7 +418,7 @@ private:
         }
         return true;
       });
-    return pixel;
+    return pixel.ToFloat();
   }
 
   RGBA BackToFront(const RaySegment& s, std::int64_t& samples, RayScratch& scratch) const
@@ -430,7 +430,7 @@ private:
         scratch.Ranges.emplace_back(k0, k1);
         return true;
       });
-    RGBA pixel{ 0.f, 0.f, 0.f, 0.f };
+    AccumulatedRGBA pixel;
     for (auto range = scratch.Ranges.rbegin(); range != scratch.Ranges.rend(); ++range)
     {
       for (std::int64_t k = range->second - 1; k >= range->first; --k)
@@ -447,7 +447,7 @@ private:
         }
       }
     }
-    return pixel;
+    return pixel.ToFloat();
   }
 
   /**
@@ -586,11 +586,11 @@ private:
    */
   RGBA Isosurface(const RaySegment& s, std::int64_t& samples, RayScratch& scratch) const
   {
-    RGBA pixel{ 0.f, 0.f, 0.f, 0.f };
+    AccumulatedRGBA pixel;
     const std::vector<double>& iso = this->Settings.IsoValues;
     if (iso.empty())
     {
-      return pixel;
+      return pixel.ToFloat();
     }
     const double threshold = this->Settings.TerminationOpacity;
     bool havePrevious = false;
@@ -726,7 +726,7 @@ private:
         }
         return !done;
       });
-    return pixel;
+    return pixel.ToFloat();
   }
 
   /// The t in [ta, tb] where the reconstructed field crosses v (fa - v and fb - v of opposite

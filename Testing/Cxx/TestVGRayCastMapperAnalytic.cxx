@@ -49,7 +49,7 @@ struct Box
 // pixel's ray runs through the box's centre line) and returns the centre pixel's R and A.
 void RenderCentre(const Box& box, double a, double u, double ds, bool exact, bool parallel,
   double& red, double& alpha, int blendMode = vtkVolumeMapper::COMPOSITE_BLEND,
-  double* depth = nullptr)
+  double* depth = nullptr, int pixels = 31)
 {
   vtkNew<vtkImageData> image;
   image->SetDimensions(box.Dims);
@@ -103,9 +103,9 @@ void RenderCentre(const Box& box, double a, double u, double ds, bool exact, boo
   camera->SetParallelScale(0.6 * (bounds[3] - bounds[2]));
   camera->SetClippingRange(1, 500);
   vtkNew<vtkImageData> out;
-  mapper->RenderToImage(renderer, volume, 31, 31, out);
+  mapper->RenderToImage(renderer, volume, pixels, pixels, out);
   const float* rgba = vtkFloatArray::SafeDownCast(out->GetPointData()->GetScalars())->GetPointer(0);
-  const std::size_t centre = 4 * (15 * 31 + 15);
+  const std::size_t centre = 4 * static_cast<std::size_t>((pixels / 2) * pixels + pixels / 2);
   red = rgba[centre];
   alpha = rgba[centre + 3];
   if (depth)
@@ -193,6 +193,24 @@ int main()
     const double expected = ExactComposite(a, u, 20.0);
     Expect(std::abs(al - expected) < tolerance,
       "volume transform: alpha " + std::to_string(al) + " == " + std::to_string(expected));
+  }
+
+  // Sample distance → 0: 10⁵ and 10⁶ steps along the chord. The pixel is accumulated in double,
+  // so transmittance stays exact to the float output (a float accumulator drifted by 4e-4 at
+  // 10⁶ steps); X-ray sums are compensated (below).
+  for (double ds : { 1e-4, 1e-5 })
+  {
+    Box box;
+    double r, al;
+    RenderCentre(box, a, u, ds, true, true, r, al, vtkVolumeMapper::COMPOSITE_BLEND, nullptr, 3);
+    const double expected = ExactComposite(a, u, 10.0);
+    Expect(std::abs(al - expected) < 2e-7,
+      "composite with " + std::to_string(static_cast<long>(10.0 / ds)) + " steps: error " +
+        std::to_string(al - expected));
+    RenderCentre(box, 0.01, 1.0, ds, true, true, r, al, vtkVolumeMapper::ADDITIVE_BLEND, nullptr, 3);
+    Expect(std::abs(r - 0.1) < 2e-7,
+      "additive with " + std::to_string(static_cast<long>(10.0 / ds)) + " steps: error " +
+        std::to_string(r - 0.1));
   }
 
   // X-ray (ADDITIVE, VTK's meaning): Σ a/u · ℓ · ŝ; a constant volume normalises to ŝ = 1, so

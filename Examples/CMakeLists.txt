@@ -6,3 +6,12 @@ target_link_libraries(vgDemo PRIVATE
   VTK::RenderingVolume VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
 target_compile_options(vgDemo PRIVATE -Wall -Wextra)
 vtk_module_autoinit(TARGETS vgDemo MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
+
+# vgSpeed: the ray caster against VTK's CPU and GPU mappers, same scenes, one run (./vg speed).
+add_executable(vgSpeed Cxx/vgSpeed.cxx)
+target_link_libraries(vgSpeed PRIVATE
+  VolumeGraphics::VolumeGraphics
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem VTK::IOImage VTK::ImagingCore
+  VTK::RenderingCore VTK::RenderingVolume VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
+target_compile_options(vgSpeed PRIVATE -Wall -Wextra)
+vtk_module_autoinit(TARGETS vgSpeed MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)

@@ -10,6 +10,8 @@ add_library(vg_core STATIC
   vgRayBox.h
   vgRayGeneration.cxx
   vgRayGeneration.h
+  vgTransferTable.cxx
+  vgTransferTable.h
   vgTypes.h)
 
 set_target_properties(vg_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

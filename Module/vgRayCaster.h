@@ -22,6 +22,7 @@
 #include "vgTypes.h"
 #include "vgVolumeSampler.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -114,8 +115,56 @@ struct RayCastGeometry
 {
   glm::dmat4 WorldToIndex{ 1.0 };
   glm::dmat3 WorldToIndexLinear{ 1.0 };
+  /// The part of the index box rays traverse: [0, dims-1]³, or a cropping sub-volume.
+  Vec3 BoxMin{ 0.0 };
   Vec3 BoxMax{ 0.0 };
+  /// Clipping planes in world space, (n, d): the half-space n·x + d >= 0 is kept. Each narrows
+  /// every ray's interval exactly (no per-sample test).
+  std::vector<glm::dvec4> ClipPlanes;
+  /// General cropping (vtkVolumeMapper's 27 regions): region (i, j, k) of the index-space planes
+  /// CropPlanes (x0, x1, y0, y1, z0, z1) is visible when bit i + 3j + 9k of CropFlags is set;
+  /// samples in hidden regions are empty space.
+  bool CropRegions = false;
+  double CropPlanes[6] = { 0, 0, 0, 0, 0, 0 };
+  int CropFlags = 0;
+
+  /// True when p (index space) lies in a hidden cropping region.
+  VG_ALWAYS_INLINE bool Cropped(const Vec3& p) const
+  {
+    if (!this->CropRegions)
+    {
+      return false;
+    }
+    int region = 0, weight = 1;
+    for (int a = 0; a < 3; ++a, weight *= 3)
+    {
+      region += weight * (p[a] < this->CropPlanes[2 * a] ? 0 : (p[a] > this->CropPlanes[2 * a + 1] ? 2 : 1));
+    }
+    return ((this->CropFlags >> region) & 1) == 0;
+  }
 };
+
+/// Restricts [near, far] to the part of the ray o + t d (world) where n·x + d_plane >= 0.
+inline Interval ClipByPlane(const Ray& ray, const glm::dvec4& plane, Interval range)
+{
+  const Vec3 n(plane);
+  const double start = glm::dot(n, ray.Origin) + plane.w; // value at t = 0
+  const double rate = glm::dot(n, ray.Direction);
+  if (rate == 0)
+  {
+    return start >= 0 ? range : Interval::Empty();
+  }
+  const double t = -start / rate;
+  if (rate > 0)
+  {
+    range.Near = std::max(range.Near, t);
+  }
+  else
+  {
+    range.Far = std::min(range.Far, t);
+  }
+  return range;
+}
 
 /// Per-thread scratch space (back-to-front compositing keeps a ray's sample ranges).
 struct RayScratch
@@ -156,8 +205,14 @@ public:
     // The affine map keeps t: index point = WorldToIndex(origin) + t · L(direction).
     const Ray ray{ Vec3(this->Geometry.WorldToIndex * glm::dvec4(worldRay.Origin, 1.0)),
       this->Geometry.WorldToIndexLinear * worldRay.Direction };
-    const Interval inside =
-      IntersectRayBox(ray, Vec3(0.0), this->Geometry.BoxMax, clip.Near, clip.Far);
+    Interval range = clip;
+    for (const glm::dvec4& plane : this->Geometry.ClipPlanes)
+    {
+      range = ClipByPlane(worldRay, plane, range);
+    }
+    const Interval inside = range.IsEmpty()
+      ? range
+      : IntersectRayBox(ray, this->Geometry.BoxMin, this->Geometry.BoxMax, range.Near, range.Far);
     const RGBA empty{ 0.f, 0.f, 0.f, 0.f };
     scratch.HitT = std::numeric_limits<double>::quiet_NaN();
     if (inside.IsEmpty())
@@ -208,6 +263,10 @@ private:
   VG_ALWAYS_INLINE double Scalar(const RaySegment& s, std::int64_t k) const
   {
     const Vec3 p = s.IndexRay.Origin + this->SampleT(s, k) * s.IndexRay.Direction;
+    if (this->Geometry.Cropped(p))
+    {
+      return std::numeric_limits<double>::quiet_NaN(); // cropped away: empty
+    }
     return this->Volume.Sample(p, this->Settings.Linear, s.Cache);
   }
 
@@ -269,6 +328,10 @@ private:
   VG_ALWAYS_INLINE bool Classify(const RaySegment& s, std::int64_t k, RGBA& rgba) const
   {
     const Vec3 p = s.IndexRay.Origin + this->SampleT(s, k) * s.IndexRay.Direction;
+    if (this->Geometry.Cropped(p))
+    {
+      return false;
+    }
     if (this->PreClassify)
     {
       return this->ClassifyCorners(s, k, p, rgba);
@@ -637,7 +700,8 @@ private:
       ++samples;
       const double t = this->SampleT(s, k);
       const Vec3 p = s.IndexRay.Origin + t * s.IndexRay.Direction;
-      const double f = this->Volume.Sample(p, this->Settings.Linear, s.Cache);
+      const double f = this->Geometry.Cropped(p) ? std::numeric_limits<double>::quiet_NaN()
+                                                 : this->Volume.Sample(p, this->Settings.Linear, s.Cache);
       double lo = f, hi = f;
       if (this->Settings.Linear)
       {

@@ -115,6 +115,16 @@ Ray RayGenerator::NDCRay(double xNDC, double yNDC, Interval* clipRange) const
   return Ray{ nearWorld, glm::normalize(direction) };
 }
 
+double RayGenerator::DistanceAtDepth(int i, int j, double depth) const
+{
+  const double x = 2.0 * (i + 0.5) / this->Width - 1.0;
+  const double y = 2.0 * (j + 0.5) / this->Height - 1.0;
+  const glm::dmat4& m = this->InverseViewProjection;
+  const glm::dvec4 nearH = m * glm::dvec4(x, y, -1.0, 1.0);
+  const glm::dvec4 atH = m * glm::dvec4(x, y, 2.0 * depth - 1.0, 1.0);
+  return glm::length(Vec3(atH) / atH.w - Vec3(nearH) / nearH.w);
+}
+
 double RayGenerator::DepthOfPoint(const Vec3& world) const
 {
   const glm::dvec4 clip = this->ViewProjection * glm::dvec4(world, 1.0);

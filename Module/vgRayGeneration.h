@@ -63,6 +63,10 @@ public:
   /// As PixelRay, for any NDC (x, y), e.g. to supersample within a pixel.
   Ray NDCRay(double xNDC, double yNDC, Interval* clipRange) const;
 
+  /// Distance along PixelRay(i, j) from its origin to the point at window depth `depth` (what
+  /// a depth buffer stores): where opaque geometry stops the ray.
+  double DistanceAtDepth(int i, int j, double depth) const;
+
   /// Window depth in [0, 1] of a world point ((z_ndc + 1) / 2, OpenGL convention): near plane
   /// → 0, far plane → 1. Used to intermix with opaque geometry's depth buffer.
   double DepthOfPoint(const Vec3& world) const;

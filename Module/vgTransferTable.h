@@ -37,15 +37,10 @@ struct StraightRGBA
 /// 0.5 / 255 per channel.
 inline unsigned char UnitToByte(double v)
 {
-  if (!(v > 0.0))
-  {
-    return 0;
-  }
-  if (v >= 1.0)
-  {
-    return 255;
-  }
-  return static_cast<unsigned char>(v * 255.0 + 0.5);
+  // Branch-free (max/min instructions): a NaN fails the comparison and becomes 0.
+  const double positive = v > 0.0 ? v : 0.0;
+  const double unit = positive < 1.0 ? positive : 1.0;
+  return static_cast<unsigned char>(unit * 255.0 + 0.5);
 }
 
 /**
@@ -55,35 +50,41 @@ inline unsigned char UnitToByte(double v)
  * there; between entries the error is that of linear interpolation of the transfer function
  * (zero where it is piecewise linear between entries).
  *
- * Scalars outside [ScalarMin, ScalarMax] clamp to the end entries, unless an out-of-range entry
- * was set with SetBelowRangeEntry / SetAboveRangeEntry: then every scalar below (above) the
- * table's range gets that entry exactly, never interpolated with an in-range one. That is how a
- * table over the part of the data range where the functions have nodes stays exact across the
- * jump a VTK function with Clamping off makes at its first and last node.
+ * Scalars outside [ScalarMin, ScalarMax] clamp to the value at the nearer end, unless an
+ * out-of-range entry was set with SetBelowRangeEntry / SetAboveRangeEntry: then every scalar below
+ * (above) the table's range gets that entry exactly, never interpolated with an in-range one.
+ * Likewise a scalar exactly equal to ScalarMin (ScalarMax) gets the entry set with
+ * SetAtMinimumEntry (SetAtMaximumEntry), if any, instead of entry 0 (N-1). That is how a table over
+ * the part of the data range where the functions have nodes stays exact across the jump a VTK
+ * function with Clamping off makes at its first and last node — vtkPiecewiseFunction even returns 0
+ * *at* its first node then, while the colour function returns the node's colour there.
  */
 class TransferTable
 {
 public:
   /// Resizes to n entries over [scalarMin, scalarMax] (n == 1 or scalarMin == scalarMax: one
-  /// entry that every finite in-range scalar maps to) and forgets the out-of-range entries.
-  /// Entries are filled with SetEntry.
+  /// entry that every finite in-range scalar maps to) and forgets the out-of-range and end
+  /// entries. Entries are filled with SetEntry.
   void Resize(std::size_t n, double scalarMin, double scalarMax)
   {
     n = n < 1 ? 1 : n;
-    // Layout: [below-range, entry 0 … entry n-1, above-range].
-    this->Entries.assign(n + 2, Entry{});
+    // Layout: [below-range, at-minimum, entry 0 … entry n-1, at-maximum, above-range], so the
+    // coordinate is monotone in the scalar.
+    this->Entries.assign(n + 4, Entry{});
     this->ScalarMin = scalarMin;
     this->ScalarMax = scalarMax;
     const double span = scalarMax - scalarMin;
     this->IndexPerScalar = (n > 1 && span > 0) ? static_cast<double>(n - 1) / span : 0.0;
     this->HasBelow = false;
     this->HasAbove = false;
+    this->HasAtMin = false;
+    this->HasAtMax = false;
   }
 
-  /// The number of in-range entries N (the out-of-range entries are not counted).
+  /// The number of in-range entries N (the out-of-range and end entries are not counted).
   std::size_t GetSize() const
   {
-    return this->Entries.size() - 2;
+    return this->Entries.size() - 4;
   }
   double GetScalarMin() const
   {
@@ -114,7 +115,7 @@ public:
   /// ray" as vtkVolumeProperty's ScalarOpacityUnitDistance. e in [0, N).
   void SetEntry(std::size_t e, double r, double g, double b, double unitOpacity)
   {
-    Fill(this->Entries[e + 1], r, g, b, unitOpacity);
+    Fill(this->Entries[e + 2], r, g, b, unitOpacity);
   }
   /// The entry every scalar < ScalarMin gets (instead of entry 0).
   void SetBelowRangeEntry(double r, double g, double b, double unitOpacity)
@@ -127,6 +128,19 @@ public:
   {
     Fill(this->Entries.back(), r, g, b, unitOpacity);
     this->HasAbove = true;
+  }
+  /// The entry a scalar exactly equal to ScalarMin gets (instead of entry 0, which then holds
+  /// the function's limit from inside the range).
+  void SetAtMinimumEntry(double r, double g, double b, double unitOpacity)
+  {
+    Fill(this->Entries[1], r, g, b, unitOpacity);
+    this->HasAtMin = true;
+  }
+  /// The entry a scalar exactly equal to ScalarMax gets (instead of entry N-1).
+  void SetAtMaximumEntry(double r, double g, double b, double unitOpacity)
+  {
+    Fill(this->Entries[this->Entries.size() - 2], r, g, b, unitOpacity);
+    this->HasAtMax = true;
   }
   bool HasBelowRangeEntry() const
   {
@@ -151,9 +165,10 @@ public:
 
   /**
    * The table coordinate of a scalar, for StepColor, PartialStepColor and Classify; treat it as
-   * opaque (in-range scalars map to [1, N], the out-of-range entries are 0 and N+1). Returns
-   * false for a non-finite scalar (NaN or ±Inf): the caller treats such a sample as empty, so
-   * no NaN ever reaches an index computation.
+   * opaque, but it is monotone in the scalar (in-range scalars map to [2, N+1]; below-range 0,
+   * at-minimum 1, at-maximum N+2, above-range N+3). Returns false for a non-finite scalar (NaN
+   * or ±Inf): the caller treats such a sample as empty, so no NaN ever reaches an index
+   * computation.
    */
   VG_ALWAYS_INLINE bool Coordinate(double scalar, double& coordinate) const
   {
@@ -161,19 +176,23 @@ public:
     {
       return false;
     }
-    const double last = static_cast<double>(this->GetSize());
-    if (scalar < this->ScalarMin)
+    const double first = 2.0;
+    const double last = static_cast<double>(this->Entries.size() - 3); // entry N-1
+    if (scalar <= this->ScalarMin)
     {
-      coordinate = this->HasBelow ? 0.0 : 1.0;
+      // Without a below-range entry a scalar clamps to the value at ScalarMin (monotone).
+      const double atMin = this->HasAtMin ? 1.0 : first;
+      coordinate = scalar < this->ScalarMin && this->HasBelow ? 0.0 : atMin;
       return true;
     }
-    if (scalar > this->ScalarMax)
+    if (scalar >= this->ScalarMax)
     {
-      coordinate = this->HasAbove ? last + 1.0 : last;
+      const double atMax = this->HasAtMax ? last + 1.0 : last;
+      coordinate = scalar > this->ScalarMax && this->HasAbove ? last + 2.0 : atMax;
       return true;
     }
     // The clamp absorbs rounding of (scalar - min) * (N - 1) / span a few ulps past N - 1.
-    const double c = 1.0 + (scalar - this->ScalarMin) * this->IndexPerScalar;
+    const double c = first + (scalar - this->ScalarMin) * this->IndexPerScalar;
     coordinate = c < last ? c : last;
     return true;
   }
@@ -218,9 +237,9 @@ public:
    */
   StraightRGBA Classify(double c) const
   {
-    const double f = std::floor(c);
-    std::size_t e0 = static_cast<std::size_t>(f);
-    double w = c - f;
+    // c >= 0 (from Coordinate): truncation is floor, without a libm call.
+    std::size_t e0 = static_cast<std::size_t>(c);
+    double w = c - static_cast<double>(e0);
     if (e0 + 1 >= this->Entries.size())
     {
       e0 = this->Entries.size() - 1;
@@ -229,7 +248,8 @@ public:
     const Entry& a = this->Entries[e0];
     const Entry& b = this->Entries[e0 + (w > 0.0 ? 1 : 0)];
     return StraightRGBA{ a.R + w * (static_cast<double>(b.R) - a.R),
-      a.G + w * (static_cast<double>(b.G) - a.G), a.B + w * (static_cast<double>(b.B) - a.B),
+      a.G + w * (static_cast<double>(b.G) - a.G),
+      a.B + w * (static_cast<double>(b.B) - a.B),
       a.UnitOpacity + w * (b.UnitOpacity - a.UnitOpacity) };
   }
 
@@ -265,8 +285,10 @@ public:
 
   /// As PreClassifiedStepColor, for a partial step of stepOverUnitDistance (PartialStepColor
   /// per voxel, then interpolated).
-  RGBA PreClassifiedPartialStepColor(
-    const double corners[8], const double w[3], double stepOverUnitDistance, bool exact) const
+  RGBA PreClassifiedPartialStepColor(const double corners[8],
+    const double w[3],
+    double stepOverUnitDistance,
+    bool exact) const
   {
     RGBA classified[8];
     for (int k = 0; k < 8; ++k)
@@ -286,9 +308,11 @@ public:
     const float wx = static_cast<float>(w[0]);
     const float wy = static_cast<float>(w[1]);
     const float wz = static_cast<float>(w[2]);
-    auto lerp = [](const RGBA& a, const RGBA& b, float t) {
-      return RGBA{ a.R + t * (b.R - a.R), a.G + t * (b.G - a.G), a.B + t * (b.B - a.B),
-        a.A + t * (b.A - a.A) };
+    auto lerp = [](const RGBA& a, const RGBA& b, float t)
+    {
+      return RGBA{
+        a.R + t * (b.R - a.R), a.G + t * (b.G - a.G), a.B + t * (b.B - a.B), a.A + t * (b.A - a.A)
+      };
     };
     const RGBA x00 = lerp(corners[0], corners[1], wx);
     const RGBA x10 = lerp(corners[2], corners[3], wx);
@@ -359,12 +383,14 @@ private:
     }
   }
 
-  std::vector<Entry> Entries = std::vector<Entry>(3);
+  std::vector<Entry> Entries = std::vector<Entry>(5);
   double ScalarMin = 0;
   double ScalarMax = 0;
   double IndexPerScalar = 0;
   bool HasBelow = false;
   bool HasAbove = false;
+  bool HasAtMin = false;
+  bool HasAtMax = false;
 };
 
 /**
@@ -413,7 +439,9 @@ struct TableReport
  *   MaximumError is measured at every entry.
  * - otherwise: entries over the part of dataRange inside constantOutside, and out-of-range
  *   entries f(dataRange[0]) / f(dataRange[1]) for the constant parts, so the jump of a function
- *   with Clamping off is exact. Starting from options.InitialCells cells, the cell count doubles
+ *   with Clamping off is exact; the two end entries hold f just inside the range and the exact
+ *   ends get f there (SetAtMinimumEntry / SetAtMaximumEntry), so a jump right at an end node is
+ *   exact on both sides too. Starting from options.InitialCells cells, the cell count doubles
  *   (each new size puts an entry on every previous cell midpoint, reusing every evaluation)
  *   until the maximum error — measured at every cell midpoint, at every point of checkPoints
  *   inside the range (the functions' nodes and segment midpoints) and at both ends of the data

@@ -19,6 +19,8 @@
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
 #include "vtkPiecewiseFunction.h"
+#include "vtkPlane.h"
+#include "vtkPlaneCollection.h"
 #include "vtkPointData.h"
 #include "vtkRayCastImageDisplayHelper.h"
 #include "vtkRenderWindow.h"
@@ -97,6 +99,7 @@ struct FrameSetup
   std::int64_t Dims[3] = { 0, 0, 0 };
   const vg::TransferTable* Table = nullptr;
   const vg::BlockGrid* Blocks = nullptr;
+  const float* DepthLimit = nullptr; ///< window depth per pixel of opaque geometry, or null
 };
 
 /// Casts the rays of whole tiles through the kernel; one scratch buffer per tile range.
@@ -129,6 +132,15 @@ struct TileCaster
         {
           vg::Interval clip;
           const vg::Ray ray = f.Rays.PixelRay(i, j, &clip);
+          if (f.DepthLimit)
+          {
+            // Opaque geometry already in the depth buffer stops the ray there.
+            const float d = f.DepthLimit[static_cast<std::size_t>(j) * width + i];
+            if (d < 1.0f)
+            {
+              clip.Far = std::min(clip.Far, f.Rays.DistanceAtDepth(i, j, d));
+            }
+          }
           const vg::RGBA pixel = caster.Cast(ray, clip, samples, scratch);
           const std::size_t index = static_cast<std::size_t>(j) * width + i;
           float* out = this->Image + 4 * index;
@@ -303,6 +315,7 @@ struct vtkVGRayCastMapper::Internals
   unsigned long BlocksTableVersion = ~0ul; // the table version the empty flags were made for
   std::vector<unsigned char> Display; // RGBA8 copy of the image for the display helper
   std::vector<float> Image;
+  std::vector<float> DepthBuffer; // the window's depth buffer over the viewport (Render path)
 };
 
 //------------------------------------------------------------------------------
@@ -326,8 +339,8 @@ vtkVGRayCastMapper::~vtkVGRayCastMapper()
 }
 
 //------------------------------------------------------------------------------
-bool vtkVGRayCastMapper::CastRays(
-  vtkRenderer* ren, vtkVolume* vol, int width, int height, double aspect, float* rgba, float* depth)
+bool vtkVGRayCastMapper::CastRays(vtkRenderer* ren, vtkVolume* vol, int width, int height,
+  double aspect, float* rgba, float* depth, const float* depthLimit)
 {
   if (!ren || !vol)
   {
@@ -452,6 +465,49 @@ bool vtkVGRayCastMapper::CastRays(
   {
     frame.Dims[a] = dims[a];
     frame.Geometry.BoxMax[a] = dims[a] - 1;
+  }
+  if (this->Cropping)
+  {
+    // Cropping planes are in the data's physical coordinates; along each index axis they map
+    // to index (plane - origin) / spacing (exact for an identity direction matrix).
+    const double* origin = input->GetOrigin();
+    const double* spacing = input->GetSpacing();
+    double planes[6];
+    for (int a = 0; a < 3; ++a)
+    {
+      double lo = (this->CroppingRegionPlanes[2 * a] - origin[a]) / spacing[a];
+      double hi = (this->CroppingRegionPlanes[2 * a + 1] - origin[a]) / spacing[a];
+      planes[2 * a] = std::min(lo, hi);
+      planes[2 * a + 1] = std::max(lo, hi);
+    }
+    if (this->CroppingRegionFlags == VTK_CROP_SUBVOLUME)
+    {
+      // The common case: one box, intersected exactly with every ray.
+      for (int a = 0; a < 3; ++a)
+      {
+        frame.Geometry.BoxMin[a] = std::max(planes[2 * a], 0.0);
+        frame.Geometry.BoxMax[a] = std::min(planes[2 * a + 1], static_cast<double>(dims[a] - 1));
+      }
+    }
+    else
+    {
+      frame.Geometry.CropRegions = true;
+      std::copy(planes, planes + 6, frame.Geometry.CropPlanes);
+      frame.Geometry.CropFlags = this->CroppingRegionFlags;
+    }
+  }
+  if (this->ClippingPlanes)
+  {
+    // vtkPlane: the half-space normal·(x - origin) >= 0 is kept, as for VTK's mappers.
+    vtkCollectionSimpleIterator it;
+    this->ClippingPlanes->InitTraversal(it);
+    while (vtkPlane* plane = this->ClippingPlanes->GetNextPlane(it))
+    {
+      const double* n = plane->GetNormal();
+      const double* o = plane->GetOrigin();
+      frame.Geometry.ClipPlanes.emplace_back(
+        n[0], n[1], n[2], -(n[0] * o[0] + n[1] * o[1] + n[2] * o[2]));
+    }
   }
 
   // World-space sample distance; 0 means half the smallest world-space voxel edge.
@@ -620,6 +676,7 @@ bool vtkVGRayCastMapper::CastRays(
   vtkMatrix4x4* viewProjection = camera->GetCompositeProjectionTransformMatrix(aspect, -1, 1);
   frame.Rays = vg::RayGenerator::FromInverseViewProjection(
     glm::inverse(ToGlm(viewProjection)), width, height);
+  frame.DepthLimit = depthLimit;
 
   std::atomic<vtkIdType> samples{ 0 };
   CastWorker worker;
@@ -667,7 +724,7 @@ int vtkVGRayCastMapper::RenderToImage(
   this->LastSampleCount = 0;
   const bool ok = this->CastRays(ren, vol, width, height,
     static_cast<double>(width) / static_cast<double>(height), pixels->GetPointer(0),
-    depth->GetPointer(0));
+    depth->GetPointer(0), nullptr);
   timer->StopTimer();
   this->LastRenderTimeInSeconds = timer->GetElapsedTime();
   if (!ok)
@@ -700,8 +757,17 @@ void vtkVGRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   vtkNew<vtkTimerLog> timer;
   timer->StartTimer();
   this->LastSampleCount = 0;
+  // Opaque geometry is drawn before volumes: its depth buffer stops the rays (intermixing).
+  in.DepthBuffer.resize(pixels);
+  const float* depthLimit = nullptr;
+  if (ren->GetRenderWindow() &&
+    ren->GetRenderWindow()->GetZbufferData(origin[0], origin[1], origin[0] + size[0] - 1,
+      origin[1] + size[1] - 1, in.DepthBuffer.data()) == VTK_OK)
+  {
+    depthLimit = in.DepthBuffer.data();
+  }
   const bool ok = this->CastRays(ren, vol, size[0], size[1], ren->GetTiledAspectRatio(),
-    in.Image.data(), nullptr);
+    in.Image.data(), nullptr, depthLimit);
   timer->StopTimer();
   this->LastRenderTimeInSeconds = timer->GetElapsedTime();
   if (!ok)
@@ -717,8 +783,27 @@ void vtkVGRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   int inUse[2] = { size[0], size[1] };
   int imageOrigin[2] = { 0, 0 };
+  // Draw the image at the depth of the volume's nearest bounding-box corner: rays already
+  // stopped at opaque geometry, so the image must pass the depth test wherever that geometry
+  // lies inside or behind the volume (the helper's default, the volume's centre, would hide
+  // the part in front of geometry that cuts through it).
+  double bounds[6];
+  vol->GetBounds(bounds);
+  vtkMatrix4x4* viewProjection =
+    ren->GetActiveCamera()->GetCompositeProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1, 1);
+  double nearest = 1.0;
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    const double p[4] = { bounds[corner & 1], bounds[2 + ((corner >> 1) & 1)],
+      bounds[4 + ((corner >> 2) & 1)], 1.0 };
+    double q[4];
+    viewProjection->MultiplyPoint(p, q);
+    const double depth = q[3] > 0 ? 0.5 * (q[2] / q[3] + 1.0) : 0.0;
+    nearest = std::min(nearest, depth);
+  }
+  const float requestedDepth = static_cast<float>(std::min(std::max(nearest, 1e-6), 1.0));
   this->ImageDisplayHelper->RenderTexture(
-    vol, ren, size, size, inUse, imageOrigin, -1.0f, in.Display.data());
+    vol, ren, size, size, inUse, imageOrigin, requestedDepth, in.Display.data());
 }
 
 //------------------------------------------------------------------------------

@@ -36,8 +36,13 @@
  * add nothing to the ray. Everything that is not supported yet (ISOSURFACE, multi-component
  * scalars) is refused with an error and a blank image.
  *
+ * Cropping (vtkVolumeMapper's regions: the sub-volume exactly per ray, any other region
+ * combination per sample) and clipping planes (the half-space normal·(x - origin) >= 0 is kept,
+ * each plane narrowing every ray's interval exactly) are honoured.
+ *
  * RenderToImage() renders into a vtkImageData without OpenGL; Render() runs the same code at
- * the renderer's size and draws the result through vtkRayCastImageDisplayHelper. The image
+ * the renderer's size, stops rays at the depth of opaque geometry already in the window's
+ * depth buffer (intermixing), and draws the result through vtkRayCastImageDisplayHelper. The image
  * does not depend on the number of threads.
  *
  * @sa vtkFixedPointVolumeRayCastMapper vtkGPUVolumeRayCastMapper
@@ -186,8 +191,10 @@ private:
 
   // Casts width x height rays with the given aspect into a premultiplied float RGBA buffer
   // (4 floats per pixel, already sized). Returns false after reporting an error.
+  // depth (optional) receives each ray's first-contribution window depth; depthLimit
+  // (optional) is the window depth of opaque geometry per pixel, where rays stop.
   bool CastRays(vtkRenderer* ren, vtkVolume* vol, int width, int height, double aspect,
-    float* rgba, float* depth);
+    float* rgba, float* depth, const float* depthLimit);
 };
 
 #endif

@@ -13,6 +13,9 @@ endif ()
 
 add_subdirectory(Cxx)
 
+# Benchmarks: programs that print figures, not tests.
+add_subdirectory(Benchmark)
+
 if (VG_ENABLE_PYTHON AND TARGET VolumeGraphics::Python)
   add_subdirectory(Python)
 endif ()

@@ -2,6 +2,11 @@
 # (see the top-level CMakeLists.txt), so paths are spelled from VG_SOURCE_DIR.
 set(vg_filters_classes
   vtkVGMarschnerLobbSource)
+list(APPEND vg_filters_classes vtkVGLabelClassifier)
+list(APPEND vg_filters_classes vtkVGClassifier)
+# Module-private classes: compiled in, neither installed nor wrapped (they may expose the core).
+set(vg_private_classes
+  "${VG_SOURCE_DIR}/Filters/vtkVGTransferTable")
 set(vg_rendering_classes
   vtkVGRayCastMapper)
 
@@ -20,6 +25,7 @@ list(TRANSFORM vg_core_files PREPEND "${VG_SOURCE_DIR}/Module/")
 
 vtk_module_add_module(VolumeGraphics::VolumeGraphics
   CLASSES ${vg_classes}
+  PRIVATE_CLASSES ${vg_private_classes}
   SOURCES ${vg_core_files})
 
 vtk_module_include(VolumeGraphics::VolumeGraphics

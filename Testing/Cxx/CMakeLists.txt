@@ -53,6 +53,35 @@ vg_add_test(VG.RayCastBadInput TestVGRayCastMapperBadInput LABELS "rendering;san
 vg_add_test_executable(TestVGRayCastMapperAnalytic)
 vg_add_test(VG.RayCastAnalytic TestVGRayCastMapperAnalytic LABELS "rendering;sanitize")
 
+# vtkVGLabelClassifier: every integer type against VTK's indexed lookup, bad input; the AAL atlas.
+set(VG_AAL_LABEL_MAP "/usr/share/mricron/templates/aal.nii.gz" CACHE FILEPATH
+  "mricron's AAL label atlas (Debian package mricron-data), used by the label-map tests")
+vg_add_test_executable(TestVGLabelClassifier)
+vg_add_test(VG.LabelClassifier TestVGLabelClassifier LABELS "filters;sanitize")
+vg_add_test_executable(TestVGLabelClassifierAAL)
+vg_add_test(VG.LabelClassifier.AAL TestVGLabelClassifierAAL LABELS "filters;sanitize"
+  ARGS "${VG_AAL_LABEL_MAP}")
+# The classified atlas through VTK's fixed-point mapper (IndependentComponents off), baseline.
+vg_add_test_executable(TestVGLabelMapFixedPoint)
+vg_add_test(VG.LabelMap.FixedPoint TestVGLabelMapFixedPoint
+  LABELS "filters;render;crosscheck"
+  BASELINE "LabelMapFixedPoint.png"
+  ARGS "${VG_AAL_LABEL_MAP}")
+
+# vtkVGClassifier and vtkVGTransferTable, the transfer-function table it shares with the mappers
+# (a module-private class: its tests see the core's headers too).
+foreach (test IN ITEMS TestVGTransferTable TestVGClassifier TestVGClassifierGradient
+    TestVGClassifierBadInput)
+  vg_add_test_executable(${test})
+  target_include_directories(${test} PRIVATE
+    $<TARGET_PROPERTY:vg_core,INTERFACE_INCLUDE_DIRECTORIES>)
+  target_link_libraries(${test} PRIVATE VTK::CommonSystem)
+endforeach ()
+vg_add_test(VG.TransferTable TestVGTransferTable LABELS "filters;sanitize")
+vg_add_test(VG.Classifier TestVGClassifier LABELS "filters;sanitize")
+vg_add_test(VG.ClassifierGradient TestVGClassifierGradient LABELS "filters;sanitize")
+vg_add_test(VG.ClassifierBadInput TestVGClassifierBadInput LABELS "filters;sanitize")
+
 vg_add_test_executable(TestVGRayCastMapperIsosurface)
 vg_add_test(VG.RayCastIsosurface TestVGRayCastMapperIsosurface LABELS "rendering;sanitize")
 
@@ -67,3 +96,7 @@ foreach (mode IN ITEMS mip minip shaded shadedgpu iso average additive)
       ARGS ${mode} ${projection})
   endforeach ()
 endforeach ()
+
+vg_add_test_executable(TestVGRayCastMapperClipping)
+target_link_libraries(TestVGRayCastMapperClipping PRIVATE VTK::FiltersSources)
+vg_add_test(VG.RayCastClipping TestVGRayCastMapperClipping LABELS "rendering;render")

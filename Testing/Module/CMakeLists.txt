@@ -6,7 +6,8 @@ find_package(GTest REQUIRED)
 set(vg_core_tests
   TestCompositing
   TestRayBox
-  TestRayGeneration)
+  TestRayGeneration
+  TestTransferTable)
 
 foreach(test_name IN LISTS vg_core_tests)
   set(target "VGCore${test_name}")

@@ -1,0 +1,169 @@
+// vgClassifierBenchmark — voxels per second of vtkVGClassifier (not a test).
+//
+//   vgClassifierBenchmark [ch2.nii.gz] [--size N] [--runs R]
+//
+// Classifies the MRI head ch2 (181 x 217 x 181, unsigned char) and a synthetic N^3 float
+// volume (vtkVGMarschnerLobbSource, default 512^3) on 1 and 2 threads, to unsigned char and to
+// float RGBA, and prints the median wall time of R (default 5) executions after one warm-up,
+// as voxels per second. Each execution is a full filter update (Modified() + Update(): output
+// allocation and the classification itself; the transfer-function table is cached across runs,
+// its build time is printed separately). Paths: the STDThread vtkSMPTools backend; exact integer
+// tables classify through a per-value lookup of the output bytes, other tables through
+// Coordinate + Classify; no -march=native, so the same code runs on any x86-64.
+#include "vtkVGClassifier.h"
+#include "vtkVGMarschnerLobbSource.h"
+
+#include "vtkColorTransferFunction.h"
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkNIFTIImageReader.h"
+#include "vtkNew.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
+#include "vtkVolumeProperty.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+namespace
+{
+// A CT-like property over the data range [lo, hi]: a colour ramp with a curved segment and an
+// opacity function with a steep ramp (so float data get a refined table).
+vtkSmartPointer<vtkVolumeProperty> MakeProperty(double lo, double hi)
+{
+  auto at = [&](double f) { return lo + f * (hi - lo); };
+  vtkNew<vtkColorTransferFunction> color;
+  color->AddRGBPoint(at(0.0), 0.0, 0.0, 0.0);
+  color->AddRGBPoint(at(0.3), 0.8, 0.3, 0.2, 0.4, 0.3);
+  color->AddRGBPoint(at(0.6), 1.0, 0.9, 0.6);
+  color->AddRGBPoint(at(1.0), 1.0, 1.0, 1.0);
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->AddPoint(at(0.0), 0.0);
+  opacity->AddPoint(at(0.25), 0.0);
+  opacity->AddPoint(at(0.3), 0.4);
+  opacity->AddPoint(at(0.6), 0.1);
+  opacity->AddPoint(at(1.0), 0.8);
+  auto property = vtkSmartPointer<vtkVolumeProperty>::New();
+  property->SetColor(color);
+  property->SetScalarOpacity(opacity);
+  return property;
+}
+
+double Seconds(std::chrono::steady_clock::time_point t0)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void Benchmark(const char* name, vtkImageData* image, int runs)
+{
+  vtkDataArray* scalars = image->GetPointData()->GetScalars();
+  double range[2];
+  scalars->GetFiniteRange(range, 0);
+  int dims[3];
+  image->GetDimensions(dims);
+  const double voxels = static_cast<double>(image->GetNumberOfPoints());
+  auto property = MakeProperty(range[0], range[1]);
+  std::printf("\n%s: %d x %d x %d %s voxels (%.1f M), range [%g, %g]\n",
+    name,
+    dims[0],
+    dims[1],
+    dims[2],
+    scalars->GetDataTypeAsString(),
+    voxels / 1e6,
+    range[0],
+    range[1]);
+  for (int outputType : { VTK_UNSIGNED_CHAR, VTK_FLOAT })
+  {
+    for (int threads : { 1, 2 })
+    {
+      vtkNew<vtkVGClassifier> classifier;
+      classifier->SetInputData(image);
+      classifier->SetVolumeProperty(property);
+      classifier->SetOutputScalarType(outputType);
+      classifier->SetNumberOfThreads(threads);
+      auto t0 = std::chrono::steady_clock::now();
+      classifier->Update(); // warm-up: builds the table, touches the memory
+      const double first = Seconds(t0);
+      const void* buffer = classifier->GetOutput()->GetPointData()->GetScalars()->GetVoidPointer(0);
+      bool reused = true;
+      std::vector<double> times;
+      for (int r = 0; r < runs; ++r)
+      {
+        classifier->Modified();
+        t0 = std::chrono::steady_clock::now();
+        classifier->Update();
+        times.push_back(Seconds(t0));
+        reused = reused &&
+          classifier->GetOutput()->GetPointData()->GetScalars()->GetVoidPointer(0) == buffer;
+      }
+      std::sort(times.begin(), times.end());
+      const double median = times[times.size() / 2];
+      std::printf("  %-13s out, %d thread%s: median %7.3f s (min %.3f, max %.3f) = %7.1f Mvoxel/s"
+                  "  [first run %.3f s%s; table %lld entries, %s, max error %.2g]\n",
+        outputType == VTK_FLOAT ? "float" : "unsigned char",
+        threads,
+        threads > 1 ? "s" : " ",
+        median,
+        times.front(),
+        times.back(),
+        voxels / median / 1e6,
+        first,
+        reused ? ", output buffer reused after it" : ", output reallocated every run",
+        static_cast<long long>(classifier->GetNumberOfTableEntries()),
+        classifier->GetTableExactPerValue() ? "exact per value (lookup path)"
+                                            : "adaptive (interpolating path)",
+        classifier->GetMaximumTableError());
+    }
+  }
+}
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  std::string ch2 = "/usr/share/mricron/templates/ch2.nii.gz";
+  int size = 512;
+  int runs = 5;
+  for (int i = 1; i < argc; ++i)
+  {
+    if (!std::strcmp(argv[i], "--size") && i + 1 < argc)
+    {
+      size = std::atoi(argv[++i]);
+    }
+    else if (!std::strcmp(argv[i], "--runs") && i + 1 < argc)
+    {
+      runs = std::max(1, std::atoi(argv[++i]));
+    }
+    else
+    {
+      ch2 = argv[i];
+    }
+  }
+  std::printf("vgClassifierBenchmark: vtkSMPTools backend STDThread (set per execution), "
+              "median of %d runs after a warm-up\n",
+    runs);
+
+  vtkNew<vtkNIFTIImageReader> reader;
+  reader->SetFileName(ch2.c_str());
+  reader->Update();
+  if (reader->GetErrorCode() || !reader->GetOutput()->GetPointData()->GetScalars())
+  {
+    std::fprintf(stderr, "cannot read %s\n", ch2.c_str());
+    return EXIT_FAILURE;
+  }
+  Benchmark("ch2", reader->GetOutput(), runs);
+
+  vtkNew<vtkVGMarschnerLobbSource> source;
+  source->SetDimensions(size, size, size);
+  // The source runs its loop through vtkSMPTools: threads for generating it too.
+  vtkSMPTools::LocalScope(
+    vtkSMPTools::Config{ 0, "STDThread", false }, [&]() { source->Update(); });
+  Benchmark("Marschner-Lobb", source->GetOutput(), runs);
+  return EXIT_SUCCESS;
+}

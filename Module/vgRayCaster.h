@@ -71,6 +71,36 @@ struct ShadingSettings
   glm::dmat3 IndexGradientToWorld{ 1.0 };
   /// Gradient magnitudes (scalar units per world unit) below this give no normal.
   double TinyGradient = 0;
+  /// x^SpecularPower at x = i / (N - 1), interpolated linearly: replaces a pow() per sample and
+  /// light. With N = 2049 the error is at most p(p-1)/8 · (1/2048)² (2.7e-6 for p = 10).
+  std::vector<float> SpecularTable;
+
+  /// Fills SpecularTable for the current SpecularPower.
+  void BuildSpecularTable(std::size_t n = 2049)
+  {
+    this->SpecularTable.resize(n);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      this->SpecularTable[i] =
+        static_cast<float>(std::pow(static_cast<double>(i) / (n - 1), this->SpecularPower));
+    }
+  }
+
+  double SpecularTerm(double nDotH) const
+  {
+    if (this->SpecularTable.size() < 2)
+    {
+      return std::pow(nDotH, this->SpecularPower);
+    }
+    const double x = (nDotH < 1 ? nDotH : 1) * static_cast<double>(this->SpecularTable.size() - 1);
+    const std::size_t i = static_cast<std::size_t>(x);
+    if (i + 1 >= this->SpecularTable.size())
+    {
+      return this->SpecularTable.back();
+    }
+    const double f = x - static_cast<double>(i);
+    return this->SpecularTable[i] + f * (this->SpecularTable[i + 1] - this->SpecularTable[i]);
+  }
 };
 
 /**
@@ -225,7 +255,15 @@ public:
     {
       return empty; // a grazing ray: zero length inside the box
     }
-    const RaySegment segment{ ray, inside, n, worldRay.Direction, CellCache{} };
+    RaySegment segment{ ray, inside, n, worldRay.Direction, {}, CellCache{} };
+    if (this->Settings.Shading.Enabled)
+    {
+      const auto& lights = this->Settings.Shading.Lights;
+      for (std::size_t l = 0; l < lights.size() && l < 8; ++l)
+      {
+        segment.Half[l] = glm::normalize(lights[l].ToLight - worldRay.Direction);
+      }
+    }
     switch (this->Settings.Mode)
     {
       case BlendMode::Composite:
@@ -252,6 +290,8 @@ private:
     Interval Inside;    ///< [t_entry, t_exit]
     std::int64_t Count; ///< number of lattice samples
     Vec3 ViewDirection;        ///< unit world direction of the ray (for shading)
+    /// Blinn half vectors normalize(L - V) of the first 8 lights, per ray, not per sample.
+    Vec3 Half[8];
     mutable CellCache Cache{}; ///< the last trilinear cell this ray read
   };
 
@@ -356,7 +396,7 @@ private:
     }
     if (this->NeedsGradient && rgba.A > 0.0f)
     {
-      this->ApplyGradientTerms(rgba, p, value, s.ViewDirection);
+      this->ApplyGradientTerms(rgba, p, value, s);
     }
     return true;
   }
@@ -379,14 +419,15 @@ private:
       const double c00 = c[0] + w[0] * (c[1] - c[0]), c10 = c[2] + w[0] * (c[3] - c[2]);
       const double c01 = c[4] + w[0] * (c[5] - c[4]), c11 = c[6] + w[0] * (c[7] - c[6]);
       const double c0 = c00 + w[1] * (c10 - c00), c1 = c01 + w[1] * (c11 - c01);
-      this->ApplyGradientTerms(rgba, p, c0 + w[2] * (c1 - c0), s.ViewDirection);
+      this->ApplyGradientTerms(rgba, p, c0 + w[2] * (c1 - c0), s);
     }
     return true;
   }
 
   /// Gradient opacity and shading of one classified sample (only samples with opacity > 0).
-  void ApplyGradientTerms(RGBA& rgba, const Vec3& p, double value, const Vec3& view) const
+  void ApplyGradientTerms(RGBA& rgba, const Vec3& p, double value, const RaySegment& s) const
   {
+    const Vec3& view = s.ViewDirection;
     const Vec3 gIndex = this->Volume.Gradient(p, this->Settings.Linear, value);
     const Vec3 g = this->Settings.Shading.IndexGradientToWorld * gIndex;
     const double magnitude = glm::length(g);
@@ -425,21 +466,18 @@ private:
     {
       n = -n; // two-sided: the normal faces the viewer
     }
-    for (const ShadingLight& light : shading.Lights)
+    for (std::size_t l = 0; hasNormal && l < shading.Lights.size(); ++l)
     {
-      if (!hasNormal)
-      {
-        continue;
-      }
+      const ShadingLight& light = shading.Lights[l];
       const double nDotL = glm::dot(n, light.ToLight);
       if (nDotL > 0)
       {
         diffuse += shading.Diffuse * nDotL * light.Diffuse;
-        const Vec3 h = glm::normalize(light.ToLight - view);
+        const Vec3 h = l < 8 ? s.Half[l] : glm::normalize(light.ToLight - view);
         const double nDotH = glm::dot(n, h);
         if (nDotH > 0)
         {
-          specular += shading.Specular * std::pow(nDotH, shading.SpecularPower) * light.Specular;
+          specular += shading.Specular * shading.SpecularTerm(nDotH) * light.Specular;
         }
       }
     }
@@ -685,7 +723,7 @@ private:
         if (hit.A > 0.0f && this->NeedsGradient)
         {
           const Vec3 p = s.IndexRay.Origin + t * s.IndexRay.Direction;
-          this->ApplyGradientTerms(hit, p, v, s.ViewDirection);
+          this->ApplyGradientTerms(hit, p, v, s);
         }
         if (std::isnan(scratch.HitT))
         {

@@ -152,6 +152,14 @@ public:
    */
   Vec3 Gradient(const Vec3& p, bool linear, double centre) const
   {
+    if (linear)
+    {
+      Vec3 g;
+      if (this->InteriorGradient(p, g))
+      {
+        return g;
+      }
+    }
     Vec3 g(0.0);
     for (int a = 0; a < 3; ++a)
     {
@@ -172,6 +180,68 @@ public:
   }
 
 private:
+  static double Interpolate(const double c[8], const double w[3])
+  {
+    const double c00 = c[0] + w[0] * (c[1] - c[0]);
+    const double c10 = c[2] + w[0] * (c[3] - c[2]);
+    const double c01 = c[4] + w[0] * (c[5] - c[4]);
+    const double c11 = c[6] + w[0] * (c[7] - c[6]);
+    const double c0 = c00 + w[1] * (c10 - c00);
+    const double c1 = c01 + w[1] * (c11 - c01);
+    return c0 + w[2] * (c1 - c0);
+  }
+
+  /**
+   * The same central differences, for a trilinear sample at least one cell away from every
+   * face: p ± e_a then lies in the neighbouring cell with the same weights, which shares a face
+   * (4 voxels) with p's own cell, so each of the 6 neighbour samples loads 4 voxels, not 8.
+   * Returns false near the faces (the general path handles them).
+   */
+  bool InteriorGradient(const Vec3& p, Vec3& g) const
+  {
+    std::int64_t cell[3];
+    double w[3];
+    std::int64_t base = 0;
+    for (int a = 0; a < 3; ++a)
+    {
+      if (!(p[a] >= 1.0) || !(p[a] + 2.0 <= static_cast<double>(this->Last[a])))
+      {
+        return false;
+      }
+      cell[a] = static_cast<std::int64_t>(p[a]);
+      w[a] = p[a] - static_cast<double>(cell[a]);
+      base += cell[a] * this->Stride[a];
+    }
+    const T* v = this->Data + base;
+    double own[8];
+    for (int c = 0; c < 8; ++c)
+    {
+      own[c] = static_cast<double>(v[this->CornerOffset[c]]);
+    }
+    for (int a = 0; a < 3; ++a)
+    {
+      const int bit = 1 << a;
+      const std::int64_t step = this->Stride[a];
+      double up[8], down[8];
+      for (int c = 0; c < 8; ++c)
+      {
+        const std::int64_t offset = this->CornerOffset[c & ~bit];
+        if (c & bit)
+        {
+          up[c] = static_cast<double>(v[offset + 2 * step]); // the new far face
+          down[c] = own[c & ~bit];                           // p's near face
+        }
+        else
+        {
+          up[c] = own[c | bit];                              // p's far face
+          down[c] = static_cast<double>(v[offset - step]);   // the new near face
+        }
+      }
+      g[a] = 0.5 * (Interpolate(up, w) - Interpolate(down, w));
+    }
+    return true;
+  }
+
   const T* Data;
   std::int64_t Dims[3];
   std::int64_t Last[3];

@@ -655,6 +655,7 @@ bool vtkVGRayCastMapper::CastRays(vtkRenderer* ren, vtkVolume* vol, int width, i
     // A gradient below a millionth of a full-range jump per voxel has no meaningful direction.
     shading.TinyGradient = 1e-6 * span / smallestSpacing;
     shading.Lights = CollectLights(ren, camera);
+    shading.BuildSpecularTable();
   }
   if (composite && property->HasGradientOpacity(0) && !property->GetDisableGradientOpacity(0))
   {

@@ -1,4 +1,5 @@
 #include "vtkVGRayCastMapper.h"
+#include "vtkVGTransferTable.h"
 
 #include "vgBlockGrid.h"
 #include "vgRayCaster.h"
@@ -47,10 +48,6 @@ namespace
 // ray, so the image is the same for any number of threads.
 constexpr int TileSize = 16;
 
-// Integer scalar ranges up to this many values get one table entry per value (exact lookups);
-// everything else gets FloatTableSize entries with linear interpolation between them.
-constexpr double MaxExactIntegerEntries = 65536;
-constexpr std::size_t FloatTableSize = 4096;
 
 glm::dmat4 ToGlm(const vtkMatrix4x4* m)
 {
@@ -63,23 +60,6 @@ glm::dmat4 ToGlm(const vtkMatrix4x4* m)
     }
   }
   return g;
-}
-
-// True for the function vtkVolumeProperty creates when none was set: two nodes, (0, v0) and
-// (1024, v1), default midpoint and sharpness.
-bool IsPlaceholder(vtkPiecewiseFunction* f, double v0, double v1)
-{
-  double a[4], b[4];
-  return f && f->GetSize() == 2 && f->GetNodeValue(0, a) == 1 && f->GetNodeValue(1, b) == 1 &&
-    a[0] == 0 && a[1] == v0 && a[2] == 0.5 && a[3] == 0 && b[0] == 1024 && b[1] == v1 &&
-    b[2] == 0.5 && b[3] == 0;
-}
-bool IsPlaceholder(vtkColorTransferFunction* f)
-{
-  double a[6], b[6];
-  return f && f->GetSize() == 2 && f->GetNodeValue(0, a) == 1 && f->GetNodeValue(1, b) == 1 &&
-    a[0] == 0 && a[1] == 0 && a[2] == 0 && a[3] == 0 && b[0] == 1024 && b[1] == 1 && b[2] == 1 &&
-    b[3] == 1;
 }
 
 using AOSArrays = vtkTypeList::Unique<vtkTypeList::Create<vtkAOSDataArrayTemplate<char>,
@@ -300,19 +280,13 @@ vg::BlendMode ToBlendMode(int vtkBlendMode)
 
 struct vtkVGRayCastMapper::Internals
 {
-  vg::TransferTable Table;
-  vtkMTimeType TableBuildTime = 0;
-  double TableScalarRange[2] = { 0, 0 };
-  int TableScalarType = -1;
-  double TableStep = -1;
-  bool TableExact = true;
+  vtkNew<vtkVGTransferTable> Transfer;
   // Space leaping: block ranges follow the scalars (rebuilt when they change), the empty flags
   // follow the table (re-classified when it is rebuilt).
   vg::BlockGrid Blocks;
   vtkDataArray* BlocksArray = nullptr;
   vtkMTimeType BlocksBuildTime = 0;
-  unsigned long TableVersion = 0;         // incremented whenever the table is rebuilt
-  unsigned long BlocksTableVersion = ~0ul; // the table version the empty flags were made for
+  unsigned long BlocksTableVersion = ~0ul; // the table build the empty flags were made for
   std::vector<unsigned char> Display; // RGBA8 copy of the image for the display helper
   std::vector<float> Image;
   std::vector<float> DepthBuffer; // the window's depth buffer over the viewport (Render path)
@@ -411,40 +385,21 @@ bool vtkVGRayCastMapper::CastRays(vtkRenderer* ren, vtkVolume* vol, int width, i
     vtkErrorMacro("The volume has no vtkVolumeProperty.");
     return false;
   }
-  // vtkVolumeProperty's getters silently create placeholder functions when none was set
-  // (opacity 1 over [0, 1024], a black-to-white or gray ramp over [0, 1024]); VTK's mappers
-  // then render a grey block. Here a never-set function is an error: it is recognised by being
-  // exactly that placeholder, node for node.
-  const bool gray = property->GetColorChannels(0) == 1;
-  vtkPiecewiseFunction* opacity = property->GetScalarOpacity(0);
-  vtkColorTransferFunction* rgb = gray ? nullptr : property->GetRGBTransferFunction(0);
-  vtkPiecewiseFunction* grayFunction = gray ? property->GetGrayTransferFunction(0) : nullptr;
-  const bool noOpacity = IsPlaceholder(opacity, 1.0, 1.0);
-  const bool noColor = gray ? IsPlaceholder(grayFunction, 0.0, 1.0) : IsPlaceholder(rgb);
-  if (noOpacity || noColor)
+  // The transfer functions become the table the classification filters use too (one
+  // vtkVGTransferTable: validation, resolution, MTime cache), so the two cannot disagree.
+  Internals& in = *this->Internal;
+  double range[2];
+  scalars->GetFiniteRange(range, 0);
+  if (!in.Transfer->Update(property, scalars->GetDataType(), range))
   {
-    vtkErrorMacro("The vtkVolumeProperty has no "
-      << (noColor ? "colour" : "scalar opacity")
-      << " transfer function for component 0; set one with "
-      << (noColor ? "SetColor()." : "SetScalarOpacity()."));
+    vtkErrorMacro(<< in.Transfer->GetLastError());
     return false;
   }
-  if (opacity->GetSize() == 0)
+  if (!(range[0] <= range[1]))
   {
-    vtkErrorMacro("The scalar opacity function has no points.");
-    return false;
+    range[0] = range[1] = 0; // no finite value at all: every sample is empty anyway
   }
-  if ((rgb && rgb->GetSize() == 0) || (grayFunction && grayFunction->GetSize() == 0))
-  {
-    vtkErrorMacro("The colour transfer function has no points.");
-    return false;
-  }
-  const double unitDistance = property->GetScalarOpacityUnitDistance(0);
-  if (!(unitDistance > 0))
-  {
-    vtkErrorMacro("ScalarOpacityUnitDistance must be positive, not " << unitDistance << ".");
-    return false;
-  }
+  const double unitDistance = in.Transfer->GetUnitDistance();
 
   // Index → world: the vtkVolume's matrix after the image's origin, direction and spacing.
   vtkNew<vtkMatrix4x4> indexToWorld;
@@ -538,52 +493,8 @@ bool vtkVGRayCastMapper::CastRays(vtkRenderer* ren, vtkVolume* vol, int width, i
   settings.AverageRange[1] = this->AverageIPScalarRange[1];
   const double stepOverUnitDistance = ds / unitDistance;
 
-  // Transfer-function table: rebuilt only when the property, the data or the step changed.
-  Internals& in = *this->Internal;
-  double range[2];
-  scalars->GetFiniteRange(range, 0);
-  if (!(range[0] <= range[1]))
-  {
-    range[0] = range[1] = 0; // no finite value at all: every sample is empty anyway
-  }
-  const vtkMTimeType sourceTime = std::max(property->GetMTime(), scalars->GetMTime());
-  if (sourceTime > in.TableBuildTime || range[0] != in.TableScalarRange[0] ||
-    range[1] != in.TableScalarRange[1] || scalars->GetDataType() != in.TableScalarType)
-  {
-    const bool integer = scalars->GetDataType() != VTK_FLOAT && scalars->GetDataType() != VTK_DOUBLE;
-    const double values = range[1] - range[0] + 1;
-    const std::size_t n = (integer && values <= MaxExactIntegerEntries)
-      ? static_cast<std::size_t>(values)
-      : FloatTableSize;
-    in.Table.Resize(n, range[0], range[1]);
-    for (std::size_t e = 0; e < in.Table.GetSize(); ++e)
-    {
-      const double s = in.Table.ScalarOfEntry(e);
-      double c[3];
-      if (rgb)
-      {
-        rgb->GetColor(s, c);
-      }
-      else
-      {
-        c[0] = c[1] = c[2] = grayFunction->GetValue(s);
-      }
-      in.Table.SetEntry(e, c[0], c[1], c[2], std::min(std::max(opacity->GetValue(s), 0.0), 1.0));
-    }
-    in.TableBuildTime = sourceTime;
-    in.TableScalarRange[0] = range[0];
-    in.TableScalarRange[1] = range[1];
-    in.TableScalarType = scalars->GetDataType();
-    in.TableStep = -1;
-    ++in.TableVersion;
-  }
-  if (in.TableStep != stepOverUnitDistance || in.TableExact != settings.ExactOpacity)
-  {
-    in.Table.SetStep(stepOverUnitDistance, settings.ExactOpacity);
-    in.TableStep = stepOverUnitDistance;
-    in.TableExact = settings.ExactOpacity;
-  }
-  frame.Table = &in.Table;
+  in.Transfer->SetStep(stepOverUnitDistance, settings.ExactOpacity);
+  frame.Table = &in.Transfer->GetTable();
 
   // Space-leaping blocks: ranges rebuilt when the scalars change, empty flags when the table
   // was rebuilt. Both cost one pass over the data or the blocks, never per frame.
@@ -605,10 +516,12 @@ bool vtkVGRayCastMapper::CastRays(vtkRenderer* ren, vtkVolume* vol, int width, i
       in.BlocksBuildTime = scalars->GetMTime();
       in.BlocksTableVersion = ~0ul;
     }
-    if (in.BlocksTableVersion != in.TableVersion)
+    // The empty flags depend on the table, re-made only when it was rebuilt.
+    const unsigned long tableVersion = static_cast<unsigned long>(in.Transfer->GetNumberOfBuilds());
+    if (in.BlocksTableVersion != tableVersion)
     {
-      in.Blocks.Classify(in.Table);
-      in.BlocksTableVersion = in.TableVersion;
+      in.Blocks.Classify(in.Transfer->GetTable());
+      in.BlocksTableVersion = tableVersion;
     }
     frame.Blocks = &in.Blocks;
   }

@@ -74,23 +74,25 @@ int vtkVGMarschnerLobbSource::RequestData(
   const double alpha = this->Alpha;
   const double frequency = this->Frequency;
   const vtkIdType sliceSize = static_cast<vtkIdType>(d[0]) * d[1];
-  vtkSMPTools::For(0, d[2], [&](vtkIdType k0, vtkIdType k1) {
-    for (vtkIdType k = k0; k < k1; ++k)
+  vtkSMPTools::For(0, d[2],
+    [&](vtkIdType k0, vtkIdType k1)
     {
-      // Coordinates from the index directly (no accumulated increments): exact at the ends.
-      const double z = -1.0 + 2.0 * static_cast<double>(k) / (d[2] - 1);
-      for (int j = 0; j < d[1]; ++j)
+      for (vtkIdType k = k0; k < k1; ++k)
       {
-        const double y = -1.0 + 2.0 * j / (d[1] - 1);
-        float* row = v + k * sliceSize + static_cast<vtkIdType>(j) * d[0];
-        for (int i = 0; i < d[0]; ++i)
+        // Coordinates from the index directly (no accumulated increments): exact at the ends.
+        const double z = -1.0 + 2.0 * static_cast<double>(k) / (d[2] - 1);
+        for (int j = 0; j < d[1]; ++j)
         {
-          const double x = -1.0 + 2.0 * i / (d[0] - 1);
-          row[i] = static_cast<float>(Evaluate(x, y, z, alpha, frequency));
+          const double y = -1.0 + 2.0 * j / (d[1] - 1);
+          float* row = v + k * sliceSize + static_cast<vtkIdType>(j) * d[0];
+          for (int i = 0; i < d[0]; ++i)
+          {
+            const double x = -1.0 + 2.0 * i / (d[0] - 1);
+            row[i] = static_cast<float>(Evaluate(x, y, z, alpha, frequency));
+          }
         }
       }
-    }
-  });
+    });
   output->GetPointData()->SetScalars(values);
   return 1;
 }

@@ -111,15 +111,30 @@ public:
     }
   }
 
-  const std::int64_t* GetDims() const { return this->Dims; }
+  const std::int64_t* GetDims() const
+  {
+    return this->Dims;
+  }
   std::int64_t Id(std::int64_t bx, std::int64_t by, std::int64_t bz) const
   {
     return bx + this->Dims[0] * (by + this->Dims[1] * bz);
   }
-  bool IsEmpty(std::int64_t id) const { return this->Empty[id] != 0; }
-  double GetMin(std::int64_t id) const { return this->Min[id]; }
-  double GetMax(std::int64_t id) const { return this->Max[id]; }
-  std::size_t GetNumberOfBlocks() const { return this->Min.size(); }
+  bool IsEmpty(std::int64_t id) const
+  {
+    return this->Empty[id] != 0;
+  }
+  double GetMin(std::int64_t id) const
+  {
+    return this->Min[id];
+  }
+  double GetMax(std::int64_t id) const
+  {
+    return this->Max[id];
+  }
+  std::size_t GetNumberOfBlocks() const
+  {
+    return this->Min.size();
+  }
   std::size_t GetNumberOfEmptyBlocks() const
   {
     return static_cast<std::size_t>(std::count(this->Empty.begin(), this->Empty.end(), 1));
@@ -180,7 +195,8 @@ public:
       return false;
     }
     id = this->Grid.Id(this->Cell[0], this->Cell[1], this->Cell[2]);
-    tExit = std::min(this->TFar, std::min(this->TNext[0], std::min(this->TNext[1], this->TNext[2])));
+    tExit =
+      std::min(this->TFar, std::min(this->TNext[0], std::min(this->TNext[1], this->TNext[2])));
     return true;
   }
 

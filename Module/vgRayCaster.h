@@ -118,13 +118,13 @@ struct GradientOpacitySettings
 struct RayCastSettings
 {
   BlendMode Mode = BlendMode::Composite;
-  bool Linear = true;             ///< trilinear (true) or nearest reconstruction
-  bool FrontToBack = true;        ///< composite order
-  double TerminationOpacity = 1;  ///< front-to-back stops at this accumulated alpha (>= 1: never)
-  double SampleDistance = 1;      ///< Δs, world units
-  double UnitDistance = 1;        ///< the transfer function's opacity unit distance u, world units
-  bool ExactOpacity = true;       ///< 1 - exp(-μΔs) (true) or μΔs
-  bool SpaceLeaping = true;       ///< skip blocks that cannot contribute (lossless)
+  bool Linear = true;            ///< trilinear (true) or nearest reconstruction
+  bool FrontToBack = true;       ///< composite order
+  double TerminationOpacity = 1; ///< front-to-back stops at this accumulated alpha (>= 1: never)
+  double SampleDistance = 1;     ///< Δs, world units
+  double UnitDistance = 1;       ///< the transfer function's opacity unit distance u, world units
+  bool ExactOpacity = true;      ///< 1 - exp(-μΔs) (true) or μΔs
+  bool SpaceLeaping = true;      ///< skip blocks that cannot contribute (lossless)
   /// Pre-classification (trilinear only): classify the 8 voxels of the cell, then interpolate
   /// their premultiplied colours, instead of interpolating the scalar and classifying it.
   bool ClassifyBeforeInterpolation = false;
@@ -168,7 +168,8 @@ struct RayCastGeometry
     int region = 0, weight = 1;
     for (int a = 0; a < 3; ++a, weight *= 3)
     {
-      region += weight * (p[a] < this->CropPlanes[2 * a] ? 0 : (p[a] > this->CropPlanes[2 * a + 1] ? 2 : 1));
+      region += weight *
+        (p[a] < this->CropPlanes[2 * a] ? 0 : (p[a] > this->CropPlanes[2 * a + 1] ? 2 : 1));
     }
     return ((this->CropFlags >> region) & 1) == 0;
   }
@@ -210,8 +211,8 @@ template <typename Scalar_t>
 class RayCaster
 {
 public:
-  RayCaster(const VolumeSampler<Scalar_t>& volume, const TransferTable& table, const BlockGrid* blocks,
-    const RayCastSettings& settings, const RayCastGeometry& geometry)
+  RayCaster(const VolumeSampler<Scalar_t>& volume, const TransferTable& table,
+    const BlockGrid* blocks, const RayCastSettings& settings, const RayCastGeometry& geometry)
     : Volume(volume)
     , Table(table)
     , Blocks(settings.SpaceLeaping ? blocks : nullptr)
@@ -229,8 +230,8 @@ public:
    * interval `clip`. Returns the pixel's premultiplied RGBA and adds the number of samples taken
    * to `samples`.
    */
-  RGBA Cast(const Ray& worldRay, const Interval& clip, std::int64_t& samples,
-    RayScratch& scratch) const
+  RGBA Cast(
+    const Ray& worldRay, const Interval& clip, std::int64_t& samples, RayScratch& scratch) const
   {
     // The affine map keeps t: index point = WorldToIndex(origin) + t · L(direction).
     const Ray ray{ Vec3(this->Geometry.WorldToIndex * glm::dvec4(worldRay.Origin, 1.0)),
@@ -289,7 +290,7 @@ private:
     Ray IndexRay;       ///< index-space ray, t in world units
     Interval Inside;    ///< [t_entry, t_exit]
     std::int64_t Count; ///< number of lattice samples
-    Vec3 ViewDirection;        ///< unit world direction of the ray (for shading)
+    Vec3 ViewDirection; ///< unit world direction of the ray (for shading)
     /// Blinn half vectors normalize(L - V) of the first 8 lights, per ray, not per sample.
     Vec3 Half[8];
     mutable CellCache Cache{}; ///< the last trilinear cell this ray read
@@ -319,9 +320,9 @@ private:
   template <class Skip, class Visit>
   void Walk(const RaySegment& s, Skip skip, Visit visit) const
   {
-    this->WalkRanges(s, skip, [&](std::int64_t k0, std::int64_t k1, bool skippable) {
-      return skippable ? true : visit(k0, k1);
-    });
+    this->WalkRanges(s, skip,
+      [&](std::int64_t k0, std::int64_t k1, bool skippable)
+      { return skippable ? true : visit(k0, k1); });
   }
 
   /// As Walk, but every range is visited, with a flag telling whether skip() said its block
@@ -482,7 +483,8 @@ private:
       }
     }
     const double a = rgba.A;
-    auto shade = [a](float premultiplied, double d, double sp) {
+    auto shade = [a](float premultiplied, double d, double sp)
+    {
       const double v = d * premultiplied + sp * a;
       return static_cast<float>(v < a ? v : a); // keep premultiplied colour <= alpha
     };
@@ -491,7 +493,10 @@ private:
     rgba.B = shade(rgba.B, diffuse.z, specular.z);
   }
 
-  VG_ALWAYS_INLINE bool EmptyBlock(std::int64_t id) const { return this->Blocks->IsEmpty(id); }
+  VG_ALWAYS_INLINE bool EmptyBlock(std::int64_t id) const
+  {
+    return this->Blocks->IsEmpty(id);
+  }
 
   RGBA FrontToBack(const RaySegment& s, std::int64_t& samples, RayScratch& scratch) const
   {
@@ -499,7 +504,8 @@ private:
     const double threshold = this->Settings.TerminationOpacity;
     this->Walk(
       s, [this](std::int64_t id) { return this->EmptyBlock(id); },
-      [&](std::int64_t k0, std::int64_t k1) {
+      [&](std::int64_t k0, std::int64_t k1)
+      {
         for (std::int64_t k = k0; k < k1; ++k)
         {
           ++samples;
@@ -527,7 +533,8 @@ private:
     scratch.Ranges.clear();
     this->Walk(
       s, [this](std::int64_t id) { return this->EmptyBlock(id); },
-      [&](std::int64_t k0, std::int64_t k1) {
+      [&](std::int64_t k0, std::int64_t k1)
+      {
         scratch.Ranges.emplace_back(k0, k1);
         return true;
       });
@@ -556,20 +563,21 @@ private:
    * classified with the transfer function's own opacity, as VTK's mappers do. Blocks whose
    * range cannot beat the running extreme are skipped (lossless). No finite sample: transparent.
    */
-  RGBA Extremum(
-    const RaySegment& s, std::int64_t& samples, bool maximum, RayScratch& scratch) const
+  RGBA Extremum(const RaySegment& s, std::int64_t& samples, bool maximum, RayScratch& scratch) const
   {
     double bestT = std::numeric_limits<double>::quiet_NaN();
-    double best = maximum ? -std::numeric_limits<double>::infinity()
-                          : std::numeric_limits<double>::infinity();
+    double best =
+      maximum ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();
     bool found = false;
     this->Walk(
       s,
-      [&](std::int64_t id) {
+      [&](std::int64_t id)
+      {
         return found &&
           (maximum ? this->Blocks->GetMax(id) <= best : this->Blocks->GetMin(id) >= best);
       },
-      [&](std::int64_t k0, std::int64_t k1) {
+      [&](std::int64_t k0, std::int64_t k1)
+      {
         for (std::int64_t k = k0; k < k1; ++k)
         {
           ++samples;
@@ -612,11 +620,13 @@ private:
     std::int64_t count = 0;
     this->Walk(
       s,
-      [&](std::int64_t id) {
+      [&](std::int64_t id)
+      {
         return this->Blocks->GetMax(id) < lo || this->Blocks->GetMin(id) > hi ||
           !(this->Blocks->GetMin(id) <= this->Blocks->GetMax(id));
       },
-      [&](std::int64_t k0, std::int64_t k1) {
+      [&](std::int64_t k0, std::int64_t k1)
+      {
         for (std::int64_t k = k0; k < k1; ++k)
         {
           ++samples;
@@ -653,7 +663,8 @@ private:
     const double perUnit = 1.0 / this->Settings.UnitDistance;
     this->Walk(
       s, [this](std::int64_t id) { return this->EmptyBlock(id); },
-      [&](std::int64_t k0, std::int64_t k1) {
+      [&](std::int64_t k0, std::int64_t k1)
+      {
         for (std::int64_t k = k0; k < k1; ++k)
         {
           ++samples;
@@ -700,7 +711,8 @@ private:
     bool done = false;
 
     // Composites the crossings of one bracket [ta, tb] (fa, fb finite) in ray order.
-    auto bracket = [&](double ta, double fa, double tb, double fb) {
+    auto bracket = [&](double ta, double fa, double tb, double fb)
+    {
       const bool rising = fb >= fa;
       const std::size_t n = iso.size();
       for (std::size_t q = 0; q < n && !done; ++q)
@@ -734,12 +746,14 @@ private:
       }
     };
 
-    auto sampleAt = [&](std::int64_t k, bool searchThin) {
+    auto sampleAt = [&](std::int64_t k, bool searchThin)
+    {
       ++samples;
       const double t = this->SampleT(s, k);
       const Vec3 p = s.IndexRay.Origin + t * s.IndexRay.Direction;
-      const double f = this->Geometry.Cropped(p) ? std::numeric_limits<double>::quiet_NaN()
-                                                 : this->Volume.Sample(p, this->Settings.Linear, s.Cache);
+      const double f = this->Geometry.Cropped(p)
+        ? std::numeric_limits<double>::quiet_NaN()
+        : this->Volume.Sample(p, this->Settings.Linear, s.Cache);
       double lo = f, hi = f;
       if (this->Settings.Linear)
       {
@@ -775,8 +789,8 @@ private:
             const double tb = q == 4 ? t : tPrevious + 0.25 * q * (t - tPrevious);
             const double fb = q == 4
               ? f
-              : this->Volume.Sample(s.IndexRay.Origin + tb * s.IndexRay.Direction,
-                  this->Settings.Linear);
+              : this->Volume.Sample(
+                  s.IndexRay.Origin + tb * s.IndexRay.Direction, this->Settings.Linear);
             ++samples;
             if (std::isfinite(fb))
             {
@@ -800,7 +814,8 @@ private:
 
     this->WalkRanges(
       s,
-      [&](std::int64_t id) {
+      [&](std::int64_t id)
+      {
         const double mn = this->Blocks->GetMin(id), mx = this->Blocks->GetMax(id);
         for (double v : iso)
         {
@@ -811,7 +826,8 @@ private:
         }
         return true;
       },
-      [&](std::int64_t k0, std::int64_t k1, bool skippable) {
+      [&](std::int64_t k0, std::int64_t k1, bool skippable)
+      {
         if (skippable)
         {
           // No crossing inside: only the end samples, and no thin-feature search between them.
@@ -908,7 +924,7 @@ private:
   const RayCastSettings& Settings;
   const RayCastGeometry& Geometry;
   bool NeedsGradient;
-  bool PreClassify; ///< classify-then-interpolate (only differs from post for trilinear)
+  bool PreClassify;       ///< classify-then-interpolate (only differs from post for trilinear)
   double NormalisedScale; ///< 1 / (max - min) of the scalar range, 0 for a zero range
 };
 

@@ -69,8 +69,14 @@ public:
     }
   }
 
-  const T* GetData() const { return this->Data; }
-  const std::int64_t* GetDims() const { return this->Dims; }
+  const T* GetData() const
+  {
+    return this->Data;
+  }
+  const std::int64_t* GetDims() const
+  {
+    return this->Dims;
+  }
 
   double Voxel(std::int64_t i, std::int64_t j, std::int64_t k) const
   {
@@ -233,8 +239,8 @@ private:
         }
         else
         {
-          up[c] = own[c | bit];                              // p's far face
-          down[c] = static_cast<double>(v[offset - step]);   // the new near face
+          up[c] = own[c | bit];                            // p's far face
+          down[c] = static_cast<double>(v[offset - step]); // the new near face
         }
       }
       g[a] = 0.5 * (Interpolate(up, w) - Interpolate(down, w));

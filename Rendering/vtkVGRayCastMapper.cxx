@@ -48,7 +48,6 @@ namespace
 // ray, so the image is the same for any number of threads.
 constexpr int TileSize = 16;
 
-
 glm::dmat4 ToGlm(const vtkMatrix4x4* m)
 {
   glm::dmat4 g;
@@ -133,8 +132,7 @@ struct TileCaster
             // Window depth of the first contributing sample (1: nothing on this ray).
             this->Depth[index] = std::isnan(scratch.HitT)
               ? 1.0f
-              : static_cast<float>(
-                  f.Rays.DepthOfPoint(ray.Origin + scratch.HitT * ray.Direction));
+              : static_cast<float>(f.Rays.DepthOfPoint(ray.Origin + scratch.HitT * ray.Direction));
           }
         }
       }
@@ -174,10 +172,12 @@ struct BlockWorker
   void operator()(ArrayT* array, vg::BlockGrid& blocks, int threads)
   {
     auto* data = array->GetPointer(0);
-    vtkSMPTools::LocalScope(vtkSMPTools::Config{ threads, "STDThread", false }, [&]() {
-      vtkSMPTools::For(0, blocks.GetDims()[2], 1,
-        [&](vtkIdType z0, vtkIdType z1) { blocks.Build(data, z0, z1); });
-    });
+    vtkSMPTools::LocalScope(vtkSMPTools::Config{ threads, "STDThread", false },
+      [&]()
+      {
+        vtkSMPTools::For(0, blocks.GetDims()[2], 1,
+          [&](vtkIdType z0, vtkIdType z1) { blocks.Build(data, z0, z1); });
+      });
   }
 };
 
@@ -190,11 +190,12 @@ struct BlockWorker
 std::vector<vg::ShadingLight> CollectLights(vtkRenderer* ren, vtkCamera* camera)
 {
   std::vector<vg::ShadingLight> lights;
-  const glm::dvec3 cameraPosition(camera->GetPosition()[0], camera->GetPosition()[1],
-    camera->GetPosition()[2]);
-  const glm::dvec3 cameraFocal(camera->GetFocalPoint()[0], camera->GetFocalPoint()[1],
-    camera->GetFocalPoint()[2]);
-  auto add = [&](const glm::dvec3& toLight, vtkLight* light) {
+  const glm::dvec3 cameraPosition(
+    camera->GetPosition()[0], camera->GetPosition()[1], camera->GetPosition()[2]);
+  const glm::dvec3 cameraFocal(
+    camera->GetFocalPoint()[0], camera->GetFocalPoint()[1], camera->GetFocalPoint()[2]);
+  auto add = [&](const glm::dvec3& toLight, vtkLight* light)
+  {
     const double length = glm::length(toLight);
     if (!(length > 0))
     {
@@ -287,7 +288,7 @@ struct vtkVGRayCastMapper::Internals
   vtkDataArray* BlocksArray = nullptr;
   vtkMTimeType BlocksBuildTime = 0;
   unsigned long BlocksTableVersion = ~0ul; // the table build the empty flags were made for
-  std::vector<unsigned char> Display; // RGBA8 copy of the image for the display helper
+  std::vector<unsigned char> Display;      // RGBA8 copy of the image for the display helper
   std::vector<float> Image;
   std::vector<float> DepthBuffer; // the window's depth buffer over the viewport (Render path)
 };
@@ -330,7 +331,8 @@ bool vtkVGRayCastMapper::CastRays(vtkRenderer* ren, vtkVolume* vol, int width, i
   vtkImageData* input = vtkImageData::SafeDownCast(inputData);
   if (!input)
   {
-    vtkErrorMacro("The input is a " << inputData->GetClassName() << "; only vtkImageData is supported.");
+    vtkErrorMacro(
+      "The input is a " << inputData->GetClassName() << "; only vtkImageData is supported.");
     return false;
   }
   int dims[3];
@@ -342,8 +344,8 @@ bool vtkVGRayCastMapper::CastRays(vtkRenderer* ren, vtkVolume* vol, int width, i
     return false;
   }
   int cellFlag = 0;
-  vtkDataArray* scalars = this->GetScalars(input, this->ScalarMode, this->ArrayAccessMode,
-    this->ArrayId, this->ArrayName, cellFlag);
+  vtkDataArray* scalars = this->GetScalars(
+    input, this->ScalarMode, this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
   if (!scalars)
   {
     vtkErrorMacro("The input has no scalars to render.");
@@ -534,8 +536,8 @@ bool vtkVGRayCastMapper::CastRays(vtkRenderer* ren, vtkVolume* vol, int width, i
   // (1024 entries: cheap next to one image).
   vtkCamera* camera = ren->GetActiveCamera();
   // Iso-surfaces are shaded like composite samples (VTK's GPU mapper does the same).
-  const bool composite = settings.Mode == vg::BlendMode::Composite ||
-    settings.Mode == vg::BlendMode::Isosurface;
+  const bool composite =
+    settings.Mode == vg::BlendMode::Composite || settings.Mode == vg::BlendMode::Isosurface;
   if (settings.Mode == vg::BlendMode::Isosurface)
   {
     vtkContourValues* values = property->GetIsoSurfaceValues();
@@ -588,8 +590,8 @@ bool vtkVGRayCastMapper::CastRays(vtkRenderer* ren, vtkVolume* vol, int width, i
   // Camera → rays: the inverse of VTK's own composite projection, so window centre, shear and
   // the clipping range are exactly VTK's.
   vtkMatrix4x4* viewProjection = camera->GetCompositeProjectionTransformMatrix(aspect, -1, 1);
-  frame.Rays = vg::RayGenerator::FromInverseViewProjection(
-    glm::inverse(ToGlm(viewProjection)), width, height);
+  frame.Rays =
+    vg::RayGenerator::FromInverseViewProjection(glm::inverse(ToGlm(viewProjection)), width, height);
   frame.DepthLimit = depthLimit;
 
   std::atomic<vtkIdType> samples{ 0 };
@@ -680,8 +682,8 @@ void vtkVGRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     depthLimit = in.DepthBuffer.data();
   }
-  const bool ok = this->CastRays(ren, vol, size[0], size[1], ren->GetTiledAspectRatio(),
-    in.Image.data(), nullptr, depthLimit);
+  const bool ok = this->CastRays(
+    ren, vol, size[0], size[1], ren->GetTiledAspectRatio(), in.Image.data(), nullptr, depthLimit);
   timer->StopTimer();
   this->LastRenderTimeInSeconds = timer->GetElapsedTime();
   if (!ok)
@@ -703,8 +705,8 @@ void vtkVGRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   // the part in front of geometry that cuts through it).
   double bounds[6];
   vol->GetBounds(bounds);
-  vtkMatrix4x4* viewProjection =
-    ren->GetActiveCamera()->GetCompositeProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1, 1);
+  vtkMatrix4x4* viewProjection = ren->GetActiveCamera()->GetCompositeProjectionTransformMatrix(
+    ren->GetTiledAspectRatio(), -1, 1);
   double nearest = 1.0;
   for (int corner = 0; corner < 8; ++corner)
   {
@@ -740,8 +742,9 @@ void vtkVGRayCastMapper::PrintSelf(ostream& os, vtkIndent indent)
      << (this->CompositeOrder == FRONT_TO_BACK ? "FrontToBack" : "BackToFront") << "\n";
   os << indent << "OpacityModel: " << (this->OpacityModel == EXACT ? "Exact" : "Taylor") << "\n";
   os << indent << "SpaceLeaping: " << (this->SpaceLeaping ? "On" : "Off") << "\n";
-  os << indent << "ClassifyBeforeInterpolation: "
-     << (this->ClassifyBeforeInterpolation ? "On" : "Off") << "\n";
+  os << indent
+     << "ClassifyBeforeInterpolation: " << (this->ClassifyBeforeInterpolation ? "On" : "Off")
+     << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "LastRenderTimeInSeconds: " << this->LastRenderTimeInSeconds << "\n";
   os << indent << "LastSampleCount: " << this->LastSampleCount << "\n";

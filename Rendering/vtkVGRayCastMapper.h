@@ -96,8 +96,14 @@ public:
   /** Order in which samples are composited; both give the same image up to rounding. */
   vtkSetClampMacro(CompositeOrder, int, FRONT_TO_BACK, BACK_TO_FRONT);
   vtkGetMacro(CompositeOrder, int);
-  void SetCompositeOrderToFrontToBack() { this->SetCompositeOrder(FRONT_TO_BACK); }
-  void SetCompositeOrderToBackToFront() { this->SetCompositeOrder(BACK_TO_FRONT); }
+  void SetCompositeOrderToFrontToBack()
+  {
+    this->SetCompositeOrder(FRONT_TO_BACK);
+  }
+  void SetCompositeOrderToBackToFront()
+  {
+    this->SetCompositeOrder(BACK_TO_FRONT);
+  }
   ///@}
 
   enum OpacityModelType
@@ -109,8 +115,14 @@ public:
   /** Per-step opacity: exact 1 - exp(-μΔs) (default) or the first-order μΔs. */
   vtkSetClampMacro(OpacityModel, int, EXACT, TAYLOR);
   vtkGetMacro(OpacityModel, int);
-  void SetOpacityModelToExact() { this->SetOpacityModel(EXACT); }
-  void SetOpacityModelToTaylor() { this->SetOpacityModel(TAYLOR); }
+  void SetOpacityModelToExact()
+  {
+    this->SetOpacityModel(EXACT);
+  }
+  void SetOpacityModelToTaylor()
+  {
+    this->SetOpacityModel(TAYLOR);
+  }
   ///@}
 
   ///@{
@@ -193,8 +205,8 @@ private:
   // (4 floats per pixel, already sized). Returns false after reporting an error.
   // depth (optional) receives each ray's first-contribution window depth; depthLimit
   // (optional) is the window depth of opaque geometry per pixel, where rays stop.
-  bool CastRays(vtkRenderer* ren, vtkVolume* vol, int width, int height, double aspect,
-    float* rgba, float* depth, const float* depthLimit);
+  bool CastRays(vtkRenderer* ren, vtkVolume* vol, int width, int height, double aspect, float* rgba,
+    float* depth, const float* depthLimit);
 };
 
 #endif

@@ -83,7 +83,8 @@ int main(int argc, char* argv[])
   struct stat info;
   if (stat(file.c_str(), &info) != 0)
   {
-    std::fprintf(stderr, "vgDemo: cannot read %s (install mricron-data: ./vg setup)\n", file.c_str());
+    std::fprintf(
+      stderr, "vgDemo: cannot read %s (install mricron-data: ./vg setup)\n", file.c_str());
     return EXIT_FAILURE;
   }
   vtkNew<vtkNIFTIImageReader> reader;
@@ -197,9 +198,10 @@ int main(int argc, char* argv[])
   sideBySide->Update();
   const bool writtenBoth = Write(sideBySide->GetOutput(), outDir + "/side_by_side.png");
 
-  std::printf("scene    %dx%d, composite, trilinear, sample distance %g mm, unshaded\n", size,
-    size, sampleDistance);
-  std::printf("vtkVGRayCastMapper               %8.1f ms/frame (ray casting %.1f ms, %lld samples)\n",
+  std::printf("scene    %dx%d, composite, trilinear, sample distance %g mm, unshaded\n", size, size,
+    sampleDistance);
+  std::printf(
+    "vtkVGRayCastMapper               %8.1f ms/frame (ray casting %.1f ms, %lld samples)\n",
     1e3 * oursTime, 1e3 * oursRayTime, static_cast<long long>(oursSamples));
   std::printf("vtkFixedPointVolumeRayCastMapper %8.1f ms/frame\n", 1e3 * theirsTime);
   std::printf("time ratio ours/VTK              %8.2f\n", oursTime / theirsTime);

@@ -33,8 +33,8 @@
 #include "vtkVolume.h"
 #include "vtkWindowToImageFilter.h"
 
-#include "vgTestScenes.h"
 #include "vgTestCompare.h"
+#include "vgTestScenes.h"
 #include "vgTestUtilities.h"
 
 #include <cmath>
@@ -51,7 +51,8 @@ int main(int argc, char* argv[])
   }
   const bool parallel = std::strcmp(argv[1], "ortho") == 0;
   int failures = 0;
-  auto expect = [&](bool ok, const std::string& what) {
+  auto expect = [&](bool ok, const std::string& what)
+  {
     std::cout << (ok ? "ok: " : "FAILED: ") << what << "\n";
     failures += ok ? 0 : 1;
   };

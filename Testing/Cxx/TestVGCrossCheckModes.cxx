@@ -63,20 +63,20 @@ struct Bound
 // by necessity; the iso-surface's position and shading are pinned exactly by
 // TestVGRayCastMapperIsosurface.
 const std::map<std::string, Bound> kBounds = {
-  { "mip.ortho", { 0.9, 2.7, 0.016 } },         // 0.66 / 2.04 / 1.22
-  { "mip.persp", { 1.0, 3.3, 0.017 } },         // 0.76 / 2.54 / 1.30
-  { "minip.ortho", { 1.6, 4.0, 0.036 } },       // 1.17 / 3.06 / 2.74
-  { "minip.persp", { 1.8, 5.4, 0.048 } },       // 1.35 / 4.11 / 3.68
-  { "shaded.ortho", { 27, 32, 0.9 } },          // 20.5 / 24.6 / 81.5 (no ambient in VTK's)
-  { "shaded.persp", { 27, 32, 0.9 } },          // 20.2 / 24.3 / 80.4
-  { "shadedgpu.ortho", { 8.0, 10.0, 0.45 } },   // 5.95 / 7.71 / 34.1
-  { "shadedgpu.persp", { 7.0, 9.0, 0.35 } },    // 5.18 / 6.88 / 26.3
-  { "iso.ortho", { 32, 47, 0.95 } },            // 24.0 / 35.9 / 72.8
-  { "iso.persp", { 30, 44, 0.95 } },            // 22.3 / 33.4 / 71.8
-  { "average.ortho", { 0.6, 1.0, 0.002 } },     // 0.42 / 0.74 / 0
-  { "average.persp", { 0.55, 0.9, 0.002 } },    // 0.39 / 0.67 / 0
-  { "additive.ortho", { 1.9, 2.4, 0.001 } },    // 1.41 / 1.79 / 0 (max 5/255, about 0.7%)
-  { "additive.persp", { 1.9, 2.5, 0.001 } },    // 1.46 / 1.87 / 0 (max 5/255)
+  { "mip.ortho", { 0.9, 2.7, 0.016 } },       // 0.66 / 2.04 / 1.22
+  { "mip.persp", { 1.0, 3.3, 0.017 } },       // 0.76 / 2.54 / 1.30
+  { "minip.ortho", { 1.6, 4.0, 0.036 } },     // 1.17 / 3.06 / 2.74
+  { "minip.persp", { 1.8, 5.4, 0.048 } },     // 1.35 / 4.11 / 3.68
+  { "shaded.ortho", { 27, 32, 0.9 } },        // 20.5 / 24.6 / 81.5 (no ambient in VTK's)
+  { "shaded.persp", { 27, 32, 0.9 } },        // 20.2 / 24.3 / 80.4
+  { "shadedgpu.ortho", { 8.0, 10.0, 0.45 } }, // 5.95 / 7.71 / 34.1
+  { "shadedgpu.persp", { 7.0, 9.0, 0.35 } },  // 5.18 / 6.88 / 26.3
+  { "iso.ortho", { 32, 47, 0.95 } },          // 24.0 / 35.9 / 72.8
+  { "iso.persp", { 30, 44, 0.95 } },          // 22.3 / 33.4 / 71.8
+  { "average.ortho", { 0.6, 1.0, 0.002 } },   // 0.42 / 0.74 / 0
+  { "average.persp", { 0.55, 0.9, 0.002 } },  // 0.39 / 0.67 / 0
+  { "additive.ortho", { 1.9, 2.4, 0.001 } },  // 1.41 / 1.79 / 0 (max 5/255, about 0.7%)
+  { "additive.persp", { 1.9, 2.5, 0.001 } },  // 1.46 / 1.87 / 0 (max 5/255)
 };
 
 void WritePNG(vtkImageData* image, const std::string& path)
@@ -104,7 +104,8 @@ int main(int argc, char* argv[])
     return EXIT_FAILURE;
   }
   int failures = 0;
-  auto expect = [&](bool ok, const std::string& what) {
+  auto expect = [&](bool ok, const std::string& what)
+  {
     std::cout << (ok ? "ok: " : "FAILED: ") << what << "\n";
     failures += ok ? 0 : 1;
   };
@@ -221,7 +222,8 @@ int main(int argc, char* argv[])
   const vgtest::Difference d =
     gpuReference ? vgtest::Compare(oursImage, theirImage) : vgtest::Compare(oursWindow, theirImage);
   const Bound& bound = kBounds.at(key);
-  std::cout << "ours vs " << (gpuReference ? "vtkGPUVolumeRayCastMapper" : "vtkFixedPointVolumeRayCastMapper")
+  std::cout << "ours vs "
+            << (gpuReference ? "vtkGPUVolumeRayCastMapper" : "vtkFixedPointVolumeRayCastMapper")
             << " (" << key << "): mean " << d.Mean << " rms " << d.RMS << " max " << d.Max
             << " (/255), " << 100 * d.FractionOver8 << "% of " << d.Covered
             << " pixels off by > 8/255\n";

@@ -18,9 +18,9 @@
 #include "vtkPointData.h"
 #include "vtkRenderer.h"
 #include "vtkUnsignedShortArray.h"
-#include <algorithm>
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
+#include <algorithm>
 
 #include <cmath>
 #include <cstdlib>
@@ -110,7 +110,8 @@ void RenderCentre(const Box& box, double a, double u, double ds, bool exact, boo
   alpha = rgba[centre + 3];
   if (depth)
   {
-    *depth = vtkFloatArray::SafeDownCast(out->GetPointData()->GetArray("Depth"))->GetValue(centre / 4);
+    *depth =
+      vtkFloatArray::SafeDownCast(out->GetPointData()->GetArray("Depth"))->GetValue(centre / 4);
   }
 }
 
@@ -167,8 +168,8 @@ int main()
     RenderCentre(box, 0.3, 0.2, 0.07, true, true, r, al);
     const double expected = ExactComposite(0.3, 0.2, 2.5);
     Expect(std::abs(al - expected) < tolerance,
-      "anisotropic spacing, far origin: alpha " + std::to_string(al) + " == " +
-        std::to_string(expected));
+      "anisotropic spacing, far origin: alpha " + std::to_string(al) +
+        " == " + std::to_string(expected));
   }
   {
     // Direction matrix: index x (21 points, spacing 0.5 → 10) runs along world z.
@@ -207,7 +208,8 @@ int main()
     Expect(std::abs(al - expected) < 2e-7,
       "composite with " + std::to_string(static_cast<long>(10.0 / ds)) + " steps: error " +
         std::to_string(al - expected));
-    RenderCentre(box, 0.01, 1.0, ds, true, true, r, al, vtkVolumeMapper::ADDITIVE_BLEND, nullptr, 3);
+    RenderCentre(
+      box, 0.01, 1.0, ds, true, true, r, al, vtkVolumeMapper::ADDITIVE_BLEND, nullptr, 3);
     Expect(std::abs(r - 0.1) < 2e-7,
       "additive with " + std::to_string(static_cast<long>(10.0 / ds)) + " steps: error " +
         std::to_string(r - 0.1));
@@ -223,8 +225,8 @@ int main()
     const double expected = 0.01 * 10.0 / 1.0;
     // 10⁴ steps at ds = 1e-3: the compensated sum keeps the float result exact to rounding.
     Expect(std::abs(r - expected) < 1e-6 && al == 1.0f,
-      "additive, ds " + std::to_string(ds) + ": " + std::to_string(r) + " == a L / u = " +
-        std::to_string(expected));
+      "additive, ds " + std::to_string(ds) + ": " + std::to_string(r) +
+        " == a L / u = " + std::to_string(expected));
   }
   {
     // Average intensity of a constant volume: the mean of a · ŝ = a.

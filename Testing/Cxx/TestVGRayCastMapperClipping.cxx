@@ -81,7 +81,8 @@ int main()
   camera->SetParallelScale(8);
   camera->SetClippingRange(1, 100);
 
-  auto centreAlpha = [&]() {
+  auto centreAlpha = [&]()
+  {
     vtkNew<vtkImageData> out;
     mapper->RenderToImage(renderer, volume, 21, 21, out);
     return static_cast<double>(
@@ -103,8 +104,8 @@ int main()
   mapper->AddClippingPlane(below);
   got = centreAlpha();
   Expect(std::abs(got - Composite(4.5)) < 2e-6,
-    "two clipping planes 4 <= z <= 8.5: alpha " + std::to_string(got) + " == " +
-      std::to_string(Composite(4.5)));
+    "two clipping planes 4 <= z <= 8.5: alpha " + std::to_string(got) +
+      " == " + std::to_string(Composite(4.5)));
   mapper->RemoveAllClippingPlanes();
 
   // Cropping sub-volume z in [2, 7] (x, y uncropped): chord 5, exactly.
@@ -113,15 +114,15 @@ int main()
   mapper->SetCroppingRegionFlagsToSubVolume();
   got = centreAlpha();
   Expect(std::abs(got - Composite(5)) < 2e-6,
-    "cropping sub-volume 2 <= z <= 7: alpha " + std::to_string(got) + " == " +
-      std::to_string(Composite(5)));
+    "cropping sub-volume 2 <= z <= 7: alpha " + std::to_string(got) +
+      " == " + std::to_string(Composite(5)));
   // Inverted: everything but the sub-volume, per sample: z in [0, 2) and (7, 10], chord 5.
   mapper->SetCroppingRegionFlags(0x7ffdfff); // every region but the centre one (bit 13)
   mapper->SetSampleDistance(0.001);
   got = centreAlpha();
   Expect(std::abs(got - Composite(5)) < 2e-4,
-    "inverted cropping (per sample, ds 0.001): alpha " + std::to_string(got) + " == " +
-      std::to_string(Composite(5)));
+    "inverted cropping (per sample, ds 0.001): alpha " + std::to_string(got) +
+      " == " + std::to_string(Composite(5)));
   mapper->CroppingOff();
   mapper->SetSampleDistance(0.3);
 
@@ -152,8 +153,8 @@ int main()
   const double front = Composite(5); // only the half in front of the square
   const double red = rgb->GetComponent(220, 0), blue = rgb->GetComponent(220, 2);
   Expect(std::abs(red - 255 * front) <= 1.5,
-    "volume in front of the square: red " + std::to_string(red) + " == 255 (1-(1-a)^5) = " +
-      std::to_string(255 * front));
+    "volume in front of the square: red " + std::to_string(red) +
+      " == 255 (1-(1-a)^5) = " + std::to_string(255 * front));
   Expect(std::abs(blue - 255 * (front + (1 - front))) <= 1.5,
     "square seen through it: blue " + std::to_string(blue) + " == 255");
   Expect(std::abs(red - 255 * Composite(10)) > 20, "the half behind the square is not drawn");

@@ -37,7 +37,8 @@ void Expect(bool ok, const std::string& what)
   failures += ok ? 0 : 1;
 }
 
-vtkSmartPointer<vtkImageData> Field(int nx, int ny, int nz, const std::function<float(int, int, int)>& f)
+vtkSmartPointer<vtkImageData> Field(
+  int nx, int ny, int nz, const std::function<float(int, int, int)>& f)
 {
   auto image = vtkSmartPointer<vtkImageData>::New();
   image->SetDimensions(nx, ny, nz);
@@ -62,8 +63,8 @@ struct Hit
 };
 
 // Looks straight down -z at the centre of `image` (31 x 31, odd: the centre ray is the axis).
-Hit RenderDown(vtkImageData* image, double iso, double opacity, double ds, bool parallel,
-  bool shade = false)
+Hit RenderDown(
+  vtkImageData* image, double iso, double opacity, double ds, bool parallel, bool shade = false)
 {
   vtkNew<vtkColorTransferFunction> color;
   color->AddRGBPoint(-1e3, 0.8, 0.6, 0.4);
@@ -169,8 +170,8 @@ int main()
     const Hit hit = RenderDown(ramp, 7.3, 0.5, 0.9, true, true);
     const double expected = (0.1 + 0.6) * 0.8 * 0.5 + 0.25 * 0.5;
     Expect(std::abs(hit.R - expected) < 1e-5,
-      "shaded plane: red " + std::to_string(hit.R) + " == (ka+kd) c a + ks a = " +
-        std::to_string(expected));
+      "shaded plane: red " + std::to_string(hit.R) +
+        " == (ka+kd) c a + ks a = " + std::to_string(expected));
   }
 
   std::cout << (failures ? "FAILED" : "passed") << "\n";

@@ -49,7 +49,8 @@ int main(int argc, char* argv[])
   const bool parallel = std::strcmp(argv[1], "ortho") == 0;
   const bool linear = std::strcmp(argv[2], "linear") == 0;
   int failures = 0;
-  auto expect = [&](bool ok, const std::string& what) {
+  auto expect = [&](bool ok, const std::string& what)
+  {
     std::cout << (ok ? "ok: " : "FAILED: ") << what << "\n";
     failures += ok ? 0 : 1;
   };
@@ -58,7 +59,7 @@ int main(int argc, char* argv[])
   source->SetDimensions(41, 41, 41);
   vtkNew<vtkVGRayCastMapper> mapper;
   mapper->SetInputConnection(source->GetOutputPort());
-  mapper->SetSampleDistance(0.02); // 0.4 voxel (spacing 0.05)
+  mapper->SetSampleDistance(0.02);            // 0.4 voxel (spacing 0.05)
   mapper->SetEarlyRayTerminationOpacity(1.0); // the full integral: the reference for the checks
   vtkNew<vtkVolume> volume;
   volume->SetMapper(mapper);
@@ -126,8 +127,9 @@ int main(int argc, char* argv[])
   expect(terminationError <= 1.0 - threshold + 1e-6,
     "early termination at 0.9 changes no channel by more than 0.1 (max " +
       std::to_string(terminationError) + ")");
-  expect(mapper->GetLastSampleCount() < samples, "early termination saves samples (" +
-      std::to_string(mapper->GetLastSampleCount()) + " < " + std::to_string(samples) + ")");
+  expect(mapper->GetLastSampleCount() < samples,
+    "early termination saves samples (" + std::to_string(mapper->GetLastSampleCount()) + " < " +
+      std::to_string(samples) + ")");
   mapper->SetEarlyRayTerminationOpacity(1.0);
 
   expect(vgtest::MatchesBaseline(argc, argv, vgtest::ToRGB8(image)), "matches the baseline");

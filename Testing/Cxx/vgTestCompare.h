@@ -91,7 +91,10 @@ inline vtkSmartPointer<vtkImageData> AsDisplayed(vtkImageData* rgb8)
       const double wx = sx - x0;
       for (int c = 0; c < nc; ++c)
       {
-        auto at = [&](int x, int y) { return double(in->GetValue(nc * (x + dims[0] * y) + c)); };
+        auto at = [&](int x, int y)
+        {
+          return double(in->GetValue(nc * (x + dims[0] * y) + c));
+        };
         const double v = (1 - wy) * ((1 - wx) * at(x0, y0) + wx * at(x0 + 1, y0)) +
           wy * ((1 - wx) * at(x0, y0 + 1) + wx * at(x0 + 1, y0 + 1));
         o->SetValue(nc * (i + dims[0] * j) + c, static_cast<unsigned char>(v + 0.5));

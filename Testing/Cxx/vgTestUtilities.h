@@ -76,7 +76,10 @@ inline bool MatchesBaseline(int argc, char* argv[], vtkImageData* rgb8, double t
 class MessageObserver : public vtkCommand
 {
 public:
-  static MessageObserver* New() { return new MessageObserver; }
+  static MessageObserver* New()
+  {
+    return new MessageObserver;
+  }
   void Execute(vtkObject*, unsigned long event, void* data) override
   {
     const std::string text = data ? static_cast<const char*>(data) : "";

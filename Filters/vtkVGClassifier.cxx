@@ -38,18 +38,12 @@ namespace
 constexpr vtkIdType SlabVoxels = vtkIdType(1) << 18;
 
 using AOSArrays = vtkTypeList::Unique<vtkTypeList::Create<vtkAOSDataArrayTemplate<char>,
-  vtkAOSDataArrayTemplate<signed char>,
-  vtkAOSDataArrayTemplate<unsigned char>,
-  vtkAOSDataArrayTemplate<short>,
-  vtkAOSDataArrayTemplate<unsigned short>,
-  vtkAOSDataArrayTemplate<int>,
-  vtkAOSDataArrayTemplate<unsigned int>,
-  vtkAOSDataArrayTemplate<long>,
-  vtkAOSDataArrayTemplate<unsigned long>,
-  vtkAOSDataArrayTemplate<long long>,
-  vtkAOSDataArrayTemplate<unsigned long long>,
-  vtkAOSDataArrayTemplate<float>,
-  vtkAOSDataArrayTemplate<double>>>::Result;
+  vtkAOSDataArrayTemplate<signed char>, vtkAOSDataArrayTemplate<unsigned char>,
+  vtkAOSDataArrayTemplate<short>, vtkAOSDataArrayTemplate<unsigned short>,
+  vtkAOSDataArrayTemplate<int>, vtkAOSDataArrayTemplate<unsigned int>,
+  vtkAOSDataArrayTemplate<long>, vtkAOSDataArrayTemplate<unsigned long>,
+  vtkAOSDataArrayTemplate<long long>, vtkAOSDataArrayTemplate<unsigned long long>,
+  vtkAOSDataArrayTemplate<float>, vtkAOSDataArrayTemplate<double>>>::Result;
 
 bool IsEmpty(const int e[6])
 {
@@ -83,7 +77,7 @@ struct Slab
 };
 
 /// Everything fixed for one execution.
-template<typename OutT>
+template <typename OutT>
 struct Job
 {
   const vg::TransferTable* Table = nullptr;
@@ -99,10 +93,10 @@ struct Job
   std::atomic<vtkIdType>* NonFinite = nullptr;
 };
 
-template<typename OutT>
+template <typename OutT>
 struct ClassifyWorker
 {
-  template<typename ArrayT>
+  template <typename ArrayT>
   void operator()(ArrayT* array, const Job<OutT>& job, const Slab& slab) const
   {
     const auto values = vtk::DataArrayValueRange<1>(array);
@@ -118,8 +112,7 @@ struct ClassifyWorker
     const vtkIdType gSlice = gNx * (g[3] - g[2] + 1);
 
     // Every voxel on its own: the result does not depend on how the rows are split.
-    vtkSMPTools::For(0,
-      rows,
+    vtkSMPTools::For(0, rows,
       [&](vtkIdType r0, vtkIdType r1)
       {
         vtkIdType nonFinite = 0;
@@ -180,7 +173,7 @@ struct ClassifyWorker
   }
 };
 
-template<typename OutT>
+template <typename OutT>
 std::vector<OutT> BuildLookup(const vg::TransferTable& table)
 {
   std::vector<OutT> lookup(4 * table.GetSize());
@@ -272,9 +265,8 @@ int vtkVGClassifier::FillInputPortInformation(int, vtkInformation* info)
 }
 
 //------------------------------------------------------------------------------
-int vtkVGClassifier::RequestInformation(vtkInformation*,
-  vtkInformationVector**,
-  vtkInformationVector* outputVector)
+int vtkVGClassifier::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
   // Geometry (whole extent, origin, spacing, direction) passes through from the input.
   vtkDataObject::SetPointDataActiveScalarInfo(
@@ -283,9 +275,8 @@ int vtkVGClassifier::RequestInformation(vtkInformation*,
 }
 
 //------------------------------------------------------------------------------
-int vtkVGClassifier::RequestUpdateExtent(vtkInformation*,
-  vtkInformationVector** inputVector,
-  vtkInformationVector* outputVector)
+int vtkVGClassifier::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
@@ -307,9 +298,8 @@ int vtkVGClassifier::RequestUpdateExtent(vtkInformation*,
 }
 
 //------------------------------------------------------------------------------
-int vtkVGClassifier::RequestData(vtkInformation*,
-  vtkInformationVector** inputVector,
-  vtkInformationVector* outputVector)
+int vtkVGClassifier::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   vtkImageData* input = vtkImageData::GetData(inputVector[0]);

@@ -154,9 +154,8 @@ vg::TableOptions vtkVGTransferTable::Options() const
 }
 
 //------------------------------------------------------------------------------
-bool vtkVGTransferTable::Update(vtkVolumeProperty* property,
-  int scalarType,
-  const double finiteRange[2])
+bool vtkVGTransferTable::Update(
+  vtkVolumeProperty* property, int scalarType, const double finiteRange[2])
 {
   this->LastError = CheckProperty(property);
   if (!this->LastError.empty())
@@ -240,9 +239,8 @@ bool vtkVGTransferTable::Update(vtkVolumeProperty* property,
     {
       c[0] = c[1] = c[2] = grayFunction->GetValue(s);
     }
-    return vg::StraightRGBA{
-      Clamp01(c[0]), Clamp01(c[1]), Clamp01(c[2]), Clamp01(opacity->GetValue(s))
-    };
+    return vg::StraightRGBA{ Clamp01(c[0]), Clamp01(c[1]), Clamp01(c[2]),
+      Clamp01(opacity->GetValue(s)) };
   };
   this->Report = vg::BuildTransferTable(
     this->Table, evaluate, range, integer, constantOutside, checkPoints, this->Options());
@@ -300,7 +298,8 @@ bool vtkVGTransferTable::UpdateGradientOpacity(vtkVolumeProperty* property)
   const double magnitudes[2] = { 0.0, std::numeric_limits<double>::max() };
   std::vector<double> checkPoints;
   AddCheckPoints(gradient, checkPoints);
-  const vg::TransferFunction evaluate = [gradient](double g) {
+  const vg::TransferFunction evaluate = [gradient](double g)
+  {
     return vg::StraightRGBA{ 1.0, 1.0, 1.0, Clamp01(gradient->GetValue(g)) };
   };
   this->GradientReport = vg::BuildTransferTable(

@@ -55,13 +55,9 @@ double MaximumProbeError(const TransferTable& table, const std::vector<Probe>& p
 
 } // namespace
 
-TableReport BuildTransferTable(TransferTable& table,
-  const TransferFunction& f,
-  const double dataRange[2],
-  bool integerData,
-  const double constantOutside[2],
-  const std::vector<double>& checkPoints,
-  const TableOptions& options)
+TableReport BuildTransferTable(TransferTable& table, const TransferFunction& f,
+  const double dataRange[2], bool integerData, const double constantOutside[2],
+  const std::vector<double>& checkPoints, const TableOptions& options)
 {
   TableReport report;
   double dataMin = dataRange[0];

@@ -206,10 +206,8 @@ public:
     const Entry& a = this->Entries[e0];
     const Entry& b = this->Entries[e0 + (w > 0.0f ? 1 : 0)];
     const float alpha = a.StepOpacity + w * (b.StepOpacity - a.StepOpacity);
-    return RGBA{ alpha * (a.R + w * (b.R - a.R)),
-      alpha * (a.G + w * (b.G - a.G)),
-      alpha * (a.B + w * (b.B - a.B)),
-      alpha };
+    return RGBA{ alpha * (a.R + w * (b.R - a.R)), alpha * (a.G + w * (b.G - a.G)),
+      alpha * (a.B + w * (b.B - a.B)), alpha };
   }
 
   /// Premultiplied colour of a partial step of stepOverUnitDistance (the last, fractional
@@ -224,10 +222,8 @@ public:
     const double unit = a.UnitOpacity + w * (b.UnitOpacity - a.UnitOpacity);
     const float alpha = static_cast<float>(
       exact ? OpacityExact(unit, stepOverUnitDistance) : OpacityTaylor(unit, stepOverUnitDistance));
-    return RGBA{ alpha * (a.R + w * (b.R - a.R)),
-      alpha * (a.G + w * (b.G - a.G)),
-      alpha * (a.B + w * (b.B - a.B)),
-      alpha };
+    return RGBA{ alpha * (a.R + w * (b.R - a.R)), alpha * (a.G + w * (b.G - a.G)),
+      alpha * (a.B + w * (b.B - a.B)), alpha };
   }
 
   /**
@@ -248,8 +244,7 @@ public:
     const Entry& a = this->Entries[e0];
     const Entry& b = this->Entries[e0 + (w > 0.0 ? 1 : 0)];
     return StraightRGBA{ a.R + w * (static_cast<double>(b.R) - a.R),
-      a.G + w * (static_cast<double>(b.G) - a.G),
-      a.B + w * (static_cast<double>(b.B) - a.B),
+      a.G + w * (static_cast<double>(b.G) - a.G), a.B + w * (static_cast<double>(b.B) - a.B),
       a.UnitOpacity + w * (b.UnitOpacity - a.UnitOpacity) };
   }
 
@@ -285,10 +280,8 @@ public:
 
   /// As PreClassifiedStepColor, for a partial step of stepOverUnitDistance (PartialStepColor
   /// per voxel, then interpolated).
-  RGBA PreClassifiedPartialStepColor(const double corners[8],
-    const double w[3],
-    double stepOverUnitDistance,
-    bool exact) const
+  RGBA PreClassifiedPartialStepColor(
+    const double corners[8], const double w[3], double stepOverUnitDistance, bool exact) const
   {
     RGBA classified[8];
     for (int k = 0; k < 8; ++k)
@@ -310,9 +303,8 @@ public:
     const float wz = static_cast<float>(w[2]);
     auto lerp = [](const RGBA& a, const RGBA& b, float t)
     {
-      return RGBA{
-        a.R + t * (b.R - a.R), a.G + t * (b.G - a.G), a.B + t * (b.B - a.B), a.A + t * (b.A - a.A)
-      };
+      return RGBA{ a.R + t * (b.R - a.R), a.G + t * (b.G - a.G), a.B + t * (b.B - a.B),
+        a.A + t * (b.A - a.A) };
     };
     const RGBA x00 = lerp(corners[0], corners[1], wx);
     const RGBA x10 = lerp(corners[2], corners[3], wx);
@@ -453,13 +445,9 @@ struct TableReport
  *   resolved by any resolution: the table then reaches MaximumCells and MaximumError says how
  *   large the error around it is.
  */
-TableReport BuildTransferTable(TransferTable& table,
-  const TransferFunction& f,
-  const double dataRange[2],
-  bool integerData,
-  const double constantOutside[2],
-  const std::vector<double>& checkPoints,
-  const TableOptions& options);
+TableReport BuildTransferTable(TransferTable& table, const TransferFunction& f,
+  const double dataRange[2], bool integerData, const double constantOutside[2],
+  const std::vector<double>& checkPoints, const TableOptions& options);
 
 } // namespace vg
 

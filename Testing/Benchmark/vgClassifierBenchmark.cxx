@@ -5,9 +5,10 @@
 // Classifies the MRI head ch2 (181 x 217 x 181, unsigned char) and a synthetic N^3 float
 // volume (vtkVGMarschnerLobbSource, default 512^3) on 1 and 2 threads, to unsigned char and to
 // float RGBA, and prints the median wall time of R (default 5) executions after one warm-up,
-// as voxels per second. Each execution is a full filter update (Modified() + Update(): output
-// allocation and the classification itself; the transfer-function table is cached across runs,
-// its build time is printed separately). Paths: the STDThread vtkSMPTools backend; exact integer
+// as voxels per second, with the process CPU time (all threads; user and system) of that run. Each
+// execution is a full filter update (Modified() + Update()); the first one builds the
+// transfer-function table and allocates the output, the later ones reuse both (the first run's
+// time is printed too). Paths: the STDThread vtkSMPTools backend; exact integer
 // tables classify through a per-value lookup of the output bytes, other tables through
 // Coordinate + Classify; no -march=native, so the same code runs on any x86-64.
 #include "vtkVGClassifier.h"
@@ -29,7 +30,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <string>
+#include <sys/resource.h>
+#include <thread>
 #include <vector>
 
 namespace
@@ -38,7 +42,10 @@ namespace
 // opacity function with a steep ramp (so float data get a refined table).
 vtkSmartPointer<vtkVolumeProperty> MakeProperty(double lo, double hi)
 {
-  auto at = [&](double f) { return lo + f * (hi - lo); };
+  auto at = [&](double f)
+  {
+    return lo + f * (hi - lo);
+  };
   vtkNew<vtkColorTransferFunction> color;
   color->AddRGBPoint(at(0.0), 0.0, 0.0, 0.0);
   color->AddRGBPoint(at(0.3), 0.8, 0.3, 0.2, 0.4, 0.3);
@@ -61,6 +68,20 @@ double Seconds(std::chrono::steady_clock::time_point t0)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+/// The process's CPU time so far (all threads), user and system (page faults land there).
+struct CpuTimes
+{
+  double User = 0;
+  double System = 0;
+};
+CpuTimes Cpu()
+{
+  rusage usage;
+  getrusage(RUSAGE_SELF, &usage);
+  return CpuTimes{ usage.ru_utime.tv_sec + 1e-6 * usage.ru_utime.tv_usec,
+    usage.ru_stime.tv_sec + 1e-6 * usage.ru_stime.tv_usec };
+}
+
 void Benchmark(const char* name, vtkImageData* image, int runs)
 {
   vtkDataArray* scalars = image->GetPointData()->GetScalars();
@@ -70,15 +91,8 @@ void Benchmark(const char* name, vtkImageData* image, int runs)
   image->GetDimensions(dims);
   const double voxels = static_cast<double>(image->GetNumberOfPoints());
   auto property = MakeProperty(range[0], range[1]);
-  std::printf("\n%s: %d x %d x %d %s voxels (%.1f M), range [%g, %g]\n",
-    name,
-    dims[0],
-    dims[1],
-    dims[2],
-    scalars->GetDataTypeAsString(),
-    voxels / 1e6,
-    range[0],
-    range[1]);
+  std::printf("\n%s: %d x %d x %d %s voxels (%.1f M), range [%g, %g]\n", name, dims[0], dims[1],
+    dims[2], scalars->GetDataTypeAsString(), voxels / 1e6, range[0], range[1]);
   for (int outputType : { VTK_UNSIGNED_CHAR, VTK_FLOAT })
   {
     for (int threads : { 1, 2 })
@@ -94,27 +108,35 @@ void Benchmark(const char* name, vtkImageData* image, int runs)
       const void* buffer = classifier->GetOutput()->GetPointData()->GetScalars()->GetVoidPointer(0);
       bool reused = true;
       std::vector<double> times;
+      std::vector<CpuTimes> cpu;
       for (int r = 0; r < runs; ++r)
       {
         classifier->Modified();
+        const CpuTimes c0 = Cpu();
         t0 = std::chrono::steady_clock::now();
         classifier->Update();
         times.push_back(Seconds(t0));
+        const CpuTimes c1 = Cpu();
+        cpu.push_back(CpuTimes{ c1.User - c0.User, c1.System - c0.System });
         reused = reused &&
           classifier->GetOutput()->GetPointData()->GetScalars()->GetVoidPointer(0) == buffer;
       }
-      std::sort(times.begin(), times.end());
-      const double median = times[times.size() / 2];
-      std::printf("  %-13s out, %d thread%s: median %7.3f s (min %.3f, max %.3f) = %7.1f Mvoxel/s"
-                  "  [first run %.3f s%s; table %lld entries, %s, max error %.2g]\n",
-        outputType == VTK_FLOAT ? "float" : "unsigned char",
-        threads,
-        threads > 1 ? "s" : " ",
-        median,
-        times.front(),
-        times.back(),
-        voxels / median / 1e6,
-        first,
+      // The median run, and the CPU time it took.
+      std::vector<std::size_t> order(times.size());
+      for (std::size_t r = 0; r < order.size(); ++r)
+      {
+        order[r] = r;
+      }
+      std::sort(order.begin(), order.end(),
+        [&](std::size_t a, std::size_t b) { return times[a] < times[b]; });
+      const std::size_t medianRun = order[order.size() / 2];
+      const double median = times[medianRun];
+      std::printf("  %-13s out, %d thread%s: median %7.3f s (min %.3f, max %.3f; CPU user %.3f s, "
+                  "system %.3f s) = %7.1f Mvoxel/s  [first run %.3f s%s; table %lld entries, %s, "
+                  "max error %.2g]\n",
+        outputType == VTK_FLOAT ? "float" : "unsigned char", threads, threads > 1 ? "s" : " ",
+        median, times[order.front()], times[order.back()], cpu[medianRun].User,
+        cpu[medianRun].System, voxels / median / 1e6, first,
         reused ? ", output buffer reused after it" : ", output reallocated every run",
         static_cast<long long>(classifier->GetNumberOfTableEntries()),
         classifier->GetTableExactPerValue() ? "exact per value (lookup path)"
@@ -146,8 +168,18 @@ int main(int argc, char* argv[])
     }
   }
   std::printf("vgClassifierBenchmark: vtkSMPTools backend STDThread (set per execution), "
-              "median of %d runs after a warm-up\n",
-    runs);
+              "median of %d runs after a warm-up; %u hardware threads\n",
+    runs, std::thread::hardware_concurrency());
+  // Wall times on a shared machine depend on what else runs: say how loaded it was.
+  if (std::FILE* load = std::fopen("/proc/loadavg", "r"))
+  {
+    char line[128] = { 0 };
+    if (std::fgets(line, sizeof(line), load))
+    {
+      std::printf("load average at start: %s", line);
+    }
+    std::fclose(load);
+  }
 
   vtkNew<vtkNIFTIImageReader> reader;
   reader->SetFileName(ch2.c_str());

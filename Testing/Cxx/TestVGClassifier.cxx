@@ -78,7 +78,10 @@ void Reference(vtkVolumeProperty* property, double s, double out[4])
 // (midpoint 0.3, sharpness 0.4) and a steep opacity ramp.
 vtkSmartPointer<vtkVolumeProperty> MakeProperty(double lo, double hi, bool clamping, bool gray)
 {
-  auto at = [&](double f) { return lo + f * (hi - lo); };
+  auto at = [&](double f)
+  {
+    return lo + f * (hi - lo);
+  };
   vtkNew<vtkPiecewiseFunction> opacity;
   opacity->AddPoint(at(0.1), 0.1);
   opacity->AddPoint(at(0.4), 0.2);
@@ -112,7 +115,7 @@ vtkSmartPointer<vtkVolumeProperty> MakeProperty(double lo, double hi, bool clamp
 const int Dims[3] = { 23, 17, 11 };
 
 // Values spread over [lo, hi] (rounded for integer types), both ends and the nodes included.
-template<typename T>
+template <typename T>
 vtkSmartPointer<vtkImageData> MakeImage(double lo, double hi)
 {
   auto image = vtkSmartPointer<vtkImageData>::New();
@@ -177,7 +180,7 @@ Run Classify(vtkImageData* image, vtkVolumeProperty* property, int outputType, i
   return run;
 }
 
-template<typename T>
+template <typename T>
 void TestType(const std::string& name, double lo, double hi)
 {
   auto image = MakeImage<T>(lo, hi);
@@ -267,8 +270,7 @@ void TestNonFinite()
       values->SetComponent(p, 0, 0.5 + 0.01 * p);
     }
     const double specials[] = { std::numeric_limits<double>::quiet_NaN(),
-      std::numeric_limits<double>::infinity(),
-      -std::numeric_limits<double>::infinity() };
+      std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity() };
     const vtkIdType where[] = { 0, 17, 119 };
     for (int i = 0; i < 3; ++i)
     {

@@ -58,12 +58,8 @@ vtkSmartPointer<vtkVolumeProperty> WhiteProperty()
 }
 
 // The refusal contract: an error mentioning `part`, no RGBA output.
-void ExpectRefused(vtkImageData* input,
-  vtkVolumeProperty* property,
-  const std::string& part,
-  const std::string& what,
-  const char* arrayName = nullptr,
-  int association = 0)
+void ExpectRefused(vtkImageData* input, vtkVolumeProperty* property, const std::string& part,
+  const std::string& what, const char* arrayName = nullptr, int association = 0)
 {
   vtkNew<vtkVGClassifier> classifier;
   vtkNew<vgtest::MessageObserver> observer;
@@ -142,9 +138,7 @@ void TestAbort()
 int main()
 {
   ExpectRefused(Cube(4, 0.5), nullptr, "No vtkVolumeProperty", "no property");
-  ExpectRefused(Cube(4, 0.5),
-    vtkSmartPointer<vtkVolumeProperty>::New(),
-    "transfer function",
+  ExpectRefused(Cube(4, 0.5), vtkSmartPointer<vtkVolumeProperty>::New(), "transfer function",
     "property without transfer functions (placeholders)");
   {
     auto property = vtkSmartPointer<vtkVolumeProperty>::New();
@@ -168,9 +162,7 @@ int main()
     auto property = WhiteProperty();
     vtkNew<vtkPiecewiseFunction> empty;
     property->SetGradientOpacity(empty);
-    ExpectRefused(Cube(4, 0.5),
-      property,
-      "gradient opacity function has no points",
+    ExpectRefused(Cube(4, 0.5), property, "gradient opacity function has no points",
       "empty gradient opacity function");
   }
   {
@@ -194,11 +186,7 @@ int main()
     names->SetName("names");
     names->SetNumberOfValues(image->GetNumberOfPoints());
     image->GetPointData()->AddArray(names);
-    ExpectRefused(image,
-      WhiteProperty(),
-      "vtkStringArray",
-      "a string array to process",
-      "names",
+    ExpectRefused(image, WhiteProperty(), "vtkStringArray", "a string array to process", "names",
       vtkDataObject::FIELD_ASSOCIATION_POINTS);
   }
   {
@@ -208,12 +196,8 @@ int main()
     cells->SetNumberOfTuples(image->GetNumberOfCells());
     cells->FillValue(0.5f);
     image->GetCellData()->AddArray(cells);
-    ExpectRefused(image,
-      WhiteProperty(),
-      "not a point array",
-      "a cell array to process",
-      "cellValues",
-      vtkDataObject::FIELD_ASSOCIATION_CELLS);
+    ExpectRefused(image, WhiteProperty(), "not a point array", "a cell array to process",
+      "cellValues", vtkDataObject::FIELD_ASSOCIATION_CELLS);
   }
   {
     vtkNew<vtkVGClassifier> classifier;

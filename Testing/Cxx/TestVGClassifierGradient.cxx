@@ -61,7 +61,7 @@ double Magnitude(int i, int j, int k)
   return std::sqrt(gx * gx + gy * gy + gz * gz);
 }
 
-template<typename ArrayT>
+template <typename ArrayT>
 vtkSmartPointer<vtkImageData> MakeImage(double scale)
 {
   auto image = vtkSmartPointer<vtkImageData>::New();
@@ -114,10 +114,8 @@ struct Result
   int Errors = 0;
 };
 
-Result Classify(vtkImageData* image,
-  vtkVolumeProperty* property,
-  int threads,
-  const int* extent = nullptr)
+Result Classify(
+  vtkImageData* image, vtkVolumeProperty* property, int threads, const int* extent = nullptr)
 {
   vtkNew<vtkVGClassifier> classifier;
   vtkNew<vgtest::MessageObserver> observer;
@@ -147,10 +145,8 @@ Result Classify(vtkImageData* image,
 }
 
 // Largest |output - expected| over the volume; expected A = opacity(s) * g(|grad s|).
-double CompareWithHandComputed(vtkImageData* out,
-  vtkVolumeProperty* property,
-  double scale,
-  bool gradientOn)
+double CompareWithHandComputed(
+  vtkImageData* out, vtkVolumeProperty* property, double scale, bool gradientOn)
 {
   vtkFloatArray* rgba = vtkFloatArray::SafeDownCast(out->GetPointData()->GetScalars());
   if (!rgba)
@@ -252,9 +248,8 @@ int main()
       exactField = exactField &&
         std::abs(values->GetValue(p) -
           100.0 *
-            Field(
-              p % Dims[0], (p / Dims[0]) % Dims[1], static_cast<int>(p / (Dims[0] * Dims[1])))) <
-          1e-6;
+            Field(p % Dims[0], (p / Dims[0]) % Dims[1],
+              static_cast<int>(p / (Dims[0] * Dims[1])))) < 1e-6;
     }
     auto property = MakeProperty(100.0);
     const Result r = Classify(image, property, 2);
@@ -269,7 +264,9 @@ int main()
     vtkFloatArray* values = vtkFloatArray::SafeDownCast(image->GetPointData()->GetScalars());
     const int n[3] = { 4, 3, 2 };
     auto index = [](int i, int j, int k)
-    { return i + Dims[0] * (j + Dims[1] * static_cast<vtkIdType>(k)); };
+    {
+      return i + Dims[0] * (j + Dims[1] * static_cast<vtkIdType>(k));
+    };
     values->SetValue(index(n[0], n[1], n[2]), std::numeric_limits<float>::quiet_NaN());
     auto property = MakeProperty(1.0);
     vtkNew<vtkVGClassifier> classifier;
@@ -284,9 +281,8 @@ int main()
     {
       ok = ok && rgba->GetTypedComponent(index(n[0], n[1], n[2]), c) == 0.0f;
     }
-    const int faces[6][3] = {
-      { 1, 0, 0 }, { -1, 0, 0 }, { 0, 1, 0 }, { 0, -1, 0 }, { 0, 0, 1 }, { 0, 0, -1 }
-    };
+    const int faces[6][3] = { { 1, 0, 0 }, { -1, 0, 0 }, { 0, 1, 0 }, { 0, -1, 0 }, { 0, 0, 1 },
+      { 0, 0, -1 } };
     for (const auto& f : faces)
     {
       const vtkIdType p = index(n[0] + f[0], n[1] + f[1], n[2] + f[2]);

@@ -46,9 +46,8 @@ vg::StraightRGBA Reference(vtkVolumeProperty* property, double s)
   {
     c[0] = c[1] = c[2] = property->GetGrayTransferFunction(0)->GetValue(s);
   }
-  return vg::StraightRGBA{
-    Clamp01(c[0]), Clamp01(c[1]), Clamp01(c[2]), Clamp01(property->GetScalarOpacity(0)->GetValue(s))
-  };
+  return vg::StraightRGBA{ Clamp01(c[0]), Clamp01(c[1]), Clamp01(c[2]),
+    Clamp01(property->GetScalarOpacity(0)->GetValue(s)) };
 }
 
 double Error(const vg::StraightRGBA& a, const vg::StraightRGBA& b)
@@ -62,7 +61,10 @@ double Error(const vg::StraightRGBA& a, const vg::StraightRGBA& b)
 // segment (midpoint and sharpness), the opacity function a steep ramp over 1% of the range.
 vtkSmartPointer<vtkVolumeProperty> MakeProperty(double lo, double hi, bool clamping)
 {
-  auto at = [&](double f) { return lo + f * (hi - lo); };
+  auto at = [&](double f)
+  {
+    return lo + f * (hi - lo);
+  };
   vtkNew<vtkColorTransferFunction> color;
   color->AddRGBPoint(at(0.1), 0.0, 0.0, 0.2);
   color->AddRGBPoint(at(0.3), 1.0, 0.3, 0.0, 0.3, 0.4);

@@ -341,7 +341,10 @@ TEST(TransferTable, ClampingOffJumpsAtTheEndNodesAreExact)
   // outside the nodes are 0, those at the nodes are not; no resolution would interpolate that.
   // The opacity is also 0 *at* its first node, as vtkPiecewiseFunction makes it.
   Ramp ramp{ { 10.0, 20.0 }, { 0.6, 0.9 }, false };
-  const auto opacity = [ramp](double s) { return s == 10.0 ? 0.0 : ramp(s); };
+  const auto opacity = [ramp](double s)
+  {
+    return s == 10.0 ? 0.0 : ramp(s);
+  };
   Ramp color{ { 10.0, 20.0 }, { 1.0, 0.5 }, false };
   const vg::TransferFunction f = [color, opacity](double s)
   {

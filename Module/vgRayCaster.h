@@ -581,6 +581,18 @@ private:
         for (std::int64_t k = k0; k < k1; ++k)
         {
           ++samples;
+          if (found && this->Settings.Linear && !this->Geometry.CropRegions)
+          {
+            // A trilinear value never leaves its cell's corner range: when that range cannot
+            // beat the running extreme, the interpolation is skipped (lossless).
+            const Vec3 p = s.IndexRay.Origin + this->SampleT(s, k) * s.IndexRay.Direction;
+            double w[3];
+            this->Volume.Cell(p, s.Cache, w);
+            if (maximum ? !(s.Cache.Max > best) : !(s.Cache.Min < best))
+            {
+              continue;
+            }
+          }
           const double v = this->Scalar(s, k);
           if (std::isfinite(v) && (maximum ? v > best : v < best))
           {

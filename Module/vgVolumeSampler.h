@@ -36,6 +36,7 @@ struct CellCache
 {
   std::int64_t Base = -1;
   double Corner[8] = { 0, 0, 0, 0, 0, 0, 0, 0 };
+  double Min = 0, Max = 0; ///< range of the corners: bounds every trilinear value in the cell
 };
 
 template <typename T>
@@ -132,10 +133,16 @@ public:
     if (base != cache.Base)
     {
       const T* v = this->Data + base;
+      double lo = static_cast<double>(v[0]), hi = lo;
       for (int c = 0; c < 8; ++c)
       {
-        cache.Corner[c] = static_cast<double>(v[this->CornerOffset[c]]);
+        const double value = static_cast<double>(v[this->CornerOffset[c]]);
+        cache.Corner[c] = value;
+        lo = value < lo ? value : lo;
+        hi = value > hi ? value : hi;
       }
+      cache.Min = lo;
+      cache.Max = hi;
       cache.Base = base;
     }
   }

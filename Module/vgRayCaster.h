@@ -47,7 +47,6 @@ enum class BlendMode
 struct ShadingLight
 {
   Vec3 ToLight{ 0.0, 0.0, 1.0 }; ///< unit vector from the scene towards the light
-  Vec3 Ambient{ 0.0 };
   Vec3 Diffuse{ 0.0 };
   Vec3 Specular{ 0.0 };
 };

@@ -203,28 +203,17 @@ std::vector<vg::ShadingLight> CollectLights(vtkRenderer* ren, vtkCamera* camera)
     }
     vg::ShadingLight l;
     l.ToLight = toLight / length;
+    // Diffuse and specular colours times intensity; the ambient light is the property's white
+    // ka (see vg::ShadingSettings), so the light's ambient colour is not used.
     const double intensity = light ? light->GetIntensity() : 1.0;
-    double rgb[3] = { 1, 1, 1 };
-    for (int kind = 0; kind < 3; ++kind)
+    double diffuse[3] = { 1, 1, 1 }, specular[3] = { 1, 1, 1 };
+    if (light)
     {
-      if (light)
-      {
-        if (kind == 0)
-        {
-          light->GetAmbientColor(rgb);
-        }
-        else if (kind == 1)
-        {
-          light->GetDiffuseColor(rgb);
-        }
-        else
-        {
-          light->GetSpecularColor(rgb);
-        }
-      }
-      const glm::dvec3 c = intensity * glm::dvec3(rgb[0], rgb[1], rgb[2]);
-      (kind == 0 ? l.Ambient : (kind == 1 ? l.Diffuse : l.Specular)) = c;
+      light->GetDiffuseColor(diffuse);
+      light->GetSpecularColor(specular);
     }
+    l.Diffuse = intensity * glm::dvec3(diffuse[0], diffuse[1], diffuse[2]);
+    l.Specular = intensity * glm::dvec3(specular[0], specular[1], specular[2]);
     lights.push_back(l);
   };
   vtkLightCollection* collection = ren->GetLights();

@@ -7,6 +7,8 @@
 // usage: vgDemo [volume.nii.gz] [outdir]
 #include "vtkVGRayCastMapper.h"
 
+#include "vgExampleUtilities.h"
+
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkFixedPointVolumeRayCastMapper.h"
@@ -35,35 +37,6 @@
 
 namespace
 {
-vtkSmartPointer<vtkImageData> Capture(vtkRenderWindow* window)
-{
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(window);
-  grab->SetInputBufferTypeToRGB();
-  grab->ReadFrontBufferOff();
-  grab->Update();
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->DeepCopy(grab->GetOutput());
-  return image;
-}
-
-// Median wall time of `frames` renders after one warm-up render.
-double TimeFrames(vtkRenderWindow* window, int frames)
-{
-  window->Render();
-  std::vector<double> times;
-  for (int f = 0; f < frames; ++f)
-  {
-    vtkNew<vtkTimerLog> timer;
-    timer->StartTimer();
-    window->Render();
-    timer->StopTimer();
-    times.push_back(timer->GetElapsedTime());
-  }
-  std::sort(times.begin(), times.end());
-  return times[times.size() / 2];
-}
-
 bool Write(vtkImageData* image, const std::string& path)
 {
   vtkNew<vtkPNGWriter> writer;
@@ -157,13 +130,13 @@ int main(int argc, char* argv[])
   renderer->ResetCameraClippingRange();
 
   const int frames = 5;
-  const double oursTime = TimeFrames(window, frames);
+  const double oursTime = vgexample::TimeFrames(window, frames)[frames / 2]; // median
   const double oursRayTime = ours->GetLastRenderTimeInSeconds();
   const vtkIdType oursSamples = ours->GetLastSampleCount();
-  auto oursImage = Capture(window);
+  auto oursImage = vgexample::Capture(window);
   volume->SetMapper(theirs);
-  const double theirsTime = TimeFrames(window, frames);
-  auto theirsImage = Capture(window);
+  const double theirsTime = vgexample::TimeFrames(window, frames)[frames / 2];
+  auto theirsImage = vgexample::Capture(window);
 
   // Per-channel difference over the pixels either image covers.
   auto* a = vtkUnsignedCharArray::SafeDownCast(oursImage->GetPointData()->GetScalars());

@@ -11,6 +11,8 @@
 #include "vtkVGMarschnerLobbSource.h"
 #include "vtkVGRayCastMapper.h"
 
+#include "vgExampleUtilities.h"
+
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkFixedPointVolumeRayCastMapper.h"
@@ -45,30 +47,8 @@ struct Timing
 
 Timing TimeFrames(vtkRenderWindow* window, int frames)
 {
-  window->Render(); // warm-up: tables, blocks, textures
-  std::vector<double> t;
-  for (int f = 0; f < frames; ++f)
-  {
-    vtkNew<vtkTimerLog> timer;
-    timer->StartTimer();
-    window->Render();
-    timer->StopTimer();
-    t.push_back(timer->GetElapsedTime());
-  }
-  std::sort(t.begin(), t.end());
+  const std::vector<double> t = vgexample::TimeFrames(window, frames);
   return Timing{ t[t.size() / 2], t.front() };
-}
-
-vtkSmartPointer<vtkImageData> Capture(vtkRenderWindow* window)
-{
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(window);
-  grab->SetInputBufferTypeToRGB();
-  grab->ReadFrontBufferOff();
-  grab->Update();
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->DeepCopy(grab->GetOutput());
-  return image;
 }
 
 // RMS per-channel difference (/255) over the pixels either image covers.
@@ -233,14 +213,14 @@ int main(int argc, char* argv[])
     renderer->ResetCameraClippingRange();
 
     const Timing oursTime = TimeFrames(window, frames);
-    auto oursImage = Capture(window);
+    auto oursImage = vgexample::Capture(window);
     std::printf("%-24s %-14s %12.1f %12.1f %10s %12s\n", scene.Name, "vtkVG", 1e3 * oursTime.Median,
       1e3 * oursTime.Minimum, "", "");
     for (int k = 1; k < (gpu ? 3 : 2); ++k)
     {
       volume->SetMapper(mappers[k]);
       const Timing t = TimeFrames(window, frames);
-      auto image = Capture(window);
+      auto image = vgexample::Capture(window);
       std::printf("%-24s %-14s %12.1f %12.1f %10.2f %12.2f\n", scene.Name,
         k == 1 ? "FixedPoint" : "GPU(llvmpipe)", 1e3 * t.Median, 1e3 * t.Minimum,
         oursTime.Median / t.Median, RMS(oursImage, image));

@@ -39,6 +39,7 @@
 #include "vtkWindowToImageFilter.h"
 
 #include "vgLabelTables.h"
+#include "vgTestCompare.h"
 #include "vgTestUtilities.h"
 
 #include <algorithm>
@@ -55,18 +56,6 @@ void Expect(bool ok, const std::string& what)
 {
   std::cout << (ok ? "ok: " : "FAILED: ") << what << "\n";
   failures += ok ? 0 : 1;
-}
-
-vtkSmartPointer<vtkImageData> Capture(vtkRenderWindow* window)
-{
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(window);
-  grab->SetInputBufferTypeToRGB();
-  grab->ReadFrontBufferOff();
-  grab->Update();
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->DeepCopy(grab->GetOutput());
-  return image;
 }
 
 struct RegionColours
@@ -230,7 +219,7 @@ int main(int argc, char* argv[])
   renderer->ResetCameraClippingRange();
 
   window->Render();
-  auto frame = Capture(window);
+  auto frame = vgtest::Capture(window);
   WritePNG(frame, argc, argv, "LabelMapFixedPoint_all.png");
 
   // The region hidden in the second frame: Precentral_L, large and facing the camera.
@@ -257,7 +246,7 @@ int main(int argc, char* argv[])
   table->GetTableValue(entry, rgba);
   table->SetTableValue(entry, rgba[0], rgba[1], rgba[2], 0.0);
   window->Render();
-  auto hiddenFrame = Capture(window);
+  auto hiddenFrame = vgtest::Capture(window);
   WritePNG(hiddenFrame, argc, argv, "LabelMapFixedPoint_hidden.png");
   const FrameStats hidden = Analyse(hiddenFrame, regions, target);
   std::cout << "region " << target << " hidden: " << hidden.OfTarget << " pixels of its colour, "

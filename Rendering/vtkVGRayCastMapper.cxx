@@ -34,6 +34,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <type_traits>
 #include <vector>
 
 // vtkRayCastImageDisplayHelper is an abstract factory product: make sure the OpenGL2
@@ -138,6 +139,86 @@ struct TileCaster
       }
     }
     *this->Samples += static_cast<vtkIdType>(samples);
+  }
+};
+
+/// As TileCaster, for dependent RGBA voxels.
+template <typename T>
+struct RGBATileCaster
+{
+  const FrameSetup* Frame;
+  const T* Data;
+  float* Image;
+  float* Depth;
+  int TilesX;
+  std::atomic<vtkIdType>* Samples;
+
+  void operator()(vtkIdType firstTile, vtkIdType endTile) const
+  {
+    const FrameSetup& f = *this->Frame;
+    const double colorScale = std::is_same<T, unsigned char>::value ? 1.0 / 255.0 : 1.0;
+    const vg::RGBARayCaster<T> caster(
+      this->Data, f.Dims, *f.Table, colorScale, f.Settings, f.Geometry);
+    const int width = f.Rays.GetWidth();
+    const int height = f.Rays.GetHeight();
+    std::int64_t samples = 0;
+    vg::RayScratch scratch;
+    for (vtkIdType tile = firstTile; tile < endTile; ++tile)
+    {
+      const int x0 = static_cast<int>(tile % this->TilesX) * TileSize;
+      const int y0 = static_cast<int>(tile / this->TilesX) * TileSize;
+      for (int j = y0; j < std::min(y0 + TileSize, height); ++j)
+      {
+        for (int i = x0; i < std::min(x0 + TileSize, width); ++i)
+        {
+          vg::Interval clip;
+          const vg::Ray ray = f.Rays.PixelRay(i, j, &clip);
+          if (f.DepthLimit)
+          {
+            const float d = f.DepthLimit[static_cast<std::size_t>(j) * width + i];
+            if (d < 1.0f)
+            {
+              clip.Far = std::min(clip.Far, f.Rays.DistanceAtDepth(i, j, d));
+            }
+          }
+          const vg::RGBA pixel = caster.Cast(ray, clip, samples, scratch);
+          const std::size_t index = static_cast<std::size_t>(j) * width + i;
+          float* out = this->Image + 4 * index;
+          out[0] = pixel.R;
+          out[1] = pixel.G;
+          out[2] = pixel.B;
+          out[3] = pixel.A;
+          if (this->Depth)
+          {
+            this->Depth[index] = std::isnan(scratch.HitT)
+              ? 1.0f
+              : static_cast<float>(f.Rays.DepthOfPoint(ray.Origin + scratch.HitT * ray.Direction));
+          }
+        }
+      }
+    }
+    *this->Samples += static_cast<vtkIdType>(samples);
+  }
+};
+
+using RGBAArrays =
+  vtkTypeList::Create<vtkAOSDataArrayTemplate<unsigned char>, vtkAOSDataArrayTemplate<float>>;
+
+struct RGBAWorker
+{
+  template <typename ArrayT>
+  void operator()(ArrayT* array, const FrameSetup& frame, float* image, float* depth,
+    std::atomic<vtkIdType>& samples, int threads)
+  {
+    using T = typename ArrayT::ValueType;
+    RGBATileCaster<T> caster{ &frame, array->GetPointer(0), image, depth, 0, &samples };
+    const int width = frame.Rays.GetWidth();
+    const int height = frame.Rays.GetHeight();
+    caster.TilesX = (width + TileSize - 1) / TileSize;
+    const vtkIdType tiles =
+      static_cast<vtkIdType>(caster.TilesX) * ((height + TileSize - 1) / TileSize);
+    vtkSMPTools::LocalScope(vtkSMPTools::Config{ threads, "STDThread", false },
+      [&]() { vtkSMPTools::For(0, tiles, 1, caster); });
   }
 };
 
@@ -271,6 +352,10 @@ vg::BlendMode ToBlendMode(int vtkBlendMode)
 struct vtkVGRayCastMapper::Internals
 {
   vtkNew<vtkVGTransferTable> Transfer;
+  // RGBA input: the scalar-opacity function of component 3 alone, rebuilt when it changes.
+  vg::TransferTable AlphaTable;
+  vtkMTimeType AlphaBuildTime = 0;
+  double AlphaRange[2] = { 1, 0 };
   // Space leaping: block ranges follow the scalars (rebuilt when they change), the empty flags
   // follow the table (re-classified when it is rebuilt).
   vg::BlockGrid Blocks;
@@ -345,10 +430,27 @@ bool vtkVGRayCastMapper::CastRays(vtkRenderer* ren, vtkVolume* vol, int width, i
     vtkErrorMacro("Cell scalars are not supported; use point scalars.");
     return false;
   }
-  if (scalars->GetNumberOfComponents() != 1)
+  // Dependent RGBA voxels (what vtkVGClassifier writes) are the one multi-component layout:
+  // colour from components 0-2, opacity from component 3 through the scalar-opacity function.
+  const bool rgbaInput = scalars->GetNumberOfComponents() == 4 && vol->GetProperty() &&
+    !vol->GetProperty()->GetIndependentComponents();
+  if (scalars->GetNumberOfComponents() != 1 && !rgbaInput)
   {
     vtkErrorMacro("Scalars with " << scalars->GetNumberOfComponents()
-                                  << " components are not supported (1 component only).");
+                                  << " components are not supported (1 component, or 4 "
+                                     "components with the property's IndependentComponents off).");
+    return false;
+  }
+  if (rgbaInput && scalars->GetDataType() != VTK_UNSIGNED_CHAR &&
+    scalars->GetDataType() != VTK_FLOAT)
+  {
+    vtkErrorMacro(
+      "RGBA scalars must be unsigned char or float, not " << scalars->GetDataTypeAsString() << ".");
+    return false;
+  }
+  if (rgbaInput && this->BlendMode != vtkVolumeMapper::COMPOSITE_BLEND)
+  {
+    vtkErrorMacro("RGBA (4-component, dependent) input renders in COMPOSITE mode only.");
     return false;
   }
   if (scalars->GetNumberOfTuples() != input->GetNumberOfPoints())
@@ -380,8 +482,17 @@ bool vtkVGRayCastMapper::CastRays(vtkRenderer* ren, vtkVolume* vol, int width, i
   // vtkVGTransferTable: validation, resolution, MTime cache), so the two cannot disagree.
   Internals& in = *this->Internal;
   double range[2];
-  scalars->GetFiniteRange(range, 0);
-  if (!in.Transfer->Update(property, scalars->GetDataType(), range))
+  scalars->GetFiniteRange(range, rgbaInput ? 3 : 0);
+  if (rgbaInput)
+  {
+    // RGBA: only the scalar-opacity function is used, on component 3 (the colour function is
+    // ignored, as VTK's mappers do for dependent components).
+    if (!this->UpdateAlphaTable(property, scalars, range))
+    {
+      return false;
+    }
+  }
+  else if (!in.Transfer->Update(property, scalars->GetDataType(), range))
   {
     vtkErrorMacro(<< in.Transfer->GetLastError());
     return false;
@@ -390,7 +501,8 @@ bool vtkVGRayCastMapper::CastRays(vtkRenderer* ren, vtkVolume* vol, int width, i
   {
     range[0] = range[1] = 0; // no finite value at all: every sample is empty anyway
   }
-  const double unitDistance = in.Transfer->GetUnitDistance();
+  const double unitDistance =
+    rgbaInput ? property->GetScalarOpacityUnitDistance(0) : in.Transfer->GetUnitDistance();
 
   // Index → world: the vtkVolume's matrix after the image's origin, direction and spacing.
   vtkNew<vtkMatrix4x4> indexToWorld;
@@ -484,12 +596,20 @@ bool vtkVGRayCastMapper::CastRays(vtkRenderer* ren, vtkVolume* vol, int width, i
   settings.AverageRange[1] = this->AverageIPScalarRange[1];
   const double stepOverUnitDistance = ds / unitDistance;
 
-  in.Transfer->SetStep(stepOverUnitDistance, settings.ExactOpacity);
-  frame.Table = &in.Transfer->GetTable();
+  if (rgbaInput)
+  {
+    in.AlphaTable.SetStep(stepOverUnitDistance, settings.ExactOpacity);
+    frame.Table = &in.AlphaTable;
+  }
+  else
+  {
+    in.Transfer->SetStep(stepOverUnitDistance, settings.ExactOpacity);
+    frame.Table = &in.Transfer->GetTable();
+  }
 
   // Space-leaping blocks: ranges rebuilt when the scalars change, empty flags when the table
   // was rebuilt. Both cost one pass over the data or the blocks, never per frame.
-  if (this->SpaceLeaping)
+  if (this->SpaceLeaping && !rgbaInput)
   {
     if (in.BlocksArray != scalars || scalars->GetMTime() > in.BlocksBuildTime)
     {
@@ -584,6 +704,18 @@ bool vtkVGRayCastMapper::CastRays(vtkRenderer* ren, vtkVolume* vol, int width, i
   frame.DepthLimit = depthLimit;
 
   std::atomic<vtkIdType> samples{ 0 };
+  if (rgbaInput)
+  {
+    RGBAWorker worker;
+    const bool dispatched = vtkArrayDispatch::DispatchByArray<RGBAArrays>::Execute(
+      scalars, worker, frame, rgba, depth, samples, this->NumberOfThreads);
+    this->LastSampleCount = samples;
+    if (!dispatched)
+    {
+      vtkErrorMacro("Unsupported RGBA array " << scalars->GetClassName() << ".");
+    }
+    return dispatched;
+  }
   CastWorker worker;
   if (!vtkArrayDispatch::DispatchByArray<AOSArrays>::Execute(
         scalars, worker, frame, rgba, depth, samples, this->NumberOfThreads))
@@ -593,6 +725,46 @@ bool vtkVGRayCastMapper::CastRays(vtkRenderer* ren, vtkVolume* vol, int width, i
     return false;
   }
   this->LastSampleCount = samples;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkVGRayCastMapper::UpdateAlphaTable(
+  vtkVolumeProperty* property, vtkDataArray* scalars, const double range[2])
+{
+  Internals& in = *this->Internal;
+  vtkPiecewiseFunction* opacity = property->GetScalarOpacity(0);
+  if (opacity->GetSize() == 0)
+  {
+    vtkErrorMacro("The scalar opacity function has no points.");
+    return false;
+  }
+  if (!(property->GetScalarOpacityUnitDistance(0) > 0))
+  {
+    vtkErrorMacro("ScalarOpacityUnitDistance must be positive.");
+    return false;
+  }
+  double lo = range[0], hi = range[1];
+  if (!(lo <= hi))
+  {
+    lo = hi = 0;
+  }
+  if (property->GetMTime() <= in.AlphaBuildTime && lo == in.AlphaRange[0] && hi == in.AlphaRange[1])
+  {
+    return true;
+  }
+  // Unsigned char: one entry per value (exact); float: 4096 entries, linear in between.
+  const bool bytes = scalars->GetDataType() == VTK_UNSIGNED_CHAR;
+  const std::size_t n = bytes ? static_cast<std::size_t>(hi - lo) + 1 : 4096;
+  in.AlphaTable.Resize(n, lo, hi);
+  for (std::size_t e = 0; e < n; ++e)
+  {
+    const double value = in.AlphaTable.ScalarOfEntry(e);
+    in.AlphaTable.SetEntry(e, 1, 1, 1, std::min(std::max(opacity->GetValue(value), 0.0), 1.0));
+  }
+  in.AlphaBuildTime = property->GetMTime();
+  in.AlphaRange[0] = lo;
+  in.AlphaRange[1] = hi;
   return true;
 }
 

@@ -32,9 +32,14 @@
  * the optical depth Σ μ ℓ of the classified opacity along the ray, and the opacity-weighted
  * colour, clamped to [0,1] at the end; sums are compensated).
  *
+ * Dependent RGBA input (4 components, unsigned char or float, the property's
+ * IndependentComponents off — what vtkVGClassifier writes) renders in COMPOSITE mode: colour from
+ * components 0–2 (unsigned char / 255), opacity from the scalar-opacity function applied to
+ * component 3, step-corrected; unshaded and without space leaping.
+ *
  * Non-finite samples (NaN or ±Inf voxels, or samples interpolated from them) are empty: they
- * add nothing to the ray. Everything that is not supported yet (ISOSURFACE, multi-component
- * scalars) is refused with an error and a blank image.
+ * add nothing to the ray. Everything not supported (other multi-component layouts, SLICE blend)
+ * is refused with an error and a blank image.
  *
  * Cropping (vtkVolumeMapper's regions: the sub-volume exactly per ray, any other region
  * combination per sample) and clipping planes (the half-space normal·(x - origin) >= 0 is kept,
@@ -55,10 +60,12 @@
 
 #include <memory> // For std::unique_ptr
 
+class vtkDataArray;
 class vtkImageData;
 class vtkRayCastImageDisplayHelper;
 class vtkRenderer;
 class vtkVolume;
+class vtkVolumeProperty;
 
 class VOLUMEGRAPHICS_EXPORT vtkVGRayCastMapper : public vtkVolumeMapper
 {
@@ -200,6 +207,9 @@ private:
 
   struct Internals;
   std::unique_ptr<Internals> Internal;
+
+  // The opacity table of RGBA input (component 3), rebuilt when the property changes.
+  bool UpdateAlphaTable(vtkVolumeProperty* property, vtkDataArray* scalars, const double range[2]);
 
   // Casts width x height rays with the given aspect into a premultiplied float RGBA buffer
   // (4 floats per pixel, already sized). Returns false after reporting an error.

@@ -100,3 +100,6 @@ endforeach ()
 vg_add_test_executable(TestVGRayCastMapperClipping)
 target_link_libraries(TestVGRayCastMapperClipping PRIVATE VTK::FiltersSources)
 vg_add_test(VG.RayCastClipping TestVGRayCastMapperClipping LABELS "rendering;render")
+
+vg_add_test_executable(TestVGRayCastMapperRGBA)
+vg_add_test(VG.RayCastRGBA TestVGRayCastMapperRGBA LABELS "rendering;sanitize")

@@ -296,6 +296,65 @@ int main()
     Expect(preMax == 0.0, "pre-classification shows nothing (max " + std::to_string(preMax) + ")");
   }
 
+  {
+    // A 2-voxel-thick volume seen across its thin axis: the chord is one voxel, alpha = a.
+    Box slab;
+    slab.Dims[2] = 2;
+    double r, al;
+    RenderCentre(slab, a, u, 0.3, true, true, r, al);
+    Expect(std::abs(al - ExactComposite(a, u, 1.0)) < tolerance,
+      "2-voxel-thick volume: alpha " + std::to_string(al) + " == a");
+  }
+  {
+    // MIP never exceeds the true maximum: random voxels, grey = value, opacity 1; every pixel's
+    // grey is an interpolated value, so at most the largest voxel.
+    vtkNew<vtkImageData> noise;
+    noise->SetDimensions(17, 17, 17);
+    noise->AllocateScalars(VTK_FLOAT, 1);
+    auto* v = vtkFloatArray::SafeDownCast(noise->GetPointData()->GetScalars());
+    unsigned state = 12345u;
+    float largest = 0;
+    for (vtkIdType p = 0; p < v->GetNumberOfValues(); ++p)
+    {
+      state = state * 1664525u + 1013904223u;
+      const float value = static_cast<float>((state >> 8) & 0xffff) / 65535.0f;
+      v->SetValue(p, value);
+      largest = std::max(largest, value);
+    }
+    vtkNew<vtkColorTransferFunction> grey;
+    grey->AddRGBPoint(0, 0, 0, 0);
+    grey->AddRGBPoint(1, 1, 1, 1);
+    vtkNew<vtkPiecewiseFunction> one;
+    one->AddPoint(0, 1);
+    one->AddPoint(1, 1);
+    vtkNew<vtkVolumeProperty> property;
+    property->SetColor(grey);
+    property->SetScalarOpacity(one);
+    property->SetInterpolationTypeToLinear();
+    vtkNew<vtkVGRayCastMapper> mapper;
+    mapper->SetInputData(noise);
+    mapper->SetBlendModeToMaximumIntensity();
+    mapper->SetSampleDistance(0.37);
+    vtkNew<vtkVolume> volume;
+    volume->SetMapper(mapper);
+    volume->SetProperty(property);
+    vtkNew<vtkRenderer> renderer;
+    renderer->AddVolume(volume);
+    renderer->ResetCamera();
+    vtkNew<vtkImageData> out;
+    mapper->RenderToImage(renderer, volume, 64, 64, out);
+    auto* pixels = vtkFloatArray::SafeDownCast(out->GetPointData()->GetScalars());
+    double brightest = 0;
+    for (vtkIdType t = 0; t < pixels->GetNumberOfTuples(); ++t)
+    {
+      brightest = std::max(brightest, static_cast<double>(pixels->GetTypedComponent(t, 0)));
+    }
+    // The table is exact at its entries and linear between: 1e-4 is its measured-error bound.
+    Expect(brightest <= largest + 1e-4 && brightest > 0.8 * largest,
+      "MIP brightest pixel " + std::to_string(brightest) + " <= largest voxel " +
+        std::to_string(largest));
+  }
+
   std::cout << (failures ? "FAILED" : "passed") << "\n";
   return failures ? EXIT_FAILURE : EXIT_SUCCESS;
 }

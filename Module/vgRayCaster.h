@@ -103,15 +103,14 @@ struct ShadingSettings
 };
 
 /**
- * Optional gradient-magnitude opacity: the property's gradient opacity function, evaluated at
- * |∇f| in scalar units per world unit and tabulated over [0, MaxMagnitude] (larger magnitudes
- * clamp to the last entry), multiplies each sample's opacity.
+ * Optional gradient-magnitude opacity: the property's gradient opacity function at |∇f| (scalar
+ * units per world unit) multiplies each sample's opacity. Table is the one the classification
+ * filter uses (vtkVGTransferTable::GetGradientOpacityTable: its unit opacity is the factor).
  */
 struct GradientOpacitySettings
 {
   bool Enabled = false;
-  double MaxMagnitude = 1;
-  std::vector<float> Table; ///< values in [0, 1] at magnitudes i · MaxMagnitude / (N - 1)
+  const TransferTable* Table = nullptr;
 };
 
 struct RayCastSettings
@@ -445,19 +444,7 @@ private:
     const GradientOpacitySettings& go = this->Settings.GradientOpacity;
     if (go.Enabled)
     {
-      const double x = magnitude / go.MaxMagnitude * static_cast<double>(go.Table.size() - 1);
-      const std::size_t last = go.Table.size() - 1;
-      std::size_t i = x > 0 ? static_cast<std::size_t>(x) : 0;
-      float weight;
-      if (!(x < static_cast<double>(last)))
-      {
-        weight = go.Table[last];
-      }
-      else
-      {
-        const float f = static_cast<float>(x - static_cast<double>(i));
-        weight = go.Table[i] + f * (go.Table[i + 1] - go.Table[i]);
-      }
+      const float weight = static_cast<float>(go.Table->ClassifyScalar(magnitude).A);
       rgba.R *= weight;
       rgba.G *= weight;
       rgba.B *= weight;

@@ -681,19 +681,16 @@ bool vtkVGRayCastMapper::CastRays(vtkRenderer* ren, vtkVolume* vol, int width, i
     shading.Lights = CollectLights(ren, camera);
     shading.BuildSpecularTable();
   }
-  if (composite && property->HasGradientOpacity(0) && !property->GetDisableGradientOpacity(0))
+  if (composite && !rgbaInput && vtkVGTransferTable::UsesGradientOpacity(property))
   {
-    vg::GradientOpacitySettings& go = settings.GradientOpacity;
-    go.Enabled = true;
-    // Central differences cannot exceed a full-range jump per voxel along each axis.
-    go.MaxMagnitude = std::max(std::sqrt(3.0) * span / smallestSpacing, 1e-300);
-    vtkPiecewiseFunction* gradientOpacity = property->GetGradientOpacity(0);
-    go.Table.resize(1024);
-    for (std::size_t i = 0; i < go.Table.size(); ++i)
+    // The classifier's gradient-opacity table (same function, same sizing rule).
+    if (!in.Transfer->UpdateGradientOpacity(property))
     {
-      const double m = go.MaxMagnitude * static_cast<double>(i) / (go.Table.size() - 1);
-      go.Table[i] = static_cast<float>(std::min(std::max(gradientOpacity->GetValue(m), 0.0), 1.0));
+      vtkErrorMacro(<< in.Transfer->GetLastError());
+      return false;
     }
+    settings.GradientOpacity.Enabled = true;
+    settings.GradientOpacity.Table = &in.Transfer->GetGradientOpacityTable();
   }
 
   // Camera → rays: the inverse of VTK's own composite projection, so window centre, shear and

@@ -174,6 +174,54 @@ int main()
         " == (ka+kd) c a + ks a = " + std::to_string(expected));
   }
 
+  // Gradient-magnitude opacity (composite): the ramp's gradient is 1 per world unit everywhere
+  // (one-sided at the faces, still 1). A gradient opacity function that is 1 there leaves the
+  // image as without it; one that is 0 there removes the volume.
+  {
+    auto render = [&](double goAtOne) {
+      vtkNew<vtkColorTransferFunction> color;
+      color->AddRGBPoint(0, 1, 1, 1);
+      color->AddRGBPoint(20, 1, 1, 1);
+      vtkNew<vtkPiecewiseFunction> alpha;
+      alpha->AddPoint(0, 0.05);
+      alpha->AddPoint(20, 0.05);
+      vtkNew<vtkVolumeProperty> property;
+      property->SetColor(color);
+      property->SetScalarOpacity(alpha);
+      property->SetInterpolationTypeToLinear();
+      if (goAtOne >= 0)
+      {
+        vtkNew<vtkPiecewiseFunction> go;
+        go->AddPoint(0, 1 - goAtOne);
+        go->AddPoint(0.5, 1 - goAtOne);
+        go->AddPoint(0.9, goAtOne);
+        go->AddPoint(2, goAtOne);
+        property->SetGradientOpacity(go);
+      }
+      vtkNew<vtkVGRayCastMapper> mapper;
+      mapper->SetInputData(ramp);
+      mapper->SetSampleDistance(0.5);
+      mapper->SetEarlyRayTerminationOpacity(1.0);
+      vtkNew<vtkVolume> volume;
+      volume->SetMapper(mapper);
+      volume->SetProperty(property);
+      vtkNew<vtkRenderer> renderer;
+      renderer->AddVolume(volume);
+      vtkCamera* camera = renderer->GetActiveCamera();
+      camera->SetFocalPoint(5, 5, 10);
+      camera->SetPosition(5, 5, 60);
+      camera->SetClippingRange(10, 100);
+      vtkNew<vtkImageData> out;
+      mapper->RenderToImage(renderer, volume, 11, 11, out);
+      return static_cast<double>(
+        vtkFloatArray::SafeDownCast(out->GetPointData()->GetScalars())->GetComponent(60, 3));
+    };
+    const double plain = render(-1), kept = render(1), removed = render(0);
+    Expect(plain > 0.3 && std::abs(kept - plain) < 1e-6 && removed == 0.0,
+      "gradient opacity: 1 at |grad| = 1 keeps alpha " + std::to_string(plain) + " (" +
+        std::to_string(kept) + "), 0 removes it (" + std::to_string(removed) + ")");
+  }
+
   std::cout << (failures ? "FAILED" : "passed") << "\n";
   return failures ? EXIT_FAILURE : EXIT_SUCCESS;
 }

@@ -15,8 +15,9 @@
  * trilinear, from the property's interpolation type) and then looked up in a table sampled from
  * the property's colour (RGB or gray) and scalar-opacity functions of component 0; with
  * SetClassifyBeforeInterpolation the voxels are classified first and their colours
- * interpolated. The table is exact per value for integer scalars whose range has at most 65536
- * values.
+ * interpolated. The table is vtkVGTransferTable's, shared with vtkVGClassifier: exact per value
+ * for integer scalars whose range has at most 65536 values, otherwise sized until its measured
+ * error against the VTK functions is at most 1e-4.
  *
  * Opacity: the transfer function's alpha a means "per ScalarOpacityUnitDistance u of ray", as
  * in VTK. The exact model gives a step of Δs the opacity 1 - (1 - a)^(Δs/u) = 1 - exp(-μΔs);
@@ -26,11 +27,20 @@
  * refused with an error (VTK's getters would hand out placeholder ramps over [0, 1024], which
  * VTK's own mappers render as a grey block); so are empty functions.
  *
- * Blend modes are VTK's: COMPOSITE; MAXIMUM_ and MINIMUM_INTENSITY (the extreme reconstructed
- * scalar, classified with the transfer function's own opacity); AVERAGE_INTENSITY (the mean of
- * the samples inside the mapper's AverageIPScalarRange, classified likewise); ADDITIVE (X-ray:
- * the optical depth Σ μ ℓ of the classified opacity along the ray, and the opacity-weighted
- * colour, clamped to [0,1] at the end; sums are compensated).
+ * Blend modes are VTK's, with VTK's meaning: COMPOSITE; MAXIMUM_ and MINIMUM_INTENSITY (the
+ * extreme reconstructed scalar, classified with the transfer function's own opacity);
+ * AVERAGE_INTENSITY (the mean of a(s)·ŝ over the samples inside the mapper's
+ * AverageIPScalarRange, ŝ the scalar normalised to the data range, as an opaque grey);
+ * ADDITIVE (X-ray: the line integral Σ a(s)·(ℓ/u)·ŝ as an opaque grey, clamped only at the end;
+ * both sums compensated); ISOSURFACE (the property's iso values: crossings refined below the
+ * sample spacing, thin features between samples searched, composited front to back with the
+ * transfer function's colour and opacity at the iso value).
+ *
+ * Shading (the property's Shade, ambient, diffuse, specular and specular power; the renderer's
+ * lights as directional lights; two-sided Blinn–Phong with a white ambient term, as VTK's GPU
+ * mapper) and gradient-magnitude opacity apply to COMPOSITE and ISOSURFACE. Gradients are
+ * central differences of the reconstruction in world units, one-sided at the faces; a gradient
+ * below a millionth of a full-range jump per voxel is not normalised (ambient only).
  *
  * Dependent RGBA input (4 components, unsigned char or float, the property's
  * IndependentComponents off — what vtkVGClassifier writes) renders in COMPOSITE mode: colour from

@@ -126,6 +126,24 @@ int main()
   mapper->CroppingOff();
   mapper->SetSampleDistance(0.3);
 
+  // Camera inside the box, near plane inside it too: the centre ray starts on the near plane
+  // (z = 5 - 0.5) and leaves at z = 0, chord 4.5; orthographic and perspective.
+  for (bool parallel : { true, false })
+  {
+    camera->SetPosition(5, 5, 5);
+    camera->SetFocalPoint(5, 5, 0);
+    camera->SetParallelProjection(parallel);
+    camera->SetClippingRange(0.5, 100);
+    got = centreAlpha();
+    Expect(std::abs(got - Composite(4.5)) < 2e-6,
+      std::string(parallel ? "ortho" : "persp") + " camera inside, near plane at 0.5: alpha " +
+        std::to_string(got) + " == " + std::to_string(Composite(4.5)));
+  }
+  camera->SetFocalPoint(5, 5, 5);
+  camera->SetPosition(5, 5, 40);
+  camera->ParallelProjectionOn();
+  camera->SetClippingRange(1, 100);
+
   // Intermixing: an opaque, unlit blue square at z = 5 across the box, drawn in the window.
   vtkNew<vtkPlaneSource> square;
   square->SetOrigin(-2, -2, 5);

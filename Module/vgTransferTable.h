@@ -204,7 +204,7 @@ public:
     float w;
     this->Split(c, e0, w);
     const Entry& a = this->Entries[e0];
-    const Entry& b = this->Entries[e0 + (w > 0.0f ? 1 : 0)];
+    const Entry& b = this->Entries[e0 + 1];
     const float alpha = a.StepOpacity + w * (b.StepOpacity - a.StepOpacity);
     return RGBA{ alpha * (a.R + w * (b.R - a.R)), alpha * (a.G + w * (b.G - a.G)),
       alpha * (a.B + w * (b.B - a.B)), alpha };
@@ -218,7 +218,7 @@ public:
     float w;
     this->Split(c, e0, w);
     const Entry& a = this->Entries[e0];
-    const Entry& b = this->Entries[e0 + (w > 0.0f ? 1 : 0)];
+    const Entry& b = this->Entries[e0 + 1];
     const double unit = a.UnitOpacity + w * (b.UnitOpacity - a.UnitOpacity);
     const float alpha = static_cast<float>(
       exact ? OpacityExact(unit, stepOverUnitDistance) : OpacityTaylor(unit, stepOverUnitDistance));
@@ -321,7 +321,7 @@ public:
     float w;
     this->Split(c, e0, w);
     const Entry& a = this->Entries[e0];
-    const Entry& b = this->Entries[e0 + (w > 0.0f ? 1 : 0)];
+    const Entry& b = this->Entries[e0 + 1];
     const float alpha = static_cast<float>(a.UnitOpacity + w * (b.UnitOpacity - a.UnitOpacity));
     return RGBA{ alpha * (a.R + w * (b.R - a.R)), alpha * (a.G + w * (b.G - a.G)),
       alpha * (a.B + w * (b.B - a.B)), alpha };
@@ -370,8 +370,10 @@ private:
     w = static_cast<float>(c - static_cast<double>(e0));
     if (e0 + 1 >= this->Entries.size())
     {
-      e0 = this->Entries.size() - 1;
-      w = 0.0f;
+      // The last entry as the end of the last cell (weight 1), so that e0 + 1 is always a valid
+      // entry: the two loads then issue together, without waiting for the weight.
+      e0 = this->Entries.size() - 2;
+      w = 1.0f;
     }
   }
 

@@ -585,6 +585,7 @@ private:
             const Vec3 p = s.IndexRay.Origin + this->SampleT(s, k) * s.IndexRay.Direction;
             double w[3];
             this->Volume.Cell(p, s.Cache, w);
+            s.Cache.UpdateRange();
             if (maximum ? !(s.Cache.Max > best) : !(s.Cache.Min < best))
             {
               continue;

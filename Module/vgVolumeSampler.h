@@ -36,7 +36,27 @@ struct CellCache
 {
   std::int64_t Base = -1;
   double Corner[8] = { 0, 0, 0, 0, 0, 0, 0, 0 };
-  double Min = 0, Max = 0; ///< range of the corners: bounds every trilinear value in the cell
+  /// Range of the corners, which bounds every trilinear value in the cell: computed on demand
+  /// (UpdateRange), only by the modes that use it.
+  double Min = 0, Max = 0;
+  bool RangeValid = false;
+
+  void UpdateRange()
+  {
+    if (this->RangeValid)
+    {
+      return;
+    }
+    double lo = this->Corner[0], hi = lo;
+    for (int c = 1; c < 8; ++c)
+    {
+      lo = this->Corner[c] < lo ? this->Corner[c] : lo;
+      hi = this->Corner[c] > hi ? this->Corner[c] : hi;
+    }
+    this->Min = lo;
+    this->Max = hi;
+    this->RangeValid = true;
+  }
 };
 
 template <typename T>
@@ -133,16 +153,11 @@ public:
     if (base != cache.Base)
     {
       const T* v = this->Data + base;
-      double lo = static_cast<double>(v[0]), hi = lo;
       for (int c = 0; c < 8; ++c)
       {
-        const double value = static_cast<double>(v[this->CornerOffset[c]]);
-        cache.Corner[c] = value;
-        lo = value < lo ? value : lo;
-        hi = value > hi ? value : hi;
+        cache.Corner[c] = static_cast<double>(v[this->CornerOffset[c]]);
       }
-      cache.Min = lo;
-      cache.Max = hi;
+      cache.RangeValid = false;
       cache.Base = base;
     }
   }

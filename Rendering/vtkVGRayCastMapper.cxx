@@ -82,8 +82,43 @@ struct FrameSetup
   const float* DepthLimit = nullptr; ///< window depth per pixel of opaque geometry, or null
 };
 
-/// Casts the rays of whole tiles through the kernel; one scratch buffer per tile range.
+/// The per-ray kernel for a voxel layout: scalars (vg::RayCaster) or dependent RGBA.
 template <typename T>
+struct ScalarKernel
+{
+  const vg::VolumeSampler<T> Volume;
+  const vg::RayCaster<T> Caster;
+  ScalarKernel(const T* data, const FrameSetup& f)
+    : Volume(data, f.Dims)
+    , Caster(this->Volume, *f.Table, f.Blocks, f.Settings, f.Geometry)
+  {
+  }
+  vg::RGBA Cast(const vg::Ray& ray, const vg::Interval& clip, std::int64_t& samples,
+    vg::RayScratch& scratch) const
+  {
+    return this->Caster.Cast(ray, clip, samples, scratch);
+  }
+};
+
+template <typename T>
+struct RGBAKernel
+{
+  const vg::RGBARayCaster<T> Caster;
+  RGBAKernel(const T* data, const FrameSetup& f)
+    // Unsigned char colours are 0 … 255, float ones 0 … 1.
+    : Caster(data, f.Dims, *f.Table, std::is_same<T, unsigned char>::value ? 1.0 / 255.0 : 1.0,
+        f.Settings, f.Geometry)
+  {
+  }
+  vg::RGBA Cast(const vg::Ray& ray, const vg::Interval& clip, std::int64_t& samples,
+    vg::RayScratch& scratch) const
+  {
+    return this->Caster.Cast(ray, clip, samples, scratch);
+  }
+};
+
+/// Casts the rays of whole tiles through a kernel; one kernel and scratch buffer per range.
+template <typename T, template <typename> class Kernel>
 struct TileCaster
 {
   const FrameSetup* Frame;
@@ -96,8 +131,7 @@ struct TileCaster
   void operator()(vtkIdType firstTile, vtkIdType endTile) const
   {
     const FrameSetup& f = *this->Frame;
-    const vg::VolumeSampler<T> volume(this->Data, f.Dims);
-    const vg::RayCaster<T> caster(volume, *f.Table, f.Blocks, f.Settings, f.Geometry);
+    const Kernel<T> kernel(this->Data, f);
     const int width = f.Rays.GetWidth();
     const int height = f.Rays.GetHeight();
     std::int64_t samples = 0;
@@ -121,7 +155,7 @@ struct TileCaster
               clip.Far = std::min(clip.Far, f.Rays.DistanceAtDepth(i, j, d));
             }
           }
-          const vg::RGBA pixel = caster.Cast(ray, clip, samples, scratch);
+          const vg::RGBA pixel = kernel.Cast(ray, clip, samples, scratch);
           const std::size_t index = static_cast<std::size_t>(j) * width + i;
           float* out = this->Image + 4 * index;
           out[0] = pixel.R;
@@ -142,86 +176,11 @@ struct TileCaster
   }
 };
 
-/// As TileCaster, for dependent RGBA voxels.
-template <typename T>
-struct RGBATileCaster
-{
-  const FrameSetup* Frame;
-  const T* Data;
-  float* Image;
-  float* Depth;
-  int TilesX;
-  std::atomic<vtkIdType>* Samples;
-
-  void operator()(vtkIdType firstTile, vtkIdType endTile) const
-  {
-    const FrameSetup& f = *this->Frame;
-    const double colorScale = std::is_same<T, unsigned char>::value ? 1.0 / 255.0 : 1.0;
-    const vg::RGBARayCaster<T> caster(
-      this->Data, f.Dims, *f.Table, colorScale, f.Settings, f.Geometry);
-    const int width = f.Rays.GetWidth();
-    const int height = f.Rays.GetHeight();
-    std::int64_t samples = 0;
-    vg::RayScratch scratch;
-    for (vtkIdType tile = firstTile; tile < endTile; ++tile)
-    {
-      const int x0 = static_cast<int>(tile % this->TilesX) * TileSize;
-      const int y0 = static_cast<int>(tile / this->TilesX) * TileSize;
-      for (int j = y0; j < std::min(y0 + TileSize, height); ++j)
-      {
-        for (int i = x0; i < std::min(x0 + TileSize, width); ++i)
-        {
-          vg::Interval clip;
-          const vg::Ray ray = f.Rays.PixelRay(i, j, &clip);
-          if (f.DepthLimit)
-          {
-            const float d = f.DepthLimit[static_cast<std::size_t>(j) * width + i];
-            if (d < 1.0f)
-            {
-              clip.Far = std::min(clip.Far, f.Rays.DistanceAtDepth(i, j, d));
-            }
-          }
-          const vg::RGBA pixel = caster.Cast(ray, clip, samples, scratch);
-          const std::size_t index = static_cast<std::size_t>(j) * width + i;
-          float* out = this->Image + 4 * index;
-          out[0] = pixel.R;
-          out[1] = pixel.G;
-          out[2] = pixel.B;
-          out[3] = pixel.A;
-          if (this->Depth)
-          {
-            this->Depth[index] = std::isnan(scratch.HitT)
-              ? 1.0f
-              : static_cast<float>(f.Rays.DepthOfPoint(ray.Origin + scratch.HitT * ray.Direction));
-          }
-        }
-      }
-    }
-    *this->Samples += static_cast<vtkIdType>(samples);
-  }
-};
-
 using RGBAArrays =
   vtkTypeList::Create<vtkAOSDataArrayTemplate<unsigned char>, vtkAOSDataArrayTemplate<float>>;
 
-struct RGBAWorker
-{
-  template <typename ArrayT>
-  void operator()(ArrayT* array, const FrameSetup& frame, float* image, float* depth,
-    std::atomic<vtkIdType>& samples, int threads)
-  {
-    using T = typename ArrayT::ValueType;
-    RGBATileCaster<T> caster{ &frame, array->GetPointer(0), image, depth, 0, &samples };
-    const int width = frame.Rays.GetWidth();
-    const int height = frame.Rays.GetHeight();
-    caster.TilesX = (width + TileSize - 1) / TileSize;
-    const vtkIdType tiles =
-      static_cast<vtkIdType>(caster.TilesX) * ((height + TileSize - 1) / TileSize);
-    vtkSMPTools::LocalScope(vtkSMPTools::Config{ threads, "STDThread", false },
-      [&]() { vtkSMPTools::For(0, tiles, 1, caster); });
-  }
-};
-
+/// Dispatch target: tiles of the image over the worker threads, for one voxel layout.
+template <template <typename> class Kernel>
 struct CastWorker
 {
   template <typename ArrayT>
@@ -229,17 +188,11 @@ struct CastWorker
     std::atomic<vtkIdType>& samples, int threads)
   {
     using T = typename ArrayT::ValueType;
-    TileCaster<T> caster;
-    caster.Frame = &frame;
-    caster.Data = array->GetPointer(0);
-    caster.Image = image;
-    caster.Depth = depth;
-    caster.Samples = &samples;
     const int width = frame.Rays.GetWidth();
     const int height = frame.Rays.GetHeight();
-    caster.TilesX = (width + TileSize - 1) / TileSize;
-    const vtkIdType tiles =
-      static_cast<vtkIdType>(caster.TilesX) * ((height + TileSize - 1) / TileSize);
+    const int tilesX = (width + TileSize - 1) / TileSize;
+    TileCaster<T, Kernel> caster{ &frame, array->GetPointer(0), image, depth, tilesX, &samples };
+    const vtkIdType tiles = static_cast<vtkIdType>(tilesX) * ((height + TileSize - 1) / TileSize);
     // ParaView's VTK defaults to the Sequential SMP backend: ask for threads explicitly.
     vtkSMPTools::LocalScope(vtkSMPTools::Config{ threads, "STDThread", false },
       [&]() { vtkSMPTools::For(0, tiles, 1, caster); });
@@ -703,7 +656,7 @@ bool vtkVGRayCastMapper::CastRays(vtkRenderer* ren, vtkVolume* vol, int width, i
   std::atomic<vtkIdType> samples{ 0 };
   if (rgbaInput)
   {
-    RGBAWorker worker;
+    CastWorker<RGBAKernel> worker;
     const bool dispatched = vtkArrayDispatch::DispatchByArray<RGBAArrays>::Execute(
       scalars, worker, frame, rgba, depth, samples, this->NumberOfThreads);
     this->LastSampleCount = samples;
@@ -713,7 +666,7 @@ bool vtkVGRayCastMapper::CastRays(vtkRenderer* ren, vtkVolume* vol, int width, i
     }
     return dispatched;
   }
-  CastWorker worker;
+  CastWorker<ScalarKernel> worker;
   if (!vtkArrayDispatch::DispatchByArray<AOSArrays>::Execute(
         scalars, worker, frame, rgba, depth, samples, this->NumberOfThreads))
   {

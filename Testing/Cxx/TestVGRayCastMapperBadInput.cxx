@@ -228,14 +228,16 @@ int main()
       "camera inside the volume renders what lies ahead");
   }
   {
-    // Input that is not image data is refused.
+    // Input that is not image data is refused (vtkVolumeMapper does not even connect it, so the
+    // mapper sees no input).
     Scene scene;
     vtkNew<vtkPolyData> poly;
     scene.Mapper->SetInputData(poly);
     vtkNew<vtkImageData> out;
-    scene.Observer->Reset();
-    scene.Mapper->RenderToImage(scene.Renderer, scene.Volume, 16, 12, out);
-    Expect(true, "non-image input cannot be connected (vtkVolumeMapper refuses it)");
+    const int result = scene.Render(out);
+    Expect(result == 0 && scene.Observer->ErrorContains("vtkImageData") &&
+        vgtest::MaxAbs(out) == 0.0,
+      "polydata input: refused with an error, blank image");
   }
 
   std::cout << (failures ? "FAILED" : "passed") << "\n";

@@ -17,26 +17,6 @@
 namespace vg
 {
 
-/// Front-to-back "under": dst is everything nearer than src. dst += (1 - dst.A) src.
-inline void CompositeFrontToBack(RGBA& dst, const RGBA& src)
-{
-  const float transparency = 1.0f - dst.A;
-  dst.R += transparency * src.R;
-  dst.G += transparency * src.G;
-  dst.B += transparency * src.B;
-  dst.A += transparency * src.A;
-}
-
-/// Back-to-front "over": dst is everything farther than src. dst = src + (1 - src.A) dst.
-inline void CompositeBackToFront(RGBA& dst, const RGBA& src)
-{
-  const float transparency = 1.0f - src.A;
-  dst.R = src.R + transparency * dst.R;
-  dst.G = src.G + transparency * dst.G;
-  dst.B = src.B + transparency * dst.B;
-  dst.A = src.A + transparency * dst.A;
-}
-
 /**
  * A ray's running pixel, accumulated in double: samples stay float (table precision), but the
  * sum over 10⁵–10⁶ steps of a tiny sample distance keeps its accuracy (in float, 10⁶ steps of
@@ -52,18 +32,27 @@ struct AccumulatedRGBA
   }
 };
 
-inline void CompositeFrontToBack(AccumulatedRGBA& dst, const RGBA& src)
+/**
+ * Front-to-back "under": dst is everything nearer than src. dst += (1 - dst.A) src. Pixel is
+ * RGBA (float) or AccumulatedRGBA (double); the arithmetic is in the pixel's precision.
+ */
+template <class Pixel>
+inline void CompositeFrontToBack(Pixel& dst, const RGBA& src)
 {
-  const double transparency = 1.0 - dst.A;
+  using Real = decltype(dst.A);
+  const Real transparency = Real(1) - dst.A;
   dst.R += transparency * src.R;
   dst.G += transparency * src.G;
   dst.B += transparency * src.B;
   dst.A += transparency * src.A;
 }
 
-inline void CompositeBackToFront(AccumulatedRGBA& dst, const RGBA& src)
+/// Back-to-front "over": dst is everything farther than src. dst = src + (1 - src.A) dst.
+template <class Pixel>
+inline void CompositeBackToFront(Pixel& dst, const RGBA& src)
 {
-  const double transparency = 1.0 - src.A;
+  using Real = decltype(dst.A);
+  const Real transparency = Real(1) - static_cast<Real>(src.A);
   dst.R = src.R + transparency * dst.R;
   dst.G = src.G + transparency * dst.G;
   dst.B = src.B + transparency * dst.B;

@@ -1,4 +1,5 @@
 #include "vtkVGClassifier.h"
+#include "vgDispatchArrays.h"
 
 #include "vtkVGTransferTable.h"
 
@@ -37,13 +38,7 @@ namespace
 // voxels.
 constexpr vtkIdType SlabVoxels = vtkIdType(1) << 18;
 
-using AOSArrays = vtkTypeList::Unique<vtkTypeList::Create<vtkAOSDataArrayTemplate<char>,
-  vtkAOSDataArrayTemplate<signed char>, vtkAOSDataArrayTemplate<unsigned char>,
-  vtkAOSDataArrayTemplate<short>, vtkAOSDataArrayTemplate<unsigned short>,
-  vtkAOSDataArrayTemplate<int>, vtkAOSDataArrayTemplate<unsigned int>,
-  vtkAOSDataArrayTemplate<long>, vtkAOSDataArrayTemplate<unsigned long>,
-  vtkAOSDataArrayTemplate<long long>, vtkAOSDataArrayTemplate<unsigned long long>,
-  vtkAOSDataArrayTemplate<float>, vtkAOSDataArrayTemplate<double>>>::Result;
+using AOSArrays = vg::AOSNumericArrays;
 
 bool IsEmpty(const int e[6])
 {

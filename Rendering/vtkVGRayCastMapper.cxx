@@ -1,4 +1,5 @@
 #include "vtkVGRayCastMapper.h"
+#include "vgDispatchArrays.h"
 #include "vtkVGTransferTable.h"
 
 #include "vgBlockGrid.h"
@@ -62,13 +63,7 @@ glm::dmat4 ToGlm(const vtkMatrix4x4* m)
   return g;
 }
 
-using AOSArrays = vtkTypeList::Unique<vtkTypeList::Create<vtkAOSDataArrayTemplate<char>,
-  vtkAOSDataArrayTemplate<signed char>, vtkAOSDataArrayTemplate<unsigned char>,
-  vtkAOSDataArrayTemplate<short>, vtkAOSDataArrayTemplate<unsigned short>,
-  vtkAOSDataArrayTemplate<int>, vtkAOSDataArrayTemplate<unsigned int>,
-  vtkAOSDataArrayTemplate<long>, vtkAOSDataArrayTemplate<unsigned long>,
-  vtkAOSDataArrayTemplate<long long>, vtkAOSDataArrayTemplate<unsigned long long>,
-  vtkAOSDataArrayTemplate<float>, vtkAOSDataArrayTemplate<double>>>::Result;
+using AOSArrays = vg::AOSNumericArrays;
 
 /// Everything the tiles need, fixed for the frame.
 struct FrameSetup

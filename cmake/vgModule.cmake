@@ -26,7 +26,8 @@ list(TRANSFORM vg_core_files PREPEND "${VG_SOURCE_DIR}/Module/")
 vtk_module_add_module(VolumeGraphics::VolumeGraphics
   CLASSES ${vg_classes}
   PRIVATE_CLASSES ${vg_private_classes}
-  SOURCES ${vg_core_files})
+  SOURCES ${vg_core_files}
+  PRIVATE_HEADERS "${VG_SOURCE_DIR}/Filters/vgDispatchArrays.h")
 
 vtk_module_include(VolumeGraphics::VolumeGraphics
   PUBLIC

@@ -6,6 +6,8 @@ find_path(GLM_INCLUDE_DIR glm/glm.hpp REQUIRED)
 
 add_library(vg_core STATIC
   vgCompositing.h
+  vgImageMetrics.cxx
+  vgImageMetrics.h
   vgRayBox.cxx
   vgRayBox.h
   vgRayGeneration.cxx

@@ -5,6 +5,7 @@ find_package(GTest REQUIRED)
 
 set(vg_core_tests
   TestCompositing
+  TestImageMetrics
   TestRayBox
   TestRayGeneration
   TestTransferTable)

@@ -12,6 +12,7 @@ add_library(vg_core STATIC
   vgRayBox.h
   vgRayGeneration.cxx
   vgRayGeneration.h
+  vgReferenceIntegrator.h
   vgTransferTable.cxx
   vgTransferTable.h
   vgTypes.h)

@@ -148,7 +148,8 @@ HitMapMetrics CompareHitMaps(const double* a, const double* b, std::size_t count
   HitMapMetrics m;
   m.Pixels = count;
   std::size_t mismatch = 0;
-  double squares = 0;
+  double squares = 0, sameSquares = 0;
+  std::size_t other = 0;
   for (std::size_t i = 0; i < count; ++i)
   {
     const bool ha = std::isfinite(a[i]), hb = std::isfinite(b[i]);
@@ -162,10 +163,21 @@ HitMapMetrics CompareHitMaps(const double* a, const double* b, std::size_t count
       squares += d * d;
       m.DepthMax = std::max(m.DepthMax, d);
       ++m.BothHit;
+      if (d > 0.1)
+      {
+        ++other;
+      }
+      else
+      {
+        sameSquares += d * d;
+      }
     }
   }
   m.MaskMismatch = count ? static_cast<double>(mismatch) / static_cast<double>(count) : 0.0;
   m.DepthRMS = m.BothHit ? std::sqrt(squares / static_cast<double>(m.BothHit)) : 0.0;
+  m.FractionOtherSurface = m.BothHit ? static_cast<double>(other) / m.BothHit : 0.0;
+  const std::size_t same = m.BothHit - other;
+  m.SameSurfaceDepthRMS = same ? std::sqrt(sameSquares / static_cast<double>(same)) : 0.0;
   return m;
 }
 

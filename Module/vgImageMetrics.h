@@ -47,6 +47,12 @@ struct HitMapMetrics
   double MaskMismatch = 0; ///< fraction of pixels where exactly one of the two hit
   double DepthRMS = 0;     ///< RMS distance difference over pixels where both hit, voxels
   double DepthMax = 0;     ///< largest distance difference over pixels where both hit, voxels
+  /// Fraction of the pixels where both hit whose distances differ by more than 0.1 voxel: a
+  /// different surface (or layer of it) was hit first, e.g. a grazing ray that one missed.
+  double FractionOtherSurface = 0;
+  /// RMS distance difference over the pixels where both hit the same surface (within 0.1
+  /// voxel): the accuracy of the hit positions themselves.
+  double SameSurfaceDepthRMS = 0;
   std::size_t BothHit = 0;
   std::size_t Pixels = 0;
 };

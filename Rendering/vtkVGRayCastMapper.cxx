@@ -7,6 +7,7 @@
 #include "vgRayGeneration.h"
 #include "vgTransferTable.h"
 #include "vgVolumeSampler.h"
+#include "vgMapperSupport.h"
 
 #include "vtkArrayDispatch.h"
 #include "vtkAutoInit.h"
@@ -44,24 +45,14 @@ VTK_MODULE_INIT(vtkRenderingVolumeOpenGL2);
 
 vtkStandardNewMacro(vtkVGRayCastMapper);
 
+using vgSupport::CollectLights;
+using vgSupport::ToGlm;
+
 namespace
 {
 // Square tiles of pixels are the unit of parallel work; a pixel's value depends only on its own
 // ray, so the image is the same for any number of threads.
 constexpr int TileSize = 16;
-
-glm::dmat4 ToGlm(const vtkMatrix4x4* m)
-{
-  glm::dmat4 g;
-  for (int r = 0; r < 4; ++r)
-  {
-    for (int c = 0; c < 4; ++c)
-    {
-      g[c][r] = m->GetElement(r, c); // glm is column-major: g[column][row]
-    }
-  }
-  return g;
-}
 
 using AOSArrays = vg::AOSNumericArrays;
 
@@ -210,91 +201,6 @@ struct BlockWorker
   }
 };
 
-/**
- * The renderer's switched-on lights as directional lights in world space, colours times
- * intensity (VTK's CPU mapper also treats every light as directional). Headlights follow the
- * camera, camera lights are moved by the camera's light transform, scene lights stay. With no
- * light on (a renderer that has not rendered yet), a white headlight, as VTK would create.
- */
-std::vector<vg::ShadingLight> CollectLights(vtkRenderer* ren, vtkCamera* camera)
-{
-  std::vector<vg::ShadingLight> lights;
-  const glm::dvec3 cameraPosition(
-    camera->GetPosition()[0], camera->GetPosition()[1], camera->GetPosition()[2]);
-  const glm::dvec3 cameraFocal(
-    camera->GetFocalPoint()[0], camera->GetFocalPoint()[1], camera->GetFocalPoint()[2]);
-  auto add = [&](const glm::dvec3& toLight, vtkLight* light)
-  {
-    const double length = glm::length(toLight);
-    if (!(length > 0))
-    {
-      return;
-    }
-    vg::ShadingLight l;
-    l.ToLight = toLight / length;
-    // Diffuse and specular colours times intensity; the ambient light is the property's white
-    // ka (see vg::ShadingSettings), so the light's ambient colour is not used.
-    const double intensity = light ? light->GetIntensity() : 1.0;
-    double diffuse[3] = { 1, 1, 1 }, specular[3] = { 1, 1, 1 };
-    if (light)
-    {
-      light->GetDiffuseColor(diffuse);
-      light->GetSpecularColor(specular);
-    }
-    l.Diffuse = intensity * glm::dvec3(diffuse[0], diffuse[1], diffuse[2]);
-    l.Specular = intensity * glm::dvec3(specular[0], specular[1], specular[2]);
-    lights.push_back(l);
-  };
-  vtkLightCollection* collection = ren->GetLights();
-  vtkCollectionSimpleIterator it;
-  collection->InitTraversal(it);
-  while (vtkLight* light = collection->GetNextLight(it))
-  {
-    if (!light->GetSwitch())
-    {
-      continue;
-    }
-    const double* p = light->GetPosition();
-    const double* f = light->GetFocalPoint();
-    glm::dvec3 position(p[0], p[1], p[2]), focal(f[0], f[1], f[2]);
-    if (light->LightTypeIsHeadlight())
-    {
-      position = cameraPosition;
-      focal = cameraFocal;
-    }
-    else if (light->LightTypeIsCameraLight())
-    {
-      const glm::dmat4 m = ToGlm(camera->GetCameraLightTransformMatrix());
-      position = glm::dvec3(m * glm::dvec4(position, 1.0));
-      focal = glm::dvec3(m * glm::dvec4(focal, 1.0));
-    }
-    add(position - focal, light);
-  }
-  if (lights.empty())
-  {
-    add(cameraPosition - cameraFocal, nullptr);
-  }
-  return lights;
-}
-
-vg::BlendMode ToBlendMode(int vtkBlendMode)
-{
-  switch (vtkBlendMode)
-  {
-    case vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND:
-      return vg::BlendMode::MaximumIntensity;
-    case vtkVolumeMapper::MINIMUM_INTENSITY_BLEND:
-      return vg::BlendMode::MinimumIntensity;
-    case vtkVolumeMapper::AVERAGE_INTENSITY_BLEND:
-      return vg::BlendMode::AverageIntensity;
-    case vtkVolumeMapper::ADDITIVE_BLEND:
-      return vg::BlendMode::Additive;
-    case vtkVolumeMapper::ISOSURFACE_BLEND:
-      return vg::BlendMode::Isosurface;
-    default:
-      return vg::BlendMode::Composite;
-  }
-}
 } // namespace
 
 struct vtkVGRayCastMapper::Internals
@@ -339,45 +245,16 @@ vtkVGRayCastMapper::~vtkVGRayCastMapper()
 bool vtkVGRayCastMapper::CastRays(vtkRenderer* ren, vtkVolume* vol, int width, int height,
   double aspect, float* rgba, float* depth, const float* depthLimit)
 {
-  if (!ren || !vol)
+  vtkImageData* input = nullptr;
+  vtkDataArray* scalars = nullptr;
+  const std::string inputError = vgSupport::CheckInput(this, ren, vol, input, scalars);
+  if (!inputError.empty())
   {
-    vtkErrorMacro("RenderToImage/Render needs a renderer and a volume.");
-    return false;
-  }
-  vtkDataSet* inputData = this->GetInput();
-  if (!inputData)
-  {
-    vtkErrorMacro("No input: connect a vtkImageData with SetInputConnection/SetInputData.");
-    return false;
-  }
-  vtkImageData* input = vtkImageData::SafeDownCast(inputData);
-  if (!input)
-  {
-    vtkErrorMacro(
-      "The input is a " << inputData->GetClassName() << "; only vtkImageData is supported.");
+    vtkErrorMacro(<< inputError);
     return false;
   }
   int dims[3];
   input->GetDimensions(dims);
-  if (dims[0] < 1 || dims[1] < 1 || dims[2] < 1 || input->GetNumberOfPoints() < 1)
-  {
-    vtkErrorMacro("The input image is empty (dimensions " << dims[0] << " x " << dims[1] << " x "
-                                                          << dims[2] << ").");
-    return false;
-  }
-  int cellFlag = 0;
-  vtkDataArray* scalars = this->GetScalars(
-    input, this->ScalarMode, this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
-  if (!scalars)
-  {
-    vtkErrorMacro("The input has no scalars to render.");
-    return false;
-  }
-  if (cellFlag)
-  {
-    vtkErrorMacro("Cell scalars are not supported; use point scalars.");
-    return false;
-  }
   // Dependent RGBA voxels (what vtkVGClassifier writes) are the one multi-component layout:
   // colour from components 0-2, opacity from component 3 through the scalar-opacity function.
   const bool rgbaInput = scalars->GetNumberOfComponents() == 4 && vol->GetProperty() &&
@@ -399,12 +276,6 @@ bool vtkVGRayCastMapper::CastRays(vtkRenderer* ren, vtkVolume* vol, int width, i
   if (rgbaInput && this->BlendMode != vtkVolumeMapper::COMPOSITE_BLEND)
   {
     vtkErrorMacro("RGBA (4-component, dependent) input renders in COMPOSITE mode only.");
-    return false;
-  }
-  if (scalars->GetNumberOfTuples() != input->GetNumberOfPoints())
-  {
-    vtkErrorMacro("The scalars have " << scalars->GetNumberOfTuples() << " tuples for "
-                                      << input->GetNumberOfPoints() << " points.");
     return false;
   }
   if (this->BlendMode != vtkVolumeMapper::COMPOSITE_BLEND &&
@@ -531,7 +402,7 @@ bool vtkVGRayCastMapper::CastRays(vtkRenderer* ren, vtkVolume* vol, int width, i
     ds = smallest < VTK_DOUBLE_MAX ? 0.5 * smallest : 1.0;
   }
   vg::RayCastSettings& settings = frame.Settings;
-  settings.Mode = ToBlendMode(this->BlendMode);
+  settings.Mode = vgSupport::ToBlendMode(this->BlendMode);
   settings.SampleDistance = ds;
   settings.UnitDistance = unitDistance;
   settings.ExactOpacity = this->OpacityModel == EXACT;
@@ -597,15 +468,7 @@ bool vtkVGRayCastMapper::CastRays(vtkRenderer* ren, vtkVolume* vol, int width, i
     settings.Mode == vg::BlendMode::Composite || settings.Mode == vg::BlendMode::Isosurface;
   if (settings.Mode == vg::BlendMode::Isosurface)
   {
-    vtkContourValues* values = property->GetIsoSurfaceValues();
-    for (int v = 0; v < values->GetNumberOfContours(); ++v)
-    {
-      if (std::isfinite(values->GetValue(v)))
-      {
-        settings.IsoValues.push_back(values->GetValue(v));
-      }
-    }
-    std::sort(settings.IsoValues.begin(), settings.IsoValues.end());
+    settings.IsoValues = vgSupport::IsoValues(property);
     settings.IsoValues.erase(
       std::unique(settings.IsoValues.begin(), settings.IsoValues.end()), settings.IsoValues.end());
   }
@@ -727,19 +590,9 @@ int vtkVGRayCastMapper::RenderToImage(
     vtkErrorMacro("RenderToImage needs a positive size, not " << width << " x " << height << ".");
     return 0;
   }
-  vtkNew<vtkFloatArray> pixels;
-  pixels->SetName("RGBA");
-  pixels->SetNumberOfComponents(4);
-  pixels->SetNumberOfTuples(static_cast<vtkIdType>(width) * height);
-  pixels->FillValue(0.0f);
-  vtkNew<vtkFloatArray> depth;
-  depth->SetName("Depth");
-  depth->SetNumberOfTuples(static_cast<vtkIdType>(width) * height);
-  depth->FillValue(1.0f);
-  out->Initialize();
-  out->SetDimensions(width, height, 1);
-  out->GetPointData()->SetScalars(pixels);
-  out->GetPointData()->AddArray(depth);
+  vtkFloatArray* pixels = nullptr;
+  vtkFloatArray* depth = nullptr;
+  vgSupport::PrepareImage(out, width, height, pixels, depth);
 
   vtkNew<vtkTimerLog> timer;
   timer->StartTimer();

@@ -103,3 +103,7 @@ vg_add_test(VG.RayCastClipping TestVGRayCastMapperClipping LABELS "rendering;ren
 
 vg_add_test_executable(TestVGRayCastMapperRGBA)
 vg_add_test(VG.RayCastRGBA TestVGRayCastMapperRGBA LABELS "rendering;sanitize")
+
+# The reference renderer (converged ground truth of the benchmark) and the image metrics.
+vg_add_test_executable(TestVGReferenceMapper)
+vg_add_test(VG.ReferenceMapper TestVGReferenceMapper LABELS "rendering;sanitize")

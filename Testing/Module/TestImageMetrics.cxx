@@ -165,4 +165,6 @@ TEST(ImageMetrics, HitMaps)
   EXPECT_NEAR(m.MaskMismatch, 0.2, 1e-15);
   EXPECT_NEAR(m.DepthMax, 1.0, 1e-15);
   EXPECT_NEAR(m.DepthRMS, std::sqrt((0.25 + 0.0 + 1.0) / 3.0), 1e-15);
+  EXPECT_NEAR(m.FractionOtherSurface, 2.0 / 3.0, 1e-15); // pixels 0 and 3 are > 0.1 off
+  EXPECT_EQ(m.SameSurfaceDepthRMS, 0.0);                  // pixel 1 agrees exactly
 }

@@ -1,0 +1,112 @@
+/**
+ * @class   vtkVGReferenceMapper
+ * @brief   A converged reference image of any scene: the volume-rendering integral of the
+ *          reconstructed field, against which the fast techniques' errors are measured.
+ *
+ * Speed-against-error figures need a ground truth that does not share the shortcuts of the
+ * techniques it judges. This mapper is a deliberately simple, separate code path
+ * (vgReferenceIntegrator.h): double precision throughout, the exact exponential, no early ray
+ * termination, no space leaping, no classification tables, and a step of at most
+ * InitialStepVoxels (1/16 voxel) halved per ray until halving again changes no channel of the
+ * pixel by more than Tolerance (1e-6), or MaxRefinements halvings were made (those pixels are
+ * counted in GetLastUnconvergedPixelCount()). Maximum/minimum intensity and iso-surfaces are
+ * solved exactly per trilinear cell and need no refinement.
+ *
+ * What it shares with the technique under test is the model: the same vtkVolume,
+ * vtkVolumeProperty and camera, the same reconstruction (the property's nearest or trilinear
+ * interpolation), post-classification, VTK's per-unit-distance opacity (extinction
+ * μ = -ln(1 - a) / u), the same blend-mode definitions as vtkVGRayCastMapper, its shading model
+ * (two-sided Blinn–Phong, white ambient, the renderer's lights as directional lights, central-
+ * difference gradients) and gradient opacity, and clipping planes. Cropping, RGBA input and
+ * pre-classification are not modelled (refused with an error, or ignored for
+ * ClassifyBeforeInterpolation-style technique knobs it does not have).
+ *
+ * RenderToImage() writes the same outputs as vtkVGRayCastMapper: 4-component float
+ * premultiplied RGBA and a "Depth" array (window depth of the first contribution, 1 for none).
+ * Render() is not supported: this mapper is meant for offscreen comparisons (it reports an
+ * error and draws nothing).
+ *
+ * @sa vtkVGRayCastMapper vtkVGImageMetrics
+ */
+#ifndef vtkVGReferenceMapper_h
+#define vtkVGReferenceMapper_h
+
+#include "VolumeGraphicsModule.h" // For export macro
+#include "vtkVolumeMapper.h"
+
+class vtkImageData;
+class vtkRenderer;
+class vtkVolume;
+
+class VOLUMEGRAPHICS_EXPORT vtkVGReferenceMapper : public vtkVolumeMapper
+{
+public:
+  static vtkVGReferenceMapper* New();
+  vtkTypeMacro(vtkVGReferenceMapper, vtkVolumeMapper);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /** The first step along every ray, in voxels of the smallest spacing (default 1/16). */
+  vtkSetClampMacro(InitialStepVoxels, double, 1e-6, 1.0 / 16.0);
+  vtkGetMacro(InitialStepVoxels, double);
+  ///@}
+
+  ///@{
+  /** A pixel has converged when halving the step changes no channel by more than this. */
+  vtkSetClampMacro(Tolerance, double, 1e-12, 1.0);
+  vtkGetMacro(Tolerance, double);
+  ///@}
+
+  ///@{
+  /** Most halvings of the step per ray (default 6: down to 1/1024 voxel). */
+  vtkSetClampMacro(MaxRefinements, int, 0, 20);
+  vtkGetMacro(MaxRefinements, int);
+  ///@}
+
+  ///@{
+  /** Worker threads (vtkSMPTools, STDThread backend); 0 (default) means all cores. */
+  vtkSetClampMacro(NumberOfThreads, int, 0, 256);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
+  /**
+   * Renders what the renderer's active camera sees into `out` (see the class description).
+   * Returns 1 on success; on bad input reports a vtkErrorMacro, leaves a transparent image of
+   * the requested size and returns 0.
+   */
+  int RenderToImage(vtkRenderer* ren, vtkVolume* vol, int width, int height, vtkImageData* out);
+
+  /** Not supported (offscreen only): reports an error. */
+  void Render(vtkRenderer* ren, vtkVolume* vol) override;
+
+  ///@{
+  /** Statistics of the last RenderToImage. */
+  vtkGetMacro(LastRenderTimeInSeconds, double);
+  vtkGetMacro(LastSampleCount, vtkIdType);
+  /** Pixels that had not converged after MaxRefinements halvings. */
+  vtkGetMacro(LastUnconvergedPixelCount, vtkIdType);
+  /** The most halvings any pixel needed. */
+  vtkGetMacro(LastMaxRefinementsUsed, int);
+  ///@}
+
+protected:
+  vtkVGReferenceMapper();
+  ~vtkVGReferenceMapper() override;
+
+  double InitialStepVoxels = 1.0 / 16.0;
+  double Tolerance = 1e-6;
+  int MaxRefinements = 6;
+  int NumberOfThreads = 0;
+  double LastRenderTimeInSeconds = 0;
+  vtkIdType LastSampleCount = 0;
+  vtkIdType LastUnconvergedPixelCount = 0;
+  int LastMaxRefinementsUsed = 0;
+
+private:
+  vtkVGReferenceMapper(const vtkVGReferenceMapper&) = delete;
+  void operator=(const vtkVGReferenceMapper&) = delete;
+
+  bool Cast(vtkRenderer* ren, vtkVolume* vol, int width, int height, float* rgba, float* depth);
+};
+
+#endif

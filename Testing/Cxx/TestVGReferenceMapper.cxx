@@ -1,0 +1,298 @@
+// The reference renderer is what every speed-against-error figure is measured against, so it
+// must itself be right. Guards against: a reference that does not converge (pixels left
+// unconverged, or a tighter tolerance moving the image), a wrong optical model (closed-form
+// answers for a constant box and a linear ramp, composite and X-ray, trilinear and nearest),
+// inexact extremum/iso solvers (the ray caster at fine steps must approach it from its own
+// side), and bad input that would crash or silently render.
+#include "vtkVGImageMetrics.h"
+#include "vtkVGMarschnerLobbSource.h"
+#include "vtkVGRayCastMapper.h"
+#include "vtkVGReferenceMapper.h"
+
+#include "vgTestScenes.h"
+#include "vgTestUtilities.h"
+
+#include "vtkCamera.h"
+#include "vtkCommand.h"
+#include "vtkContourValues.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkRenderer.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include <cmath>
+#include <iostream>
+#include <string>
+
+namespace
+{
+int failures = 0;
+void Expect(bool ok, const std::string& what)
+{
+  std::cout << (ok ? "ok: " : "FAILED: ") << what << "\n";
+  failures += ok ? 0 : 1;
+}
+
+// Camera on the +z axis looking down -z at (cx, cy, cz), orthographic; an odd image so the
+// centre pixel's ray is the axis x = cx, y = cy.
+void AxisCamera(vtkRenderer* ren, double cx, double cy, double cz, double far)
+{
+  vtkCamera* camera = ren->GetActiveCamera();
+  camera->SetFocalPoint(cx, cy, cz);
+  camera->SetPosition(cx, cy, cz + far);
+  camera->SetViewUp(0, 1, 0);
+  camera->ParallelProjectionOn();
+  camera->SetParallelScale(4);
+  camera->SetClippingRange(0.5 * far - 0.01, 3 * far);
+}
+
+// Centre pixel (RGBA) of a RenderToImage of `mapper`, size x size.
+template <class Mapper>
+void Centre(Mapper* mapper, vtkRenderer* ren, vtkVolume* volume, int size, double rgba[4])
+{
+  vtkNew<vtkImageData> out;
+  mapper->RenderToImage(ren, volume, size, size, out);
+  auto* pixels = vtkFloatArray::SafeDownCast(out->GetPointData()->GetScalars());
+  const vtkIdType centre = static_cast<vtkIdType>(size / 2) * size + size / 2;
+  for (int c = 0; c < 4; ++c)
+  {
+    rgba[c] = pixels->GetComponent(centre, c);
+  }
+}
+
+vtkSmartPointer<vtkVolumeProperty> WhiteProperty(
+  double x0, double a0, double x1, double a1, double unitDistance, bool linear)
+{
+  vtkNew<vtkColorTransferFunction> color;
+  color->AddRGBPoint(x0, 1, 1, 1);
+  color->AddRGBPoint(x1, 1, 1, 1);
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->AddPoint(x0, a0);
+  opacity->AddPoint(x1, a1);
+  auto property = vtkSmartPointer<vtkVolumeProperty>::New();
+  property->SetColor(color);
+  property->SetScalarOpacity(opacity);
+  property->SetScalarOpacityUnitDistance(unitDistance);
+  property->SetInterpolationType(linear ? VTK_LINEAR_INTERPOLATION : VTK_NEAREST_INTERPOLATION);
+  return property;
+}
+
+void ConstantBox()
+{
+  // 11³ voxels of spacing 0.5: the chord along z through the centre is L = 5 world units.
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(11, 11, 11);
+  image->SetSpacing(0.5, 0.5, 0.5);
+  image->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+  vtkUnsignedCharArray::SafeDownCast(image->GetPointData()->GetScalars())->FillValue(100);
+  vtkNew<vtkRenderer> ren;
+  AxisCamera(ren, 2.5, 2.5, 2.5, 20);
+  vtkNew<vtkVolume> volume;
+  vtkNew<vtkVGReferenceMapper> mapper;
+  mapper->SetInputData(image);
+  volume->SetMapper(mapper);
+
+  // Composite: 1 - (1 - a)^(L/u), colour white.
+  const double a = 0.2, u = 0.7, L = 5.0;
+  volume->SetProperty(WhiteProperty(0, a, 255, a, u, true));
+  double rgba[4];
+  Centre(mapper.Get(), ren, volume, 31, rgba);
+  const double expected = 1 - std::pow(1 - a, L / u);
+  Expect(std::abs(rgba[3] - expected) < 1e-6 && std::abs(rgba[0] - expected) < 1e-6,
+    "constant box composite " + std::to_string(rgba[3]) + " = 1 - (1-a)^(L/u) " +
+      std::to_string(expected));
+  Expect(mapper->GetLastUnconvergedPixelCount() == 0, "constant box: every pixel converged");
+
+  // X-ray: a constant field (zero range) normalises to 1, so the sum is a L / u.
+  mapper->SetBlendMode(vtkVolumeMapper::ADDITIVE_BLEND);
+  volume->SetProperty(WhiteProperty(0, 0.05, 255, 0.05, u, true));
+  Centre(mapper.Get(), ren, volume, 31, rgba);
+  Expect(std::abs(rgba[0] - 0.05 * L / u) < 1e-6,
+    "constant box X-ray " + std::to_string(rgba[0]) + " = a L / u " + std::to_string(0.05 * L / u));
+}
+
+void Ramp()
+{
+  // f = z index over 41 slices (values 0 … 40), ray along z through x = y = 1: the
+  // reconstruction is exact for trilinear, and piecewise constant for nearest.
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(3, 3, 41);
+  image->AllocateScalars(VTK_FLOAT, 1);
+  auto* values = vtkFloatArray::SafeDownCast(image->GetPointData()->GetScalars());
+  for (vtkIdType p = 0; p < values->GetNumberOfTuples(); ++p)
+  {
+    values->SetValue(p, static_cast<float>(p / 9));
+  }
+  vtkNew<vtkRenderer> ren;
+  AxisCamera(ren, 1, 1, 20, 100);
+  vtkNew<vtkVolume> volume;
+  vtkNew<vtkVGReferenceMapper> mapper;
+  mapper->SetInputData(image);
+  volume->SetMapper(mapper);
+  double rgba[4];
+
+  // Composite with a(s) = s / 400, u = 1: τ = ∫₀⁴⁰ -ln(1 - t/400) dt = 400 (0.9 ln 0.9) + 40.
+  volume->SetProperty(WhiteProperty(0, 0, 40, 0.1, 1, true));
+  Centre(mapper.Get(), ren, volume, 5, rgba);
+  const double tau = 400 * 0.9 * std::log(0.9) + 40;
+  const double composite = 1 - std::exp(-tau);
+  Expect(std::abs(rgba[3] - composite) < 2e-6 && std::abs(rgba[0] - composite) < 2e-6,
+    "ramp composite " + std::to_string(rgba[3]) + " = 1 - exp(-τ) " + std::to_string(composite) +
+      " (refinements " + std::to_string(mapper->GetLastMaxRefinementsUsed()) + ")");
+  Expect(mapper->GetLastUnconvergedPixelCount() == 0, "ramp composite converged");
+
+  // X-ray with a(s) = s / 1600: ∫₀⁴⁰ (t/1600)(t/40) dt = 1/3.
+  mapper->SetBlendMode(vtkVolumeMapper::ADDITIVE_BLEND);
+  volume->SetProperty(WhiteProperty(0, 0, 40, 0.025, 1, true));
+  Centre(mapper.Get(), ren, volume, 5, rgba);
+  Expect(std::abs(rgba[0] - 1.0 / 3.0) < 1e-6, "ramp X-ray " + std::to_string(rgba[0]) + " = 1/3");
+
+  // Nearest: value k on [k - 1/2, k + 1/2] ∩ [0, 40], so Σ_{k=1}^{39} k²/64000 + (1/2)(1/40).
+  volume->SetProperty(WhiteProperty(0, 0, 40, 0.025, 1, false));
+  Centre(mapper.Get(), ren, volume, 5, rgba);
+  const double nearest = (39.0 * 40.0 * 79.0 / 6.0) / 64000.0 + 0.5 / 40.0;
+  Expect(std::abs(rgba[0] - nearest) < 1e-7, // the output is float
+    "ramp X-ray, nearest " + std::to_string(rgba[0]) + " = " + std::to_string(nearest));
+
+  // Average intensity: the length-weighted mean of a(s) ŝ, (1/40) · 1/3.
+  mapper->SetBlendMode(vtkVolumeMapper::AVERAGE_INTENSITY_BLEND);
+  volume->SetProperty(WhiteProperty(0, 0, 40, 0.025, 1, true));
+  Centre(mapper.Get(), ren, volume, 5, rgba);
+  Expect(std::abs(rgba[0] - 1.0 / 120.0) < 1e-6,
+    "ramp average " + std::to_string(rgba[0]) + " = 1/120");
+}
+
+// Marschner–Lobb 41³ seen obliquely: the reference converges, and the ray caster with ever finer
+// steps (no early termination) approaches it.
+void MarschnerLobb()
+{
+  vtkNew<vtkVGMarschnerLobbSource> source;
+  source->SetDimensions(41, 41, 41);
+  source->Update();
+  vtkNew<vtkRenderer> ren;
+  vgtest::ObliqueCamera(ren, false);
+  vtkNew<vtkVolume> volume;
+  volume->SetProperty(vgtest::MarschnerLobbProperty(true));
+  vtkNew<vtkVGReferenceMapper> reference;
+  reference->SetInputConnection(source->GetOutputPort());
+  volume->SetMapper(reference);
+  const int size = 48;
+  vtkNew<vtkImageData> ref, tight;
+  reference->RenderToImage(ren, volume, size, size, ref);
+  Expect(reference->GetLastUnconvergedPixelCount() == 0,
+    "ML composite reference: every pixel converged (most refinements " +
+      std::to_string(reference->GetLastMaxRefinementsUsed()) + ", " +
+      std::to_string(reference->GetLastRenderTimeInSeconds()) + " s)");
+  // A 100× tighter tolerance moves no pixel by more than a few times the tolerance.
+  reference->SetTolerance(1e-8);
+  reference->SetMaxRefinements(12);
+  reference->RenderToImage(ren, volume, size, size, tight);
+  vtkNew<vtkVGImageMetrics> metrics;
+  metrics->SetNumberOfChannels(4);
+  metrics->Compare(ref, tight);
+  Expect(metrics->GetMaxAbsError() < 5e-6,
+    "tolerance 1e-6 vs 1e-8: max change " + std::to_string(metrics->GetMaxAbsError()));
+
+  vtkNew<vtkVGRayCastMapper> caster;
+  caster->SetInputConnection(source->GetOutputPort());
+  caster->SetEarlyRayTerminationOpacity(1.0);
+  volume->SetMapper(caster);
+  const double voxel = 2.0 / 40.0;
+  double previous = 1;
+  for (double fraction : { 1.0, 0.25, 1.0 / 16 })
+  {
+    caster->SetSampleDistance(fraction * voxel);
+    vtkNew<vtkImageData> image;
+    caster->RenderToImage(ren, volume, size, size, image);
+    metrics->Compare(ref, image);
+    const double rmse = metrics->GetRMSE();
+    Expect(rmse < previous, "ray caster at " + std::to_string(fraction) + " voxel: RMSE " +
+        std::to_string(rmse * 255) + "/255 (decreasing)");
+    previous = rmse;
+  }
+  Expect(previous < 0.2 / 255, "ray caster at 1/16 voxel is within 0.2/255 RMS of the reference");
+
+  // MIP: the exact extremum is never below a sampled one (red rises with the value in this
+  // transfer function above 0.5, and the maximum along most rays is above 0.5).
+  volume->SetMapper(reference);
+  reference->SetBlendMode(vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND);
+  caster->SetBlendMode(vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND);
+  vtkNew<vtkImageData> mipRef, mip;
+  reference->RenderToImage(ren, volume, size, size, mipRef);
+  volume->SetMapper(caster);
+  caster->SetSampleDistance(0.5 * voxel);
+  caster->RenderToImage(ren, volume, size, size, mip);
+  metrics->Compare(mipRef, mip);
+  Expect(metrics->GetRMSE() < 2.0 / 255,
+    "MIP: ray caster at 1/2 voxel within 2/255 RMS of the exact maximum (" +
+      std::to_string(metrics->GetRMSE() * 255) + ")");
+
+  // Iso-surface 0.5: the ray caster's refined hits against the exact crossing.
+  vtkVolumeProperty* property = volume->GetProperty();
+  property->GetIsoSurfaceValues()->SetValue(0, 0.5);
+  reference->SetBlendMode(vtkVolumeMapper::ISOSURFACE_BLEND);
+  caster->SetBlendMode(vtkVolumeMapper::ISOSURFACE_BLEND);
+  vtkNew<vtkImageData> isoRef, iso;
+  volume->SetMapper(reference);
+  reference->RenderToImage(ren, volume, size, size, isoRef);
+  volume->SetMapper(caster);
+  caster->RenderToImage(ren, volume, size, size, iso);
+  metrics->SetVoxelSize(voxel);
+  metrics->CompareHits(isoRef, iso, ren);
+  // Grazing rays may touch the surface between two samples and miss it, or hit it later: a
+  // technique's error that stays on a few silhouette pixels; where both hit the same surface
+  // the refined hits agree far below a voxel.
+  Expect(metrics->GetHitMaskMismatch() < 0.01 && metrics->GetFractionOtherSurface() < 0.01 &&
+      metrics->GetSameSurfaceDepthRMS() < 1e-3,
+    "iso 0.5: mask mismatch " + std::to_string(metrics->GetHitMaskMismatch()) +
+      ", other surface " + std::to_string(metrics->GetFractionOtherSurface()) +
+      ", same-surface depth RMS " + std::to_string(metrics->GetSameSurfaceDepthRMS()) + " voxels");
+}
+
+void BadInput()
+{
+  vtkNew<vtkRenderer> ren;
+  vtkNew<vtkVolume> volume;
+  vtkNew<vtkVGReferenceMapper> mapper;
+  volume->SetMapper(mapper);
+  volume->SetProperty(WhiteProperty(0, 0, 1, 1, 1, true));
+  vtkNew<vgtest::MessageObserver> errors;
+  mapper->AddObserver(vtkCommand::ErrorEvent, errors);
+  mapper->AddObserver(vtkCommand::WarningEvent, errors);
+  vtkNew<vtkImageData> out;
+  Expect(mapper->RenderToImage(ren, volume, 8, 8, out) == 0 && errors->ErrorContains("No input"),
+    "no input is refused");
+  vtkNew<vtkImageData> rgba;
+  rgba->SetDimensions(4, 4, 4);
+  rgba->AllocateScalars(VTK_UNSIGNED_CHAR, 4);
+  mapper->SetInputData(rgba);
+  Expect(mapper->RenderToImage(ren, volume, 8, 8, out) == 0 && errors->ErrorContains("1-component"),
+    "RGBA input is refused");
+  vtkNew<vtkImageData> scalar;
+  scalar->SetDimensions(4, 4, 4);
+  scalar->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+  mapper->SetInputData(scalar);
+  mapper->CroppingOn();
+  Expect(mapper->RenderToImage(ren, volume, 8, 8, out) == 0 && errors->ErrorContains("Cropping"),
+    "cropping is refused");
+  mapper->CroppingOff();
+  mapper->Render(ren, volume);
+  Expect(errors->ErrorContains("offscreen"), "Render() reports that only RenderToImage is supported");
+}
+} // namespace
+
+int main()
+{
+  ConstantBox();
+  Ramp();
+  MarschnerLobb();
+  BadInput();
+  std::cout << (failures ? "FAILED" : "PASSED") << " (" << failures << " failures)\n";
+  return failures ? 1 : 0;
+}

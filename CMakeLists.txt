@@ -40,7 +40,8 @@ endif ()
 set(VG_VTK_COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonSystem CommonTransforms
   RenderingCore RenderingVolume RenderingOpenGL2 RenderingVolumeOpenGL2
-  IOImage IOXML ImagingCore ImagingGeneral InteractionStyle TestingRendering FiltersSources)
+  IOImage IOXML ImagingCore ImagingGeneral InteractionStyle TestingRendering FiltersSources
+  ChartsCore ViewsContext2D RenderingContextOpenGL2)
 if (VG_ENABLE_PYTHON)
   list(APPEND VG_VTK_COMPONENTS Python WrappingPythonCore)
 endif ()

@@ -105,9 +105,13 @@ public:
     , Transfer(transfer)
     , Settings(settings)
   {
+    std::int64_t stride = 1;
     for (int a = 0; a < 3; ++a)
     {
       this->Dims[a] = dims[a];
+      this->Last[a] = dims[a] - 1;
+      this->Stride[a] = stride;
+      stride *= dims[a];
     }
     const double span = settings.ScalarRange[1] - settings.ScalarRange[0];
     this->NormalisedScale = span > 0 ? 1.0 / span : 0.0;
@@ -167,62 +171,44 @@ public:
     return previous;
   }
 
-  /// The reconstructed field at index-space point p (NaN if a voxel it uses is NaN).
+  /// The reconstructed field at index-space point p, clamped to the volume (NaN if a voxel it
+  /// uses is NaN: the weighted sum is written so that 0 · NaN stays NaN, as in the techniques).
   double Field(const Vec3& p) const
   {
+    std::int64_t base = 0;
     if (!this->Settings.Linear)
     {
-      std::int64_t index = 0, stride = 1;
       for (int a = 0; a < 3; ++a)
       {
-        std::int64_t i = static_cast<std::int64_t>(std::floor(p[a] + 0.5));
-        i = std::max<std::int64_t>(0, std::min(i, this->Dims[a] - 1));
-        index += i * stride;
-        stride *= this->Dims[a];
+        const double x = std::floor(p[a] + 0.5);
+        const std::int64_t i = x < 0 ? 0
+                                     : (x > static_cast<double>(this->Last[a])
+                                           ? this->Last[a]
+                                           : static_cast<std::int64_t>(x));
+        base += i * this->Stride[a];
       }
-      return static_cast<double>(this->Data[index]);
+      return static_cast<double>(this->Data[base]);
     }
-    std::int64_t base[3];
     double w[3];
+    std::int64_t step[3];
     for (int a = 0; a < 3; ++a)
     {
-      if (this->Dims[a] == 1)
-      {
-        base[a] = 0;
-        w[a] = 0;
-        continue;
-      }
-      const double x = std::max(0.0, std::min(p[a], static_cast<double>(this->Dims[a] - 1)));
-      base[a] = std::min(static_cast<std::int64_t>(x), this->Dims[a] - 2);
-      w[a] = x - static_cast<double>(base[a]);
+      const double last = static_cast<double>(this->Last[a]);
+      const double x = p[a] < 0 ? 0.0 : (p[a] > last ? last : p[a]);
+      std::int64_t i = static_cast<std::int64_t>(x);
+      i = i >= this->Last[a] && i > 0 ? this->Last[a] - 1 : i;
+      w[a] = x - static_cast<double>(i);
+      base += i * this->Stride[a];
+      step[a] = this->Last[a] > 0 ? this->Stride[a] : 0; // a one-voxel axis has no neighbour
     }
-    double sum = 0;
-    for (int corner = 0; corner < 8; ++corner)
-    {
-      double weight = 1;
-      std::int64_t index = 0, stride = 1;
-      for (int a = 0; a < 3; ++a)
-      {
-        const int bit = (corner >> a) & 1;
-        if (bit && this->Dims[a] == 1)
-        {
-          weight = 0;
-        }
-        weight *= bit ? w[a] : 1.0 - w[a];
-        index += (base[a] + (this->Dims[a] > 1 ? bit : 0)) * stride;
-        stride *= this->Dims[a];
-      }
-      if (weight != 0)
-      {
-        sum += weight * static_cast<double>(this->Data[index]);
-      }
-      else if (!std::isfinite(static_cast<double>(this->Data[index])))
-      {
-        // 0 · NaN is NaN: a non-finite corner poisons its whole cell, as in the ray caster.
-        return std::numeric_limits<double>::quiet_NaN();
-      }
-    }
-    return sum;
+    const T* v = this->Data + base;
+    auto at = [v](std::int64_t offset) { return static_cast<double>(v[offset]); };
+    auto lerp = [](double a, double b, double t) { return a + t * (b - a); };
+    const double x00 = lerp(at(0), at(step[0]), w[0]);
+    const double x10 = lerp(at(step[1]), at(step[1] + step[0]), w[0]);
+    const double x01 = lerp(at(step[2]), at(step[2] + step[0]), w[0]);
+    const double x11 = lerp(at(step[2] + step[1]), at(step[2] + step[1] + step[0]), w[0]);
+    return lerp(lerp(x00, x10, w[1]), lerp(x01, x11, w[1]), w[2]);
   }
 
 private:
@@ -659,6 +645,8 @@ private:
 
   const T* Data;
   std::int64_t Dims[3];
+  std::int64_t Last[3];
+  std::int64_t Stride[3];
   const ReferenceTransfer& Transfer;
   const ReferenceSettings& Settings;
   double NormalisedScale;

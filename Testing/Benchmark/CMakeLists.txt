@@ -6,3 +6,24 @@ target_link_libraries(vgClassifierBenchmark PRIVATE
   VolumeGraphics::VolumeGraphics VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
   VTK::RenderingCore VTK::IOImage)
 target_compile_options(vgClassifierBenchmark PRIVATE -Wall -Wextra)
+
+# vgBench: speed against error for every technique and VTK's mappers (./vg bench [--quick]).
+add_executable(vgBench vgBench.cxx)
+target_link_libraries(vgBench PRIVATE
+  VolumeGraphics::VolumeGraphics VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem
+  VTK::IOImage VTK::ImagingCore VTK::RenderingCore VTK::RenderingVolume VTK::RenderingOpenGL2
+  VTK::RenderingVolumeOpenGL2 VTK::TestingRendering VTK::ChartsCore VTK::ViewsContext2D
+  VTK::RenderingContextOpenGL2)
+target_include_directories(vgBench PRIVATE
+  "${CMAKE_SOURCE_DIR}/Examples/Cxx" "${CMAKE_SOURCE_DIR}/Testing/Cxx")
+target_compile_options(vgBench PRIVATE -Wall -Wextra)
+vtk_module_autoinit(TARGETS vgBench MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2
+  VTK::RenderingContextOpenGL2)
+
+# The quick mode's smoke test: a tiny scene, then the outputs are checked for form (no timing
+# asserts: these machines are shared).
+add_test(NAME VG.Bench.Smoke
+  COMMAND "${CMAKE_COMMAND}" -DBENCH=$<TARGET_FILE:vgBench>
+    -DOUT=${CMAKE_BINARY_DIR}/Testing/bench-smoke
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/CheckBenchOutput.cmake")
+set_tests_properties(VG.Bench.Smoke PROPERTIES LABELS "render;bench" TIMEOUT 600)

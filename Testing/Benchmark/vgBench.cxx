@@ -1,0 +1,862 @@
+// vgBench — speed against error for every technique and VTK's own volume mappers, measured in
+// one process and one run (these machines are shared: only figures from the same run compare).
+//
+// For each scene (volume, transfer function, blend mode, camera; 512 x 512, orthographic and
+// perspective) it renders a converged reference with vtkVGReferenceMapper, then sweeps the knobs
+// that trade speed for error — sample distance, early termination, opacity model, pre/post
+// classification, nearest/trilinear, space leaping — for vtkVGRayCastMapper, and the sample
+// distance for vtkFixedPointVolumeRayCastMapper (auto-adjust off) and vtkGPUVolumeRayCastMapper
+// (jitter and auto-adjust off). Every configuration is timed in the one window (a warm-up, then
+// the median and minimum of N >= 7 frames) and its image compared with the reference:
+// - our mapper: its RenderToImage float image (the pixels it computes, before 8-bit display);
+// - the fixed-point mapper: its window against the reference as vtkRayCastImageDisplayHelper
+//   shows an image (vgtest::AsDisplayed), so its error is its rendering's, not the helper's;
+// - the GPU mapper: its window against the reference rounded to 8 bits.
+// Output in the output folder (default out/bench): results.csv, results.md (all rows, the
+// headline table, the convergence study), one plot_<scene>.png per scene (time against RMSE,
+// Pareto front), convergence.csv.
+//
+// usage: vgBench [--quick | --smoke] [--out DIR] [--frames N] [--size N] [--no-gpu]
+//                [--no-fixed] [--only SUBSTRING] [--ch2 FILE] [--aal FILE]
+#include "vtkVGImageMetrics.h"
+#include "vtkVGMarschnerLobbSource.h"
+#include "vtkVGRayCastMapper.h"
+#include "vtkVGReferenceMapper.h"
+
+#include "vgExampleUtilities.h"
+#include "vgTestCompare.h"
+#include "vgTestUtilities.h"
+
+#include "vtkAxis.h"
+#include "vtkCamera.h"
+#include "vtkChartLegend.h"
+#include "vtkChartXY.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkContextScene.h"
+#include "vtkContextView.h"
+#include "vtkContourValues.h"
+#include "vtkFixedPointVolumeRayCastMapper.h"
+#include "vtkFloatArray.h"
+#include "vtkGPUVolumeRayCastMapper.h"
+#include "vtkImageData.h"
+#include "vtkNIFTIImageReader.h"
+#include "vtkNew.h"
+#include "vtkPNGWriter.h"
+#include "vtkPen.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPlot.h"
+#include "vtkPlotPoints.h"
+#include "vtkPointData.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkTable.h"
+#include "vtkTextProperty.h"
+#include "vtkTimerLog.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+#include "vtkWindowToImageFilter.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <sstream>
+#include <string>
+#include <sys/stat.h>
+#include <thread>
+#include <vector>
+
+namespace
+{
+// ---------------------------------------------------------------------------------------------
+// Memory: Linux keeps the peak resident set (VmHWM); writing 5 to clear_refs resets it, so the
+// peak of one configuration's frames can be read on its own.
+double ReadStatusMB(const char* key)
+{
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line))
+  {
+    if (line.rfind(key, 0) == 0)
+    {
+      return std::atof(line.c_str() + std::strlen(key)) / 1024.0;
+    }
+  }
+  return 0;
+}
+void ResetPeakMemory()
+{
+  std::ofstream("/proc/self/clear_refs") << "5";
+}
+
+// ---------------------------------------------------------------------------------------------
+struct Options
+{
+  bool Quick = false, Smoke = false, GPU = true, Fixed = true;
+  int Frames = 7, Size = 512;
+  std::string Out = "out/bench", Only, Ch2 = "/usr/share/mricron/templates/ch2.nii.gz",
+              AAL = "/usr/share/mricron/templates/aal.nii.gz";
+};
+
+/// A transfer function as (x, r, g, b, opacity) nodes.
+struct Node
+{
+  double X, R, G, B, A;
+};
+
+struct Scene
+{
+  std::string Name;
+  vtkImageData* Data = nullptr;
+  std::vector<Node> Nodes;
+  double UnitDistance = 1;
+  bool Linear = true, Shade = false;
+  int Blend = vtkVolumeMapper::COMPOSITE_BLEND;
+  double Iso = 0;
+  bool NearestSweep = false; // also sweep nearest reconstruction (against a nearest reference)
+};
+
+struct Row
+{
+  std::string Scene, Projection, Technique, Config;
+  double SampleVoxels = 0, ERT = 0;
+  std::string Opacity = "exact", Classification = "post", Interpolation = "linear";
+  bool SpaceLeaping = true;
+  double MedianMs = 0, MinMs = 0;
+  int Frames = 0;
+  double RMSE = 0, PSNR = 0, MaxAbs = 0, Over1 = 0, Over4 = 0, SSIM = 0;
+  double IsoMismatch = -1, IsoDepthRMS = -1;
+  double PeakMB = 0;
+  long long Samples = 0;
+};
+
+vtkSmartPointer<vtkVolumeProperty> MakeProperty(const Scene& scene, bool linear)
+{
+  vtkNew<vtkColorTransferFunction> color;
+  vtkNew<vtkPiecewiseFunction> opacity;
+  for (const Node& n : scene.Nodes)
+  {
+    color->AddRGBPoint(n.X, n.R, n.G, n.B);
+    opacity->AddPoint(n.X, n.A);
+  }
+  auto property = vtkSmartPointer<vtkVolumeProperty>::New();
+  property->SetColor(color);
+  property->SetScalarOpacity(opacity);
+  property->SetScalarOpacityUnitDistance(scene.UnitDistance);
+  property->SetInterpolationType(linear ? VTK_LINEAR_INTERPOLATION : VTK_NEAREST_INTERPOLATION);
+  property->SetShade(scene.Shade);
+  property->SetAmbient(0.2);
+  property->SetDiffuse(0.7);
+  property->SetSpecular(0.3);
+  property->SetSpecularPower(20);
+  if (scene.Blend == vtkVolumeMapper::ISOSURFACE_BLEND)
+  {
+    property->GetIsoSurfaceValues()->SetValue(0, scene.Iso);
+  }
+  return property;
+}
+
+void PlaceCamera(vtkRenderer* ren, vtkVolume* volume, bool parallel)
+{
+  double b[6];
+  volume->GetBounds(b);
+  const double c[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
+  const double extent = std::max({ b[1] - b[0], b[3] - b[2], b[5] - b[4] });
+  vtkCamera* camera = ren->GetActiveCamera();
+  camera->SetFocalPoint(c);
+  camera->SetPosition(c[0], c[1] + 4.2 * extent, c[2]);
+  camera->SetViewUp(0, 0, 1);
+  camera->Azimuth(30);
+  camera->Elevation(10);
+  camera->OrthogonalizeViewUp();
+  camera->SetViewAngle(20);
+  camera->SetParallelProjection(parallel);
+  camera->SetParallelScale(0.78 * extent);
+  ren->ResetCameraClippingRange();
+}
+
+double SmallestSpacing(vtkImageData* image)
+{
+  const double* s = image->GetSpacing();
+  return std::min({ std::abs(s[0]), std::abs(s[1]), std::abs(s[2]) });
+}
+
+std::string Format(const char* format, double v)
+{
+  char text[64];
+  std::snprintf(text, sizeof(text), format, v);
+  return text;
+}
+
+void Measure(Row& row, vtkVGImageMetrics* metrics, vtkImageData* reference, vtkImageData* image)
+{
+  metrics->Compare(reference, image);
+  row.RMSE = metrics->GetRMSE();
+  row.PSNR = metrics->GetPSNR();
+  row.MaxAbs = metrics->GetMaxAbsError();
+  row.Over1 = metrics->GetFractionOver1();
+  row.Over4 = metrics->GetFractionOver4();
+  row.SSIM = metrics->GetSSIM();
+}
+
+/// One configuration of our ray caster.
+struct CasterConfig
+{
+  std::string Label;
+  double SampleVoxels = 0.5;
+  double ERT = 0.99;
+  bool Taylor = false, Pre = false, Nearest = false, SpaceLeaping = true;
+};
+
+class Bench
+{
+public:
+  explicit Bench(const Options& options)
+    : Opt(options)
+  {
+    this->Renderer->SetBackground(0, 0, 0);
+    this->Window->SetSize(options.Size, options.Size);
+    this->Window->SetMultiSamples(0);
+    this->Window->OffScreenRenderingOn();
+    this->Window->AddRenderer(this->Renderer);
+  }
+
+  void Run(const Scene& scene, bool parallel)
+  {
+    const std::string projection = parallel ? "ortho" : "persp";
+    const int size = this->Opt.Size;
+    std::printf("\n== %s, %s, %dx%d\n", scene.Name.c_str(), projection.c_str(), size, size);
+    vtkNew<vtkVolume> volume;
+    auto property = MakeProperty(scene, scene.Linear);
+    volume->SetProperty(property);
+    this->Renderer->RemoveAllViewProps();
+    this->Renderer->AddVolume(volume);
+
+    // The reference, once per reconstruction.
+    vtkNew<vtkVGReferenceMapper> reference;
+    reference->SetInputData(scene.Data);
+    reference->SetBlendMode(scene.Blend);
+    volume->SetMapper(reference);
+    PlaceCamera(this->Renderer, volume, parallel);
+    std::map<bool, vtkSmartPointer<vtkImageData>> references;
+    auto referenceFor = [&](bool linear) -> vtkImageData*
+    {
+      auto& image = references[linear];
+      if (!image)
+      {
+        image = vtkSmartPointer<vtkImageData>::New();
+        volume->SetProperty(MakeProperty(scene, linear));
+        volume->SetMapper(reference);
+        reference->RenderToImage(this->Renderer, volume, size, size, image);
+        std::printf("reference (%s): %.1f s, %lld samples, %lld unconverged pixels, up to %d "
+                    "halvings\n",
+          linear ? "trilinear" : "nearest", reference->GetLastRenderTimeInSeconds(),
+          static_cast<long long>(reference->GetLastSampleCount()),
+          static_cast<long long>(reference->GetLastUnconvergedPixelCount()),
+          reference->GetLastMaxRefinementsUsed());
+        volume->SetProperty(property);
+      }
+      return image;
+    };
+    vtkImageData* linearReference = referenceFor(scene.Linear);
+    auto reference8 = vgtest::ToRGB8(linearReference);
+    auto referenceDisplayed = vgtest::AsDisplayed(reference8);
+
+    const double voxel = SmallestSpacing(scene.Data);
+    const bool composite = scene.Blend == vtkVolumeMapper::COMPOSITE_BLEND;
+    std::vector<CasterConfig> configs;
+    const std::vector<double> distances = this->Opt.Smoke
+      ? std::vector<double>{ 1.0, 0.5 }
+      : std::vector<double>{ 2.0, 1.0, 0.5, 0.25 };
+    for (double d : distances)
+    {
+      configs.push_back(CasterConfig{ "sd " + Format("%g", d), d });
+    }
+    if (composite && !this->Opt.Smoke)
+    {
+      configs.push_back(CasterConfig{ "sd 1 taylor", 1.0, 0.99, true });
+      configs.push_back(CasterConfig{ "sd 0.5 taylor", 0.5, 0.99, true });
+      configs.push_back(CasterConfig{ "sd 0.5 ert 1", 0.5, 1.0 });
+      configs.push_back(CasterConfig{ "sd 0.5 ert 0.95", 0.5, 0.95 });
+      configs.push_back(CasterConfig{ "sd 0.5 pre", 0.5, 0.99, false, true });
+    }
+    configs.push_back(CasterConfig{ "sd 0.5 no leaping", 0.5, 0.99, false, false, false, false });
+    if (scene.NearestSweep && !this->Opt.Smoke)
+    {
+      configs.push_back(CasterConfig{ "sd 0.5 nearest", 0.5, 0.99, false, false, true });
+    }
+
+    vtkNew<vtkVGRayCastMapper> ours;
+    ours->SetInputData(scene.Data);
+    ours->SetBlendMode(scene.Blend);
+    double leapingRMSE = -1, noLeapingRMSE = -1;
+    for (const CasterConfig& c : configs)
+    {
+      Row row = this->NewRow(scene, projection, "vtkVGRayCastMapper", c.Label);
+      row.SampleVoxels = c.SampleVoxels;
+      row.ERT = c.ERT;
+      row.Opacity = c.Taylor ? "taylor" : "exact";
+      row.Classification = c.Pre ? "pre" : "post";
+      row.Interpolation = c.Nearest ? "nearest" : (scene.Linear ? "linear" : "nearest");
+      row.SpaceLeaping = c.SpaceLeaping;
+      ours->SetSampleDistance(c.SampleVoxels * voxel);
+      ours->SetEarlyRayTerminationOpacity(c.ERT);
+      ours->SetOpacityModel(c.Taylor ? vtkVGRayCastMapper::TAYLOR : vtkVGRayCastMapper::EXACT);
+      ours->SetClassifyBeforeInterpolation(c.Pre);
+      ours->SetSpaceLeaping(c.SpaceLeaping);
+      const bool linear = c.Nearest ? false : scene.Linear;
+      vtkImageData* ref = referenceFor(linear);
+      volume->SetProperty(linear == scene.Linear ? property : MakeProperty(scene, linear));
+      volume->SetMapper(ours);
+      this->Time(row);
+      vtkNew<vtkImageData> image;
+      ours->RenderToImage(this->Renderer, volume, size, size, image);
+      row.Samples = ours->GetLastSampleCount();
+      Measure(row, this->Metrics, ref, image);
+      if (scene.Blend == vtkVolumeMapper::ISOSURFACE_BLEND)
+      {
+        this->Metrics->SetVoxelSize(voxel);
+        this->Metrics->CompareHits(ref, image, this->Renderer);
+        row.IsoMismatch = this->Metrics->GetHitMaskMismatch();
+        row.IsoDepthRMS = this->Metrics->GetSameSurfaceDepthRMS();
+      }
+      if (c.SampleVoxels == 0.5 && c.ERT == 0.99 && !c.Taylor && !c.Pre && !c.Nearest)
+      {
+        (c.SpaceLeaping ? leapingRMSE : noLeapingRMSE) = row.RMSE;
+      }
+      volume->SetProperty(property);
+      this->Print(row);
+    }
+    if (leapingRMSE >= 0 && noLeapingRMSE >= 0 && leapingRMSE != noLeapingRMSE)
+    {
+      std::printf("WARNING: space leaping changed the error (%.9g vs %.9g)\n", leapingRMSE,
+        noLeapingRMSE);
+      this->LossyLeaping = true;
+    }
+
+    // VTK's mappers, same property and camera, sample distances matching ours.
+    const bool fixedSupports = scene.Blend != vtkVolumeMapper::ISOSURFACE_BLEND;
+    if (this->Opt.Fixed && fixedSupports)
+    {
+      vtkNew<vtkFixedPointVolumeRayCastMapper> fixed;
+      fixed->SetInputData(scene.Data);
+      fixed->SetBlendMode(scene.Blend);
+      fixed->AutoAdjustSampleDistancesOff();
+      fixed->LockSampleDistanceToInputSpacingOff();
+      fixed->SetImageSampleDistance(1.0);
+      for (double d : distances)
+      {
+        fixed->SetSampleDistance(d * voxel);
+        fixed->SetInteractiveSampleDistance(d * voxel);
+        this->RunVTK(scene, projection, "vtkFixedPointVolumeRayCastMapper", d, fixed, volume,
+          referenceDisplayed);
+      }
+    }
+    if (this->Opt.GPU)
+    {
+      vtkNew<vtkGPUVolumeRayCastMapper> gpu;
+      gpu->SetInputData(scene.Data);
+      gpu->SetBlendMode(scene.Blend);
+      gpu->AutoAdjustSampleDistancesOff();
+      gpu->LockSampleDistanceToInputSpacingOff();
+      gpu->UseJitteringOff();
+      for (double d : distances)
+      {
+        gpu->SetSampleDistance(d * voxel);
+        this->RunVTK(scene, projection, "vtkGPUVolumeRayCastMapper", d, gpu, volume, reference8);
+      }
+    }
+    this->Renderer->RemoveAllViewProps();
+  }
+
+  /// Error against sample distance for the exact and Taylor models (no early termination, so
+  /// only the discretisation is measured), and the observed order log2(e(h) / e(h/2)).
+  void Convergence(const Scene& scene)
+  {
+    const int size = this->Opt.Smoke ? this->Opt.Size : std::min(this->Opt.Size, 256);
+    vtkNew<vtkVolume> volume;
+    volume->SetProperty(MakeProperty(scene, scene.Linear));
+    this->Renderer->RemoveAllViewProps();
+    this->Renderer->AddVolume(volume);
+    vtkNew<vtkVGReferenceMapper> reference;
+    reference->SetInputData(scene.Data);
+    volume->SetMapper(reference);
+    PlaceCamera(this->Renderer, volume, false);
+    vtkNew<vtkImageData> ref;
+    reference->RenderToImage(this->Renderer, volume, size, size, ref);
+    vtkNew<vtkVGRayCastMapper> ours;
+    ours->SetInputData(scene.Data);
+    ours->SetEarlyRayTerminationOpacity(1.0);
+    volume->SetMapper(ours);
+    const double voxel = SmallestSpacing(scene.Data);
+    std::printf("\n== convergence (%s, %dx%d, no early termination)\n", scene.Name.c_str(), size,
+      size);
+    for (int taylor = 0; taylor < 2; ++taylor)
+    {
+      ours->SetOpacityModel(taylor ? vtkVGRayCastMapper::TAYLOR : vtkVGRayCastMapper::EXACT);
+      double previous = -1;
+      for (double d = 2.0; d >= (this->Opt.Smoke ? 0.5 : 1.0 / 16); d *= 0.5)
+      {
+        ours->SetSampleDistance(d * voxel);
+        vtkNew<vtkImageData> image;
+        ours->RenderToImage(this->Renderer, volume, size, size, image);
+        this->Metrics->Compare(ref, image);
+        const double e = this->Metrics->GetRMSE();
+        const double order = previous > 0 && e > 0 ? std::log2(previous / e) : NAN;
+        this->ConvergenceRows.push_back(
+          { taylor ? "taylor" : "exact", d, e, this->Metrics->GetMaxAbsError(), order });
+        std::printf("%-7s sd %-7g RMSE %8.4f/255  max %8.4f/255  order %s\n",
+          taylor ? "taylor" : "exact", d, 255 * e, 255 * this->Metrics->GetMaxAbsError(),
+          std::isnan(order) ? "-" : Format("%.2f", order).c_str());
+        previous = e;
+      }
+    }
+    this->ConvergenceScene = scene.Name;
+    this->Renderer->RemoveAllViewProps();
+  }
+
+  void Write()
+  {
+    mkdir(this->Opt.Out.c_str(), 0755);
+    const std::string dir = this->Opt.Out + "/";
+    std::ofstream csv(dir + "results.csv");
+    csv << "scene,projection,technique,config,sample_distance_voxels,early_termination,"
+           "opacity_model,classification,interpolation,space_leaping,median_ms,min_ms,frames,"
+           "rmse,psnr_db,max_abs,frac_over_1,frac_over_4,ssim,iso_mask_mismatch,"
+           "iso_depth_rms_voxels,peak_mb,samples\n";
+    for (const Row& r : this->Rows)
+    {
+      csv << r.Scene << "," << r.Projection << "," << r.Technique << "," << r.Config << ","
+          << r.SampleVoxels << "," << r.ERT << "," << r.Opacity << "," << r.Classification << ","
+          << r.Interpolation << "," << (r.SpaceLeaping ? 1 : 0) << "," << r.MedianMs << ","
+          << r.MinMs << "," << r.Frames << "," << r.RMSE << "," << r.PSNR << "," << r.MaxAbs
+          << "," << r.Over1 << "," << r.Over4 << "," << r.SSIM << "," << r.IsoMismatch << ","
+          << r.IsoDepthRMS << "," << r.PeakMB << "," << r.Samples << "\n";
+    }
+    std::ofstream conv(dir + "convergence.csv");
+    conv << "scene,opacity_model,sample_distance_voxels,rmse,max_abs,order\n";
+    for (const ConvergenceRow& c : this->ConvergenceRows)
+    {
+      conv << this->ConvergenceScene << "," << c.Model << "," << c.SampleVoxels << "," << c.RMSE
+           << "," << c.MaxAbs << "," << c.Order << "\n";
+    }
+    this->WriteMarkdown(dir + "results.md");
+    for (const auto& key : this->SceneKeys)
+    {
+      this->Plot(key.first, key.second, dir);
+    }
+  }
+
+  bool LossyLeaping = false;
+
+private:
+  struct ConvergenceRow
+  {
+    std::string Model;
+    double SampleVoxels, RMSE, MaxAbs, Order;
+  };
+
+  Row NewRow(const Scene& scene, const std::string& projection, const std::string& technique,
+    const std::string& config)
+  {
+    Row row;
+    row.Scene = scene.Name;
+    row.Projection = projection;
+    row.Technique = technique;
+    row.Config = config;
+    const std::pair<std::string, std::string> key(scene.Name, projection);
+    if (std::find(this->SceneKeys.begin(), this->SceneKeys.end(), key) == this->SceneKeys.end())
+    {
+      this->SceneKeys.push_back(key);
+    }
+    return row;
+  }
+
+  /// Median and minimum of the frames after a warm-up, and the peak memory above the resident
+  /// set before them.
+  void Time(Row& row)
+  {
+    const double before = ReadStatusMB("VmRSS:");
+    ResetPeakMemory();
+    const std::vector<double> t = vgexample::TimeFrames(this->Window, this->Opt.Frames);
+    row.PeakMB = std::max(0.0, ReadStatusMB("VmHWM:") - before);
+    row.MedianMs = 1e3 * t[t.size() / 2];
+    row.MinMs = 1e3 * t.front();
+    row.Frames = this->Opt.Frames;
+  }
+
+  void RunVTK(const Scene& scene, const std::string& projection, const char* technique,
+    double sampleVoxels, vtkVolumeMapper* mapper, vtkVolume* volume, vtkImageData* reference)
+  {
+    Row row = this->NewRow(scene, projection, technique, "sd " + Format("%g", sampleVoxels));
+    row.SampleVoxels = sampleVoxels;
+    row.Interpolation = scene.Linear ? "linear" : "nearest";
+    volume->SetMapper(mapper);
+    this->Time(row);
+    auto image = vgexample::Capture(this->Window);
+    Measure(row, this->Metrics, reference, image);
+    this->Print(row);
+  }
+
+  void Print(const Row& r)
+  {
+    std::printf("%-34s %-20s %9.1f ms (min %7.1f)  RMSE %7.3f/255  max %7.2f/255  >1: %5.3f  "
+                "SSIM %.4f  peak +%.0f MB\n",
+      r.Technique.c_str(), r.Config.c_str(), r.MedianMs, r.MinMs, 255 * r.RMSE, 255 * r.MaxAbs,
+      r.Over1, r.SSIM, r.PeakMB);
+    std::fflush(stdout);
+    this->Rows.push_back(r);
+  }
+
+  /// The headline criterion: RMSE <= 1/255 and maximum error <= 4/255.
+  static bool MeetsHeadline(const Row& r)
+  {
+    return r.RMSE <= 1.0 / 255 && r.MaxAbs <= 4.0 / 255;
+  }
+
+  const Row* Fastest(const std::string& scene, const std::string& projection,
+    const std::string& technique, bool headline) const
+  {
+    const Row* best = nullptr;
+    for (const Row& r : this->Rows)
+    {
+      if (r.Scene != scene || r.Projection != projection || r.Technique != technique ||
+        (headline && !MeetsHeadline(r)))
+      {
+        continue;
+      }
+      if (!best || (headline ? r.MedianMs < best->MedianMs : r.RMSE < best->RMSE))
+      {
+        best = &r;
+      }
+    }
+    return best;
+  }
+
+  void WriteMarkdown(const std::string& path)
+  {
+    std::ofstream md(path);
+    md << "# vgBench results\n\n" << this->Machine << "\n\n";
+    md << "## Headline: fastest configuration with RMSE <= 1/255 and max error <= 4/255\n\n";
+    md << "| scene | projection | vtkVGRayCastMapper | FixedPoint | GPU (llvmpipe) | ours/FixedPoint "
+          "| ours/GPU |\n|---|---|---|---|---|---|---|\n";
+    const char* techniques[3] = { "vtkVGRayCastMapper", "vtkFixedPointVolumeRayCastMapper",
+      "vtkGPUVolumeRayCastMapper" };
+    for (const auto& key : this->SceneKeys)
+    {
+      md << "| " << key.first << " | " << key.second;
+      const Row* best[3];
+      for (int t = 0; t < 3; ++t)
+      {
+        best[t] = this->Fastest(key.first, key.second, techniques[t], true);
+        const Row* closest = this->Fastest(key.first, key.second, techniques[t], false);
+        if (best[t])
+        {
+          md << " | " << Format("%.1f", best[t]->MedianMs) << " ms (" << best[t]->Config << ")";
+        }
+        else if (closest)
+        {
+          md << " | not reached (best RMSE " << Format("%.2f", 255 * closest->RMSE) << "/255, max "
+             << Format("%.1f", 255 * closest->MaxAbs) << "/255)";
+        }
+        else
+        {
+          md << " | -";
+        }
+      }
+      for (int t = 1; t < 3; ++t)
+      {
+        md << " | "
+           << (best[0] && best[t] ? Format("%.2f", best[0]->MedianMs / best[t]->MedianMs)
+                                  : std::string("-"));
+      }
+      md << " |\n";
+    }
+    md << "\n## All configurations\n\n| scene | proj | technique | config | median ms | min ms | "
+          "RMSE /255 | max /255 | >1/255 | >4/255 | SSIM | PSNR dB | iso mask / depth RMS vox | "
+          "peak MB |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    for (const Row& r : this->Rows)
+    {
+      md << "| " << r.Scene << " | " << r.Projection << " | " << r.Technique << " | " << r.Config
+         << " | " << Format("%.1f", r.MedianMs) << " | " << Format("%.1f", r.MinMs) << " | "
+         << Format("%.3f", 255 * r.RMSE) << " | " << Format("%.2f", 255 * r.MaxAbs) << " | "
+         << Format("%.4f", r.Over1) << " | " << Format("%.4f", r.Over4) << " | "
+         << Format("%.4f", r.SSIM) << " | " << Format("%.1f", r.PSNR) << " | "
+         << (r.IsoMismatch >= 0
+                ? Format("%.4f", r.IsoMismatch) + " / " + Format("%.2e", r.IsoDepthRMS)
+                : std::string("-"))
+         << " | " << Format("%.0f", r.PeakMB) << " |\n";
+    }
+    md << "\n## Convergence (" << this->ConvergenceScene
+       << ", perspective, no early termination)\n\n| model | sample distance (voxels) | RMSE /255 "
+          "| max /255 | order |\n|---|---|---|---|---|\n";
+    for (const ConvergenceRow& c : this->ConvergenceRows)
+    {
+      md << "| " << c.Model << " | " << c.SampleVoxels << " | " << Format("%.4f", 255 * c.RMSE)
+         << " | " << Format("%.3f", 255 * c.MaxAbs) << " | "
+         << (std::isnan(c.Order) ? std::string("-") : Format("%.2f", c.Order)) << " |\n";
+    }
+    if (this->LossyLeaping)
+    {
+      md << "\n**Space leaping changed the error in some scene (see the log).**\n";
+    }
+  }
+
+  /// Time against RMSE, one point series per technique, the Pareto front (no other point both
+  /// faster and more accurate) as a line.
+  void Plot(const std::string& scene, const std::string& projection, const std::string& dir)
+  {
+    vtkNew<vtkContextView> view;
+    view->GetRenderWindow()->SetSize(640, 480);
+    view->GetRenderWindow()->OffScreenRenderingOn();
+    view->GetRenderer()->SetBackground(1, 1, 1);
+    vtkNew<vtkChartXY> chart;
+    view->GetScene()->AddItem(chart);
+    chart->SetShowLegend(true);
+    chart->SetTitle(scene + " (" + projection + "): time against error");
+    chart->GetAxis(vtkAxis::BOTTOM)->SetTitle("median frame time (ms)");
+    chart->GetAxis(vtkAxis::LEFT)->SetTitle("RMSE vs reference (/255)");
+    chart->GetAxis(vtkAxis::BOTTOM)->SetLogScale(true);
+    chart->GetAxis(vtkAxis::LEFT)->SetLogScale(true);
+    const char* techniques[3] = { "vtkVGRayCastMapper", "vtkFixedPointVolumeRayCastMapper",
+      "vtkGPUVolumeRayCastMapper" };
+    const unsigned char colours[3][3] = { { 200, 30, 30 }, { 30, 90, 200 }, { 30, 150, 60 } };
+    std::vector<std::pair<double, double>> all;
+    for (int t = 0; t < 3; ++t)
+    {
+      vtkNew<vtkTable> table;
+      vtkNew<vtkFloatArray> x, y;
+      x->SetName("time");
+      y->SetName(techniques[t]);
+      for (const Row& r : this->Rows)
+      {
+        if (r.Scene == scene && r.Projection == projection && r.Technique == techniques[t])
+        {
+          const double e = std::max(255 * r.RMSE, 1e-3);
+          x->InsertNextValue(static_cast<float>(r.MedianMs));
+          y->InsertNextValue(static_cast<float>(e));
+          all.emplace_back(r.MedianMs, e);
+        }
+      }
+      if (x->GetNumberOfTuples() == 0)
+      {
+        continue;
+      }
+      table->AddColumn(x);
+      table->AddColumn(y);
+      vtkPlot* points = chart->AddPlot(vtkChart::POINTS);
+      points->SetInputData(table, 0, 1);
+      points->SetColor(colours[t][0], colours[t][1], colours[t][2], 255);
+      points->SetWidth(1.0);
+      vtkPlotPoints::SafeDownCast(points)->SetMarkerSize(9);
+      this->Tables.push_back(table);
+    }
+    // Pareto front over all techniques: sorted by time, keep points improving the error.
+    std::sort(all.begin(), all.end());
+    vtkNew<vtkTable> front;
+    vtkNew<vtkFloatArray> fx, fy;
+    fx->SetName("time");
+    fy->SetName("Pareto front");
+    double bestError = 1e300;
+    for (const auto& p : all)
+    {
+      if (p.second < bestError)
+      {
+        bestError = p.second;
+        fx->InsertNextValue(static_cast<float>(p.first));
+        fy->InsertNextValue(static_cast<float>(p.second));
+      }
+    }
+    front->AddColumn(fx);
+    front->AddColumn(fy);
+    if (fx->GetNumberOfTuples() > 1)
+    {
+      vtkPlot* line = chart->AddPlot(vtkChart::LINE);
+      line->SetInputData(front, 0, 1);
+      line->SetColor(0, 0, 0, 255);
+      line->SetWidth(1.5);
+    }
+    view->GetRenderWindow()->Render();
+    vtkNew<vtkWindowToImageFilter> grab;
+    grab->SetInput(view->GetRenderWindow());
+    grab->Update();
+    std::string name = scene + "_" + projection;
+    std::replace_if(
+      name.begin(), name.end(), [](char c) { return !std::isalnum(static_cast<unsigned char>(c)); },
+      '_');
+    vtkNew<vtkPNGWriter> writer;
+    writer->SetFileName((dir + "plot_" + name + ".png").c_str());
+    writer->SetInputConnection(grab->GetOutputPort());
+    writer->Write();
+  }
+
+public:
+  std::string Machine;
+
+private:
+  Options Opt;
+  vtkNew<vtkRenderer> Renderer;
+  vtkNew<vtkRenderWindow> Window;
+  vtkNew<vtkVGImageMetrics> Metrics;
+  std::vector<Row> Rows;
+  std::vector<ConvergenceRow> ConvergenceRows;
+  std::string ConvergenceScene;
+  std::vector<std::pair<std::string, std::string>> SceneKeys;
+  std::vector<vtkSmartPointer<vtkTable>> Tables;
+};
+
+std::vector<Node> SkinNodes()
+{
+  return { { 0, 0, 0, 0, 0 }, { 40, 0.55, 0.25, 0.15, 0 }, { 80, 0.9, 0.6, 0.45, 0.3 },
+    { 120, 1.0, 0.85, 0.75, 0.5 }, { 255, 1, 1, 1, 0.6 } };
+}
+// High intensities of the T1 MRI (white matter and marrow; cortical bone is dark in T1).
+std::vector<Node> BoneNodes()
+{
+  return { { 0, 0, 0, 0, 0 }, { 100, 0.8, 0.75, 0.6, 0 }, { 140, 0.95, 0.9, 0.8, 0.25 },
+    { 255, 1, 1, 1, 0.8 } };
+}
+std::vector<Node> MarschnerLobbNodes()
+{
+  return { { 0.0, 0.1, 0.2, 1.0, 0 }, { 0.3, 0.5, 0.6, 1.0, 0 }, { 0.5, 1, 1, 1, 0.12 },
+    { 0.9, 1.0, 0.3, 0.1, 0.35 }, { 1.0, 1.0, 0.2, 0.1, 0.35 } };
+}
+// A few AAL regions (labels 37–42: hippocampi, parahippocampal gyri, amygdalae) opaque, all
+// others transparent: a sparse scene.
+std::vector<Node> SparseLabelNodes()
+{
+  return { { 0, 0, 0, 0, 0 }, { 36.5, 0, 0, 0, 0 }, { 37, 1.0, 0.4, 0.2, 0.9 },
+    { 39.5, 0.3, 0.9, 0.3, 0.9 }, { 42, 0.2, 0.5, 1.0, 0.9 }, { 42.5, 0, 0, 0, 0 },
+    { 255, 0, 0, 0, 0 } };
+}
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  Options opt;
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string a = argv[i];
+    auto next = [&]() -> std::string
+    {
+      if (i + 1 >= argc)
+      {
+        std::fprintf(stderr, "vgBench: %s needs a value\n", a.c_str());
+        std::exit(2);
+      }
+      return argv[++i];
+    };
+    if (a == "--quick")
+      opt.Quick = true;
+    else if (a == "--smoke")
+      opt.Smoke = true;
+    else if (a == "--no-gpu")
+      opt.GPU = false;
+    else if (a == "--no-fixed")
+      opt.Fixed = false;
+    else if (a == "--out")
+      opt.Out = next();
+    else if (a == "--frames")
+      opt.Frames = std::max(1, std::atoi(next().c_str()));
+    else if (a == "--size")
+      opt.Size = std::max(8, std::atoi(next().c_str()));
+    else if (a == "--only")
+      opt.Only = next();
+    else if (a == "--ch2")
+      opt.Ch2 = next();
+    else if (a == "--aal")
+      opt.AAL = next();
+    else
+    {
+      std::fprintf(stderr, "vgBench: unknown option %s\n", a.c_str());
+      return 2;
+    }
+  }
+  if (opt.Smoke)
+  {
+    opt.Size = std::min(opt.Size, 64);
+    opt.Frames = std::min(opt.Frames, 2);
+  }
+  else if (opt.Quick)
+  {
+    opt.Size = std::min(opt.Size, 256);
+  }
+
+  std::vector<Scene> scenes;
+  vtkNew<vtkNIFTIImageReader> ch2, aal;
+  vtkNew<vtkVGMarschnerLobbSource> ml, big;
+  ml->SetDimensions(opt.Smoke ? 17 : 41, opt.Smoke ? 17 : 41, opt.Smoke ? 17 : 41);
+  ml->Update();
+  Scene mlComposite{ "ML41 composite", ml->GetOutput(), MarschnerLobbNodes(), 0.1 };
+  mlComposite.NearestSweep = true;
+  Scene mlIso{ "ML41 iso 0.5", ml->GetOutput(), MarschnerLobbNodes(), 0.1 };
+  mlIso.Blend = vtkVolumeMapper::ISOSURFACE_BLEND;
+  mlIso.Iso = 0.5;
+  mlIso.Shade = true;
+  mlIso.Nodes[2].A = 1.0; // the iso value is shown opaque
+  if (opt.Smoke)
+  {
+    mlComposite.Name = "ML17 composite";
+    scenes = { mlComposite };
+  }
+  else
+  {
+    ch2->SetFileName(opt.Ch2.c_str());
+    ch2->Update();
+    aal->SetFileName(opt.AAL.c_str());
+    aal->Update();
+    const int n = opt.Quick ? 128 : 320;
+    big->SetDimensions(n, n, n);
+    big->Update();
+    Scene skin{ "ch2 skin", ch2->GetOutput(), SkinNodes(), 1.0 };
+    skin.NearestSweep = true;
+    Scene bone{ "ch2 bone", ch2->GetOutput(), BoneNodes(), 1.0 };
+    Scene shaded{ "ch2 skin shaded", ch2->GetOutput(), SkinNodes(), 1.0 };
+    shaded.Shade = true;
+    Scene mip{ "ch2 MIP", ch2->GetOutput(), BoneNodes(), 1.0 };
+    mip.Blend = vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND;
+    mip.Nodes = { { 0, 0, 0, 0, 0 }, { 255, 1, 1, 1, 1 } };
+    Scene labels{ "aal sparse", aal->GetOutput(), SparseLabelNodes(), 1.0 };
+    labels.Linear = false; // labels are not interpolated
+    Scene large{ "ML" + std::to_string(n) + " composite", big->GetOutput(), MarschnerLobbNodes(),
+      2.0 / n * 4 };
+    scenes = { skin, bone, shaded, mip, mlComposite, mlIso, labels, large };
+  }
+
+  Bench bench(opt);
+  char machine[256];
+  std::snprintf(machine, sizeof(machine),
+    "%dx%d, %u hardware threads (all used), median and minimum of %d frames after a warm-up; "
+    "x86-64 baseline code path (no -march=native)%s",
+    opt.Size, opt.Size, std::thread::hardware_concurrency(), opt.Frames,
+#if defined(__AVX2__)
+    ", AVX2 enabled at build time"
+#else
+    ""
+#endif
+  );
+  bench.Machine = machine;
+  std::printf("vgBench: %s\n", machine);
+  for (const Scene& scene : scenes)
+  {
+    if (!opt.Only.empty() && scene.Name.find(opt.Only) == std::string::npos)
+    {
+      continue;
+    }
+    for (bool parallel : { true, false })
+    {
+      if (opt.Smoke && parallel)
+      {
+        continue;
+      }
+      bench.Run(scene, parallel);
+    }
+  }
+  bench.Convergence(mlComposite);
+  bench.Write();
+  std::printf("\nwrote %s/results.csv, results.md, convergence.csv and plots\n", opt.Out.c_str());
+  return 0;
+}

@@ -7,10 +7,12 @@
  * opaque. Everything fixed for a frame (geometry, table, settings) is built outside and passed
  * in; the kernel holds no per-ray state.
  *
- * Samples lie on the ray's own lattice t_k = t_entry + k Δs (Δs the world sample distance),
- * k = 0 … n-1, n = ceil((t_exit - t_entry) / Δs); segment k is [t_k, min(t_k + Δs, t_exit)] and
- * is represented by its start sample (a left Riemann sum, error O(Δs) for smooth fields; exact
- * for constant fields). Skipping never moves a sample off that lattice.
+ * The ray [t_entry, t_exit] is cut into n = ceil((t_exit - t_entry) / Δs) steps (Δs the world
+ * sample distance); step k is [t_entry + kΔs, min(t_entry + (k + 1)Δs, t_exit)]. The integrating
+ * modes (composite, additive, average) represent each step by the sample at its midpoint — the
+ * midpoint rule, error O(Δs²) for smooth fields, exact for constant ones; the extremum and
+ * iso-surface modes sample each step's start (see SampleLattice). Skipping never moves a sample
+ * off that lattice.
  */
 #ifndef vgRayCaster_h
 #define vgRayCaster_h
@@ -196,6 +198,36 @@ inline Interval ClipByPlane(const Ray& ray, const glm::dvec4& plane, Interval ra
 }
 
 /**
+ * Where the samples of a ray lie. [Near, Far] is cut into Count = ceil(L / Δs) steps; step k
+ * spans [Near + kΔs, min(Near + (k + 1)Δs, Far)] (the last one is partial) and is sampled at
+ * the fraction Offset of its length. Offset 0.5, the midpoint rule, is what the integrating
+ * modes (composite, additive, average) use: the error of the discretised integral is then
+ * O(Δs²) for smooth fields instead of the O(Δs) of sampling each step at its start (vgBench's
+ * convergence study measures both orders). Offset 0 puts the first sample on the entry point,
+ * which the extremum and iso-surface searches want.
+ */
+struct SampleLattice
+{
+  double Near = 0, Far = 0, Step = 1;
+  std::int64_t Count = 0;
+  double Offset = 0;
+
+  VG_ALWAYS_INLINE double Start(std::int64_t k) const
+  {
+    return this->Near + static_cast<double>(k) * this->Step;
+  }
+  /// Δs, or the remainder for the last step.
+  VG_ALWAYS_INLINE double Length(std::int64_t k) const
+  {
+    return k + 1 < this->Count ? this->Step : this->Far - this->Start(k);
+  }
+  VG_ALWAYS_INLINE double T(std::int64_t k) const
+  {
+    return this->Start(k) + this->Offset * this->Length(k);
+  }
+};
+
+/**
  * The part of a world ray (unit direction, t in world units) that a frame samples: the clipping
  * interval, narrowed by every clipping plane, intersected with the index box. Sets indexRay to
  * the same ray in index space (t unchanged: the map is affine). Empty when the ray misses.
@@ -265,7 +297,12 @@ public:
     {
       return empty; // a grazing ray: zero length inside the box
     }
-    RaySegment segment{ ray, inside, n, worldRay.Direction, {}, CellCache{} };
+    const bool integrating = this->Settings.Mode == BlendMode::Composite ||
+      this->Settings.Mode == BlendMode::Additive ||
+      this->Settings.Mode == BlendMode::AverageIntensity;
+    const SampleLattice lattice{ inside.Near, inside.Far, this->Settings.SampleDistance, n,
+      integrating ? 0.5 : 0.0 };
+    RaySegment segment{ ray, inside, n, lattice, worldRay.Direction, {}, CellCache{} };
     if (this->Settings.Shading.Enabled)
     {
       const auto& lights = this->Settings.Shading.Lights;
@@ -299,6 +336,7 @@ private:
     Ray IndexRay;       ///< index-space ray, t in world units
     Interval Inside;    ///< [t_entry, t_exit]
     std::int64_t Count; ///< number of lattice samples
+    SampleLattice Lattice;
     Vec3 ViewDirection; ///< unit world direction of the ray (for shading)
     /// Blinn half vectors normalize(L - V) of the first 8 lights, per ray, not per sample.
     Vec3 Half[8];
@@ -307,7 +345,7 @@ private:
 
   VG_ALWAYS_INLINE double SampleT(const RaySegment& s, std::int64_t k) const
   {
-    return s.Inside.Near + static_cast<double>(k) * this->Settings.SampleDistance;
+    return s.Lattice.T(k);
   }
 
   VG_ALWAYS_INLINE double Scalar(const RaySegment& s, std::int64_t k) const
@@ -346,16 +384,19 @@ private:
     }
     BlockWalker walker(*this->Blocks, s.IndexRay, s.Inside.Near, s.Inside.Far);
     const double ds = this->Settings.SampleDistance;
+    // The last, partial step is sampled before its lattice position when Offset > 0, possibly
+    // in the block before the one the lattice assigns: it is always visited, never skipped.
+    const std::int64_t lastAssigned = s.Lattice.Offset > 0 ? s.Count - 1 : s.Count;
     std::int64_t k = 0;
     std::int64_t id;
     double tExit;
-    while (k < s.Count && walker.Current(id, tExit))
+    while (k < lastAssigned && walker.Current(id, tExit))
     {
-      // First lattice index at or beyond the block's exit.
-      const double x = (tExit - s.Inside.Near) / ds;
+      // First full-step sample at or beyond the block's exit: Start(k) + Offset Δs >= tExit.
+      const double x = (tExit - s.Inside.Near) / ds - s.Lattice.Offset;
       std::int64_t kEnd = x > 0 ? static_cast<std::int64_t>(x) : 0;
       kEnd += (static_cast<double>(kEnd) < x) ? 1 : 0;
-      kEnd = kEnd < s.Count ? kEnd : s.Count;
+      kEnd = kEnd < lastAssigned ? kEnd : lastAssigned;
       if (kEnd > k)
       {
         if (!visit(k, kEnd, skip(id)))
@@ -398,7 +439,7 @@ private:
     }
     else
     {
-      const double length = s.Inside.Far - this->SampleT(s, k);
+      const double length = s.Lattice.Length(k);
       rgba = length < this->Settings.SampleDistance
         ? this->Table.PartialStepColor(
             c, length / this->Settings.UnitDistance, this->Settings.ExactOpacity)
@@ -417,8 +458,7 @@ private:
   {
     double w[3];
     this->Volume.Cell(p, s.Cache, w);
-    const double length =
-      k + 1 < s.Count ? this->Settings.SampleDistance : s.Inside.Far - this->SampleT(s, k);
+    const double length = s.Lattice.Length(k);
     rgba = length < this->Settings.SampleDistance
       ? this->Table.PreClassifiedPartialStepColor(
           s.Cache.Corner, w, length / this->Settings.UnitDistance, this->Settings.ExactOpacity)
@@ -669,7 +709,6 @@ private:
   RGBA Additive(const RaySegment& s, std::int64_t& samples) const
   {
     double sum = 0, compensation = 0;
-    const double ds = this->Settings.SampleDistance;
     const double perUnit = 1.0 / this->Settings.UnitDistance;
     this->Walk(
       s, [this](std::int64_t id) { return this->EmptyBlock(id); },
@@ -684,7 +723,7 @@ private:
           {
             continue;
           }
-          const double length = (k + 1 < s.Count) ? ds : s.Inside.Far - this->SampleT(s, k);
+          const double length = s.Lattice.Length(k);
           NeumaierAdd(sum, compensation,
             this->Table.UnitColor(c).A * (length * perUnit) * this->Normalised(v));
         }
@@ -982,9 +1021,10 @@ public:
     const double ds = this->Settings.SampleDistance;
     const double steps = std::ceil(inside.Length() / ds);
     const std::int64_t n = steps > 0 ? static_cast<std::int64_t>(steps) : 0;
+    const SampleLattice lattice{ inside.Near, inside.Far, ds, n, 0.5 }; // composite: midpoints
     auto sample = [&](std::int64_t k, RGBA& rgba)
     {
-      const double t = inside.Near + static_cast<double>(k) * ds;
+      const double t = lattice.T(k);
       const Vec3 p = ray.Origin + t * ray.Direction;
       if (this->Geometry.Cropped(p))
       {
@@ -997,7 +1037,7 @@ public:
       {
         return false;
       }
-      const double length = k + 1 < n ? ds : inside.Far - t;
+      const double length = lattice.Length(k);
       const double alpha = length < ds
         ? this->Table
             .PartialStepColor(c, length / this->Settings.UnitDistance, this->Settings.ExactOpacity)
@@ -1022,7 +1062,7 @@ public:
         {
           if (pixel.A == 0.0)
           {
-            scratch.HitT = inside.Near + static_cast<double>(k) * ds;
+            scratch.HitT = lattice.T(k);
           }
           CompositeFrontToBack(pixel, rgba);
           if (pixel.A >= this->Settings.TerminationOpacity)
@@ -1041,7 +1081,7 @@ public:
         if (sample(k, rgba) && rgba.A > 0.0f)
         {
           CompositeBackToFront(pixel, rgba);
-          scratch.HitT = inside.Near + static_cast<double>(k) * ds;
+          scratch.HitT = lattice.T(k);
         }
       }
     }

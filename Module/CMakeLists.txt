@@ -10,6 +10,8 @@ add_library(vg_core STATIC
   vgRayBox.h
   vgRayGeneration.cxx
   vgRayGeneration.h
+  vgSplatKernel.cxx
+  vgSplatKernel.h
   vgTransferTable.cxx
   vgTransferTable.h
   vgTypes.h)

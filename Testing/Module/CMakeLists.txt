@@ -7,6 +7,7 @@ set(vg_core_tests
   TestCompositing
   TestRayBox
   TestRayGeneration
+  TestSplatKernel
   TestTransferTable)
 
 foreach(test_name IN LISTS vg_core_tests)

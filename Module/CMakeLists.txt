@@ -12,6 +12,8 @@ add_library(vg_core STATIC
   vgRayGeneration.h
   vgSplatKernel.cxx
   vgSplatKernel.h
+  vgSplatter.cxx
+  vgSplatter.h
   vgTransferTable.cxx
   vgTransferTable.h
   vgTypes.h)

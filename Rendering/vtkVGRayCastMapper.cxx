@@ -1,5 +1,6 @@
 #include "vtkVGRayCastMapper.h"
 #include "vgDispatchArrays.h"
+#include "vgMapperSupport.h"
 #include "vtkVGTransferTable.h"
 
 #include "vgBlockGrid.h"
@@ -50,18 +51,7 @@ namespace
 // ray, so the image is the same for any number of threads.
 constexpr int TileSize = 16;
 
-glm::dmat4 ToGlm(const vtkMatrix4x4* m)
-{
-  glm::dmat4 g;
-  for (int r = 0; r < 4; ++r)
-  {
-    for (int c = 0; c < 4; ++c)
-    {
-      g[c][r] = m->GetElement(r, c); // glm is column-major: g[column][row]
-    }
-  }
-  return g;
-}
+using vgmapper::ToGlm;
 
 using AOSArrays = vg::AOSNumericArrays;
 
@@ -344,40 +334,16 @@ bool vtkVGRayCastMapper::CastRays(vtkRenderer* ren, vtkVolume* vol, int width, i
     vtkErrorMacro("RenderToImage/Render needs a renderer and a volume.");
     return false;
   }
-  vtkDataSet* inputData = this->GetInput();
-  if (!inputData)
+  vtkImageData* input = nullptr;
+  vtkDataArray* scalars = nullptr;
+  const std::string inputError = vgmapper::CheckImageInput(this, input, scalars);
+  if (!inputError.empty())
   {
-    vtkErrorMacro("No input: connect a vtkImageData with SetInputConnection/SetInputData.");
-    return false;
-  }
-  vtkImageData* input = vtkImageData::SafeDownCast(inputData);
-  if (!input)
-  {
-    vtkErrorMacro(
-      "The input is a " << inputData->GetClassName() << "; only vtkImageData is supported.");
+    vtkErrorMacro(<< inputError);
     return false;
   }
   int dims[3];
   input->GetDimensions(dims);
-  if (dims[0] < 1 || dims[1] < 1 || dims[2] < 1 || input->GetNumberOfPoints() < 1)
-  {
-    vtkErrorMacro("The input image is empty (dimensions " << dims[0] << " x " << dims[1] << " x "
-                                                          << dims[2] << ").");
-    return false;
-  }
-  int cellFlag = 0;
-  vtkDataArray* scalars = this->GetScalars(
-    input, this->ScalarMode, this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
-  if (!scalars)
-  {
-    vtkErrorMacro("The input has no scalars to render.");
-    return false;
-  }
-  if (cellFlag)
-  {
-    vtkErrorMacro("Cell scalars are not supported; use point scalars.");
-    return false;
-  }
   // Dependent RGBA voxels (what vtkVGClassifier writes) are the one multi-component layout:
   // colour from components 0-2, opacity from component 3 through the scalar-opacity function.
   const bool rgbaInput = scalars->GetNumberOfComponents() == 4 && vol->GetProperty() &&
@@ -399,12 +365,6 @@ bool vtkVGRayCastMapper::CastRays(vtkRenderer* ren, vtkVolume* vol, int width, i
   if (rgbaInput && this->BlendMode != vtkVolumeMapper::COMPOSITE_BLEND)
   {
     vtkErrorMacro("RGBA (4-component, dependent) input renders in COMPOSITE mode only.");
-    return false;
-  }
-  if (scalars->GetNumberOfTuples() != input->GetNumberOfPoints())
-  {
-    vtkErrorMacro("The scalars have " << scalars->GetNumberOfTuples() << " tuples for "
-                                      << input->GetNumberOfPoints() << " points.");
     return false;
   }
   if (this->BlendMode != vtkVolumeMapper::COMPOSITE_BLEND &&
@@ -453,14 +413,11 @@ bool vtkVGRayCastMapper::CastRays(vtkRenderer* ren, vtkVolume* vol, int width, i
     rgbaInput ? property->GetScalarOpacityUnitDistance(0) : in.Transfer->GetUnitDistance();
 
   // Index → world: the vtkVolume's matrix after the image's origin, direction and spacing.
-  vtkNew<vtkMatrix4x4> indexToWorld;
-  vtkMatrix4x4::Multiply4x4(vol->GetMatrix(), input->GetIndexToPhysicalMatrix(), indexToWorld);
-  const glm::dmat4 indexToWorldG = ToGlm(indexToWorld);
-  const double det = glm::determinant(glm::dmat3(indexToWorldG));
-  if (!(std::abs(det) > 0) || !std::isfinite(det))
+  glm::dmat4 indexToWorldG;
+  const std::string transformError = vgmapper::IndexToWorld(vol, input, indexToWorldG);
+  if (!transformError.empty())
   {
-    vtkErrorMacro("The volume's index-to-world transform is singular (zero spacing or a "
-                  "degenerate direction matrix or volume transform).");
+    vtkErrorMacro(<< transformError);
     return false;
   }
 
@@ -727,19 +684,9 @@ int vtkVGRayCastMapper::RenderToImage(
     vtkErrorMacro("RenderToImage needs a positive size, not " << width << " x " << height << ".");
     return 0;
   }
-  vtkNew<vtkFloatArray> pixels;
-  pixels->SetName("RGBA");
-  pixels->SetNumberOfComponents(4);
-  pixels->SetNumberOfTuples(static_cast<vtkIdType>(width) * height);
-  pixels->FillValue(0.0f);
-  vtkNew<vtkFloatArray> depth;
-  depth->SetName("Depth");
-  depth->SetNumberOfTuples(static_cast<vtkIdType>(width) * height);
-  depth->FillValue(1.0f);
-  out->Initialize();
-  out->SetDimensions(width, height, 1);
-  out->GetPointData()->SetScalars(pixels);
-  out->GetPointData()->AddArray(depth);
+  vtkFloatArray* pixels = nullptr;
+  vtkFloatArray* depth = nullptr;
+  vgmapper::PrepareOutputImage(out, width, height, pixels, depth);
 
   vtkNew<vtkTimerLog> timer;
   timer->StartTimer();
@@ -796,36 +743,7 @@ void vtkVGRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     return; // nothing drawn: the frame shows no volume rather than a partial one
   }
-  in.Display.resize(4 * pixels);
-  for (std::size_t p = 0; p < 4 * pixels; ++p)
-  {
-    // Premultiplied [0,1] → 8 bits, rounded to nearest.
-    const float v = std::min(std::max(in.Image[p], 0.0f), 1.0f);
-    in.Display[p] = static_cast<unsigned char>(v * 255.0f + 0.5f);
-  }
-  int inUse[2] = { size[0], size[1] };
-  int imageOrigin[2] = { 0, 0 };
-  // Draw the image at the depth of the volume's nearest bounding-box corner: rays already
-  // stopped at opaque geometry, so the image must pass the depth test wherever that geometry
-  // lies inside or behind the volume (the helper's default, the volume's centre, would hide
-  // the part in front of geometry that cuts through it).
-  double bounds[6];
-  vol->GetBounds(bounds);
-  vtkMatrix4x4* viewProjection = ren->GetActiveCamera()->GetCompositeProjectionTransformMatrix(
-    ren->GetTiledAspectRatio(), -1, 1);
-  double nearest = 1.0;
-  for (int corner = 0; corner < 8; ++corner)
-  {
-    const double p[4] = { bounds[corner & 1], bounds[2 + ((corner >> 1) & 1)],
-      bounds[4 + ((corner >> 2) & 1)], 1.0 };
-    double q[4];
-    viewProjection->MultiplyPoint(p, q);
-    const double depth = q[3] > 0 ? 0.5 * (q[2] / q[3] + 1.0) : 0.0;
-    nearest = std::min(nearest, depth);
-  }
-  const float requestedDepth = static_cast<float>(std::min(std::max(nearest, 1e-6), 1.0));
-  this->ImageDisplayHelper->RenderTexture(
-    vol, ren, size, size, inUse, imageOrigin, requestedDepth, in.Display.data());
+  vgmapper::DisplayImage(this->ImageDisplayHelper, ren, vol, size, in.Image, in.Display);
 }
 
 //------------------------------------------------------------------------------

@@ -8,7 +8,8 @@ list(APPEND vg_filters_classes vtkVGClassifier)
 set(vg_private_classes
   "${VG_SOURCE_DIR}/Filters/vtkVGTransferTable")
 set(vg_rendering_classes
-  vtkVGRayCastMapper)
+  vtkVGRayCastMapper
+  vtkVGSplatMapper)
 
 set(vg_classes)
 foreach (cls IN LISTS vg_filters_classes)
@@ -26,8 +27,9 @@ list(TRANSFORM vg_core_files PREPEND "${VG_SOURCE_DIR}/Module/")
 vtk_module_add_module(VolumeGraphics::VolumeGraphics
   CLASSES ${vg_classes}
   PRIVATE_CLASSES ${vg_private_classes}
-  SOURCES ${vg_core_files}
-  PRIVATE_HEADERS "${VG_SOURCE_DIR}/Filters/vgDispatchArrays.h")
+  SOURCES ${vg_core_files} "${VG_SOURCE_DIR}/Rendering/vgMapperSupport.cxx"
+  PRIVATE_HEADERS "${VG_SOURCE_DIR}/Filters/vgDispatchArrays.h"
+    "${VG_SOURCE_DIR}/Rendering/vgMapperSupport.h")
 
 vtk_module_include(VolumeGraphics::VolumeGraphics
   PUBLIC

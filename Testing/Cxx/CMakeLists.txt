@@ -103,3 +103,11 @@ vg_add_test(VG.RayCastClipping TestVGRayCastMapperClipping LABELS "rendering;ren
 
 vg_add_test_executable(TestVGRayCastMapperRGBA)
 vg_add_test(VG.RayCastRGBA TestVGRayCastMapperRGBA LABELS "rendering;sanitize")
+
+# vtkVGSplatMapper: analytic checks (single-voxel mass, X-ray of a block against the ray caster
+# within the kernel's ripple, voxel-list rebuilds, threads, opaque skipping) see the core's kernel.
+vg_add_test_executable(TestVGSplatMapperAnalytic)
+target_include_directories(TestVGSplatMapperAnalytic PRIVATE
+  $<TARGET_PROPERTY:vg_core,INTERFACE_INCLUDE_DIRECTORIES>)
+target_link_libraries(TestVGSplatMapperAnalytic PRIVATE vg_core)
+vg_add_test(VG.SplatAnalytic TestVGSplatMapperAnalytic LABELS "rendering;sanitize")

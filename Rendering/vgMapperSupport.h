@@ -1,0 +1,57 @@
+/**
+ * @file vgMapperSupport.h
+ * @brief What the module's volume mappers (vtkVGRayCastMapper, vtkVGSplatMapper) share around
+ * their cores: input checks, the index → world matrix, RenderToImage's output image, and the
+ * display of a float premultiplied image in the VTK window. Private to the module.
+ */
+#ifndef vgMapperSupport_h
+#define vgMapperSupport_h
+
+#include <glm/glm.hpp>
+
+#include <string>
+#include <vector>
+
+class vtkDataArray;
+class vtkFloatArray;
+class vtkImageData;
+class vtkMatrix4x4;
+class vtkRayCastImageDisplayHelper;
+class vtkRenderer;
+class vtkVolume;
+class vtkVolumeMapper;
+
+namespace vgmapper
+{
+
+/// A vtkMatrix4x4 as a glm matrix (glm is column-major: g[column][row]).
+glm::dmat4 ToGlm(const vtkMatrix4x4* m);
+
+/**
+ * The mapper's input as image data with point scalars of as many tuples as points. Returns an
+ * empty string and sets image and scalars, or the sentence to report with vtkErrorMacro.
+ */
+std::string CheckImageInput(vtkVolumeMapper* mapper, vtkImageData*& image, vtkDataArray*& scalars);
+
+/**
+ * Index → world: the vtkVolume's matrix after the image's origin, direction and spacing. Returns
+ * an empty string, or the error sentence when the transform is singular.
+ */
+std::string IndexToWorld(vtkVolume* volume, vtkImageData* image, glm::dmat4& indexToWorld);
+
+/// The output of RenderToImage: width x height x 1, float RGBA (all zero) as scalars and the
+/// "Depth" array (all 1). The two arrays are returned for filling.
+void PrepareOutputImage(
+  vtkImageData* out, int width, int height, vtkFloatArray*& pixels, vtkFloatArray*& depth);
+
+/**
+ * Draws a premultiplied float RGBA image of size[0] x size[1] (rounded to 8 bits into display)
+ * over the renderer's viewport through the display helper, at the depth of the volume's nearest
+ * bounding-box corner (so that opaque geometry inside or behind the volume does not hide it).
+ */
+void DisplayImage(vtkRayCastImageDisplayHelper* helper, vtkRenderer* ren, vtkVolume* vol,
+  const int size[2], const std::vector<float>& image, std::vector<unsigned char>& display);
+
+} // namespace vgmapper
+
+#endif

@@ -1,0 +1,366 @@
+#include "vtkVGSplatMapper.h"
+#include "vgDispatchArrays.h"
+#include "vgMapperSupport.h"
+#include "vtkVGTransferTable.h"
+
+#include "vgSplatKernel.h"
+#include "vgSplatter.h"
+
+#include "vtkAlgorithm.h"
+#include "vtkArrayDispatch.h"
+#include "vtkAutoInit.h"
+#include "vtkCamera.h"
+#include "vtkDataArray.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkObjectFactory.h"
+#include "vtkPlaneCollection.h"
+#include "vtkRayCastImageDisplayHelper.h"
+#include "vtkRenderer.h"
+#include "vtkSMPTools.h"
+#include "vtkTimerLog.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+// vtkRayCastImageDisplayHelper is an abstract factory product (see vtkVGRayCastMapper.cxx).
+VTK_MODULE_INIT(vtkRenderingVolumeOpenGL2);
+
+vtkStandardNewMacro(vtkVGSplatMapper);
+
+namespace
+{
+/// Classifies the voxels into the splat list (once per data or transfer-function change).
+struct CollectWorker
+{
+  template <typename ArrayT>
+  void operator()(ArrayT* array, const std::int64_t dims[3], const vg::TransferTable& table,
+    double threshold, const double range[2], double unitDistance, const double keep[2],
+    std::vector<vg::SplatVoxel>& voxels)
+  {
+    vg::CollectSplatVoxels(
+      array->GetPointer(0), dims, table, threshold, range, unitDistance, keep[0], keep[1], voxels);
+  }
+};
+
+vg::SplatBlend ToSplatBlend(int vtkBlendMode)
+{
+  switch (vtkBlendMode)
+  {
+    case vtkVolumeMapper::ADDITIVE_BLEND:
+      return vg::SplatBlend::Additive;
+    case vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND:
+      return vg::SplatBlend::Maximum;
+    case vtkVolumeMapper::AVERAGE_INTENSITY_BLEND:
+      return vg::SplatBlend::Average;
+    default:
+      return vg::SplatBlend::Composite;
+  }
+}
+} // namespace
+
+struct vtkVGSplatMapper::Internals
+{
+  vtkNew<vtkVGTransferTable> Transfer;
+  vg::SplatKernel Kernel;
+  double KernelBuilt[3] = { 0, 0, 0 }; // σ, R, resolution of the table
+  vg::Splatter Splatter;
+  // The voxel list and what it was built from.
+  std::vector<vg::SplatVoxel> Voxels;
+  vtkDataArray* VoxelsArray = nullptr;
+  vtkMTimeType VoxelsBuildTime = 0;
+  vtkIdType VoxelsTableBuild = -1;
+  double VoxelsThreshold = -1;
+  double VoxelsKeep[2] = { 0, 0 };
+  double VoxelsUnitDistance = 0;
+  int VoxelsDims[3] = { 0, 0, 0 };
+  std::vector<float> Image;
+  std::vector<unsigned char> Display;
+};
+
+//------------------------------------------------------------------------------
+vtkVGSplatMapper::vtkVGSplatMapper()
+  : Internal(new Internals)
+{
+  this->ImageDisplayHelper = vtkRayCastImageDisplayHelper::New();
+  if (this->ImageDisplayHelper)
+  {
+    this->ImageDisplayHelper->PreMultipliedColorsOn();
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkVGSplatMapper::~vtkVGSplatMapper()
+{
+  if (this->ImageDisplayHelper)
+  {
+    this->ImageDisplayHelper->Delete();
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkVGSplatMapper::SplatImage(
+  vtkRenderer* ren, vtkVolume* vol, int width, int height, double aspect, float* rgba, float* depth)
+{
+  if (!ren || !vol)
+  {
+    vtkErrorMacro("RenderToImage/Render needs a renderer and a volume.");
+    return false;
+  }
+  if (vtkAlgorithm* producer = this->GetInputAlgorithm())
+  {
+    producer->Update(); // RenderToImage may run before any pipeline update
+  }
+  vtkImageData* input = nullptr;
+  vtkDataArray* scalars = nullptr;
+  const std::string inputError = vgmapper::CheckImageInput(this, input, scalars);
+  if (!inputError.empty())
+  {
+    vtkErrorMacro(<< inputError);
+    return false;
+  }
+  if (scalars->GetNumberOfComponents() != 1)
+  {
+    vtkErrorMacro("Scalars with " << scalars->GetNumberOfComponents()
+                                  << " components are not supported (1 component only).");
+    return false;
+  }
+  if (this->BlendMode != vtkVolumeMapper::COMPOSITE_BLEND &&
+    this->BlendMode != vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND &&
+    this->BlendMode != vtkVolumeMapper::AVERAGE_INTENSITY_BLEND &&
+    this->BlendMode != vtkVolumeMapper::ADDITIVE_BLEND)
+  {
+    vtkErrorMacro("Blend mode " << this->BlendMode
+                                << " is not supported by the splatter (COMPOSITE, "
+                                   "MAXIMUM_INTENSITY, AVERAGE_INTENSITY and ADDITIVE are).");
+    return false;
+  }
+  if (this->Cropping || (this->ClippingPlanes && this->ClippingPlanes->GetNumberOfItems() > 0))
+  {
+    vtkErrorMacro("Cropping and clipping planes are not supported by the splatter.");
+    return false;
+  }
+  vtkVolumeProperty* property = vol->GetProperty();
+  if (!property)
+  {
+    vtkErrorMacro("The volume has no vtkVolumeProperty.");
+    return false;
+  }
+  Internals& in = *this->Internal;
+  double range[2];
+  scalars->GetFiniteRange(range, 0);
+  if (!in.Transfer->Update(property, scalars->GetDataType(), range))
+  {
+    vtkErrorMacro(<< in.Transfer->GetLastError());
+    return false;
+  }
+  if (!(range[0] <= range[1]))
+  {
+    range[0] = range[1] = 0; // no finite value: no voxel is listed
+  }
+  vg::SplatFrameSettings settings;
+  const std::string transformError = vgmapper::IndexToWorld(vol, input, settings.IndexToWorld);
+  if (!transformError.empty())
+  {
+    vtkErrorMacro(<< transformError);
+    return false;
+  }
+  int dims[3];
+  input->GetDimensions(dims);
+  if (input->GetNumberOfPoints() >= (vtkIdType(1) << 32))
+  {
+    vtkErrorMacro("Volumes of 2^32 voxels or more are not supported by the splatter.");
+    return false;
+  }
+
+  // The kernel's table: rebuilt when σ, R or the resolution change.
+  if (in.KernelBuilt[0] != this->KernelSigma || in.KernelBuilt[1] != this->KernelRadius ||
+    in.KernelBuilt[2] != this->FootprintResolution)
+  {
+    in.Kernel.Build(this->KernelSigma, this->KernelRadius, this->FootprintResolution);
+    in.KernelBuilt[0] = this->KernelSigma;
+    in.KernelBuilt[1] = this->KernelRadius;
+    in.KernelBuilt[2] = this->FootprintResolution;
+  }
+
+  // The voxel list: rebuilt when the scalars, the table, the threshold or the kept range change.
+  const bool average = this->BlendMode == vtkVolumeMapper::AVERAGE_INTENSITY_BLEND;
+  const double keep[2] = { average ? this->AverageIPScalarRange[0] : -VTK_DOUBLE_MAX,
+    average ? this->AverageIPScalarRange[1] : VTK_DOUBLE_MAX };
+  const double unitDistance = in.Transfer->GetUnitDistance();
+  if (in.VoxelsArray != scalars || scalars->GetMTime() > in.VoxelsBuildTime ||
+    in.VoxelsTableBuild != in.Transfer->GetNumberOfBuilds() ||
+    in.VoxelsThreshold != this->OpacityThreshold || in.VoxelsKeep[0] != keep[0] ||
+    in.VoxelsKeep[1] != keep[1] || in.VoxelsUnitDistance != unitDistance ||
+    in.VoxelsDims[0] != dims[0] || in.VoxelsDims[1] != dims[1] || in.VoxelsDims[2] != dims[2])
+  {
+    in.Voxels.clear();
+    const std::int64_t voxelDims[3] = { dims[0], dims[1], dims[2] };
+    CollectWorker worker;
+    if (!vtkArrayDispatch::DispatchByArray<vg::AOSNumericArrays>::Execute(scalars, worker,
+          voxelDims, in.Transfer->GetTable(), this->OpacityThreshold, range, unitDistance, keep,
+          in.Voxels))
+    {
+      vtkErrorMacro("Unsupported scalar array " << scalars->GetClassName()
+                                                << " (contiguous arrays of numeric types only).");
+      in.VoxelsArray = nullptr;
+      return false;
+    }
+    in.Voxels.shrink_to_fit();
+    in.VoxelsArray = scalars;
+    in.VoxelsBuildTime = scalars->GetMTime();
+    in.VoxelsTableBuild = in.Transfer->GetNumberOfBuilds();
+    in.VoxelsThreshold = this->OpacityThreshold;
+    in.VoxelsKeep[0] = keep[0];
+    in.VoxelsKeep[1] = keep[1];
+    in.VoxelsUnitDistance = unitDistance;
+    std::copy(dims, dims + 3, in.VoxelsDims);
+    ++this->NumberOfVoxelListBuilds;
+  }
+  this->VoxelListSize = static_cast<vtkIdType>(in.Voxels.size());
+
+  vtkCamera* camera = ren->GetActiveCamera();
+  settings.View = vgmapper::ToGlm(camera->GetViewTransformMatrix());
+  settings.Projection = vgmapper::ToGlm(camera->GetProjectionTransformMatrix(aspect, -1, 1));
+  settings.Perspective = !camera->GetParallelProjection();
+  settings.Width = width;
+  settings.Height = height;
+  for (int a = 0; a < 3; ++a)
+  {
+    settings.Dims[a] = dims[a];
+  }
+  settings.Mode = this->SplatMode == EWA
+    ? vg::SplatMode::EWA
+    : (this->SplatMode == AXIS_ALIGNED_SHEETS ? vg::SplatMode::AxisAlignedSheets
+                                              : vg::SplatMode::ImageAlignedSheets);
+  settings.Blend = ToSplatBlend(this->BlendMode);
+  settings.TerminationOpacity = this->EarlySplatTerminationOpacity;
+  settings.LowPassVariance = this->LowPassVariance;
+  settings.SheetSpacingVoxels = this->SheetSpacing;
+
+  vg::Splatter& splatter = in.Splatter;
+  splatter.Begin(settings, in.Kernel, in.Voxels);
+  // ParaView's VTK defaults to the Sequential SMP backend: ask for threads explicitly.
+  vtkSMPTools::LocalScope(vtkSMPTools::Config{ this->NumberOfThreads, "STDThread", false },
+    [&]()
+    {
+      vtkSMPTools::For(0, static_cast<vtkIdType>(in.Voxels.size()), 16384,
+        [&](vtkIdType first, vtkIdType last)
+        { splatter.Project(static_cast<std::size_t>(first), static_cast<std::size_t>(last)); });
+      splatter.Sort();
+      vtkSMPTools::For(0, splatter.GetNumberOfTiles(), 1,
+        [&](vtkIdType first, vtkIdType last)
+        {
+          for (vtkIdType tile = first; tile < last; ++tile)
+          {
+            splatter.RenderTile(static_cast<int>(tile), rgba, depth);
+          }
+        });
+    });
+  this->LastSampleCount = splatter.GetDrawnCount();
+  this->LastSkippedSplatCount = splatter.GetSkippedCount();
+  this->LastVisibleSplatCount = splatter.GetVisibleCount();
+  this->LastFragmentCount = splatter.GetFragmentCount();
+  return true;
+}
+
+//------------------------------------------------------------------------------
+int vtkVGSplatMapper::RenderToImage(
+  vtkRenderer* ren, vtkVolume* vol, int width, int height, vtkImageData* out)
+{
+  if (!out)
+  {
+    vtkErrorMacro("RenderToImage needs an output vtkImageData.");
+    return 0;
+  }
+  if (width < 1 || height < 1)
+  {
+    vtkErrorMacro("RenderToImage needs a positive size, not " << width << " x " << height << ".");
+    return 0;
+  }
+  vtkFloatArray* pixels = nullptr;
+  vtkFloatArray* depth = nullptr;
+  vgmapper::PrepareOutputImage(out, width, height, pixels, depth);
+  vtkNew<vtkTimerLog> timer;
+  timer->StartTimer();
+  this->LastSampleCount = this->LastSkippedSplatCount = this->LastVisibleSplatCount = 0;
+  this->LastFragmentCount = 0;
+  const bool ok = this->SplatImage(ren, vol, width, height,
+    static_cast<double>(width) / static_cast<double>(height), pixels->GetPointer(0),
+    depth->GetPointer(0));
+  timer->StopTimer();
+  this->LastRenderTimeInSeconds = timer->GetElapsedTime();
+  if (!ok)
+  {
+    pixels->FillValue(0.0f); // a failed frame is transparent, never partial
+    depth->FillValue(1.0f);
+    return 0;
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkVGSplatMapper::Render(vtkRenderer* ren, vtkVolume* vol)
+{
+  if (!this->ImageDisplayHelper)
+  {
+    vtkErrorMacro("No vtkRayCastImageDisplayHelper implementation is available (is "
+                  "VTK::RenderingVolumeOpenGL2 loaded?).");
+    return;
+  }
+  int size[2], origin[2];
+  ren->GetTiledSizeAndOrigin(&size[0], &size[1], &origin[0], &origin[1]);
+  if (size[0] < 1 || size[1] < 1)
+  {
+    return;
+  }
+  Internals& in = *this->Internal;
+  in.Image.assign(4 * static_cast<std::size_t>(size[0]) * size[1], 0.0f);
+  vtkNew<vtkTimerLog> timer;
+  timer->StartTimer();
+  this->LastSampleCount = this->LastSkippedSplatCount = this->LastVisibleSplatCount = 0;
+  this->LastFragmentCount = 0;
+  const bool ok = this->SplatImage(
+    ren, vol, size[0], size[1], ren->GetTiledAspectRatio(), in.Image.data(), nullptr);
+  timer->StopTimer();
+  this->LastRenderTimeInSeconds = timer->GetElapsedTime();
+  if (ok)
+  {
+    vgmapper::DisplayImage(this->ImageDisplayHelper, ren, vol, size, in.Image, in.Display);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkVGSplatMapper::ReleaseGraphicsResources(vtkWindow* window)
+{
+  if (this->ImageDisplayHelper)
+  {
+    this->ImageDisplayHelper->ReleaseGraphicsResources(window);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkVGSplatMapper::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  static const char* const modes[] = { "AxisAlignedSheets", "ImageAlignedSheets", "EWA" };
+  os << indent << "SplatMode: " << modes[this->SplatMode] << "\n";
+  os << indent << "KernelSigma: " << this->KernelSigma << " voxels\n";
+  os << indent << "KernelRadius: " << this->KernelRadius << " voxels\n";
+  os << indent << "FootprintResolution: " << this->FootprintResolution << "\n";
+  os << indent << "OpacityThreshold: " << this->OpacityThreshold << "\n";
+  os << indent << "EarlySplatTerminationOpacity: " << this->EarlySplatTerminationOpacity << "\n";
+  os << indent << "LowPassVariance: " << this->LowPassVariance << " pixels^2\n";
+  os << indent << "SheetSpacing: " << this->SheetSpacing << " voxels\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
+  os << indent << "LastRenderTimeInSeconds: " << this->LastRenderTimeInSeconds << "\n";
+  os << indent << "LastSampleCount: " << this->LastSampleCount << "\n";
+  os << indent << "LastSkippedSplatCount: " << this->LastSkippedSplatCount << "\n";
+  os << indent << "LastVisibleSplatCount: " << this->LastVisibleSplatCount << "\n";
+  os << indent << "LastFragmentCount: " << this->LastFragmentCount << "\n";
+  os << indent << "VoxelListSize: " << this->VoxelListSize << "\n";
+  os << indent << "NumberOfVoxelListBuilds: " << this->NumberOfVoxelListBuilds << "\n";
+}

@@ -306,7 +306,7 @@ void Splatter::RenderTile(int tile, float* rgba, float* depth)
             glm::dmat3(worldToIndex) * world.Direction };
           const double chord =
             IntersectRayBox(index, Vec3(0.0), boxMax, clip.Near, clip.Far).Length();
-          value = chord > 0 ? value / chord : 0.0;
+          value = chord > 0 ? value * s.UnitDistance / chord : 0.0; // Σ aŝ/u·ℓ → mean aŝ
         }
         const float grey = static_cast<float>(std::min(std::max(value, 0.0), 1.0));
         o[0] = o[1] = o[2] = grey;
@@ -355,7 +355,10 @@ void Splatter::CompositeSplats(TileView& t) const
         {
           continue;
         }
-        const double alpha = -std::expm1(-peakTau * f);
+        // α = 1 - exp(-τ) in float (~1e-7 absolute); below τ = 1e-3 its series τ - τ²/2
+        // (error < τ³/6 < 2e-10), which keeps the relative precision float's 1 - exp loses.
+        const float tau = static_cast<float>(peakTau) * f;
+        const double alpha = tau < 1e-3f ? tau - 0.5f * tau * tau : 1.0f - std::exp(-tau);
         if (!(alpha > 0))
         {
           continue;

@@ -133,6 +133,8 @@ struct SplatFrameSettings
   double TerminationOpacity = 0.99;
   /// EWA's screen-space low-pass, variance per axis in pixels² (Zwicker et al.: 1).
   double LowPassVariance = 1.0;
+  /// u, the transfer function's unit distance (average intensity is a mean of a·ŝ, per sample).
+  double UnitDistance = 1.0;
   /// Image-aligned sheets: distance between sheets in voxels along the ray.
   double SheetSpacingVoxels = 1.0;
 };

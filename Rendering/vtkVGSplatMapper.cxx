@@ -240,6 +240,7 @@ bool vtkVGSplatMapper::SplatImage(
   settings.TerminationOpacity = this->EarlySplatTerminationOpacity;
   settings.LowPassVariance = this->LowPassVariance;
   settings.SheetSpacingVoxels = this->SheetSpacing;
+  settings.UnitDistance = unitDistance;
 
   vg::Splatter& splatter = in.Splatter;
   splatter.Begin(settings, in.Kernel, in.Voxels);

@@ -111,3 +111,17 @@ target_include_directories(TestVGSplatMapperAnalytic PRIVATE
   $<TARGET_PROPERTY:vg_core,INTERFACE_INCLUDE_DIRECTORIES>)
 target_link_libraries(TestVGSplatMapperAnalytic PRIVATE vg_core)
 vg_add_test(VG.SplatAnalytic TestVGSplatMapperAnalytic LABELS "rendering;sanitize")
+
+# Splatter regression images: every splat mode x projection x blend mode, each with a measured
+# bound against vtkVGRayCastMapper on the same scene (see the test's comment).
+vg_add_test_executable(TestVGSplatMapperModes)
+foreach (mode IN ITEMS ewa axis image)
+  foreach (projection IN ITEMS ortho persp)
+    foreach (blend IN ITEMS composite additive mip average)
+      vg_add_test(VG.Splat.${mode}.${projection}.${blend} TestVGSplatMapperModes
+        LABELS "rendering;sanitize"
+        BASELINE "Splat_${mode}_${projection}_${blend}.png"
+        ARGS ${mode} ${projection} ${blend})
+    endforeach ()
+  endforeach ()
+endforeach ()

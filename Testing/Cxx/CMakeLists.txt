@@ -125,3 +125,6 @@ foreach (mode IN ITEMS ewa axis image)
     endforeach ()
   endforeach ()
 endforeach ()
+
+vg_add_test_executable(TestVGSplatMapperBadInput)
+vg_add_test(VG.SplatBadInput TestVGSplatMapperBadInput LABELS "rendering;sanitize")

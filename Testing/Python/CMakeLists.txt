@@ -27,3 +27,4 @@ if (VG_ENABLE_PLUGIN AND TARGET "${VG_PLUGIN_TARGET}")
 endif ()
 
 vg_add_python_test(VG.Python.Render TestVGPythonRender.py BASELINE "RayCastSlice_ortho_linear.png")
+vg_add_python_test(VG.Python.Splat TestVGPythonSplat.py BASELINE "Splat_ewa_ortho_composite.png")

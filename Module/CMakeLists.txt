@@ -13,6 +13,10 @@ add_library(vg_core STATIC
   vgRayGeneration.cxx
   vgRayGeneration.h
   vgReferenceIntegrator.h
+  vgSplatKernel.cxx
+  vgSplatKernel.h
+  vgSplatter.cxx
+  vgSplatter.h
   vgTransferTable.cxx
   vgTransferTable.h
   vgTypes.h)

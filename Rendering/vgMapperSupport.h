@@ -1,7 +1,9 @@
 /**
  * @file vgMapperSupport.h
- * @brief What the module's mappers share between VTK's objects and the core, private to the
- * module: matrices, the renderer's lights, blend modes, iso values and RenderToImage's output.
+ * @brief What the module's volume mappers (vtkVGRayCastMapper, vtkVGSplatMapper) share around
+ * their cores: input checks, the index → world matrix, the renderer's lights, blend modes and
+ * iso values, RenderToImage's output image, and the display of a float premultiplied image in
+ * the VTK window. Private to the module.
  */
 #ifndef vgMapperSupport_h
 #define vgMapperSupport_h
@@ -10,32 +12,50 @@
 
 #include <glm/glm.hpp>
 
-#include <vector>
-
 #include <string>
+#include <vector>
 
 class vtkCamera;
 class vtkDataArray;
-class vtkVolume;
-class vtkVolumeMapper;
 class vtkFloatArray;
 class vtkImageData;
 class vtkMatrix4x4;
+class vtkRayCastImageDisplayHelper;
 class vtkRenderer;
+class vtkVolume;
+class vtkVolumeMapper;
 class vtkVolumeProperty;
 
-namespace vgSupport
+namespace vgmapper
 {
-/**
- * The checks every mapper makes before a frame: a renderer and a volume, an input that is a
- * non-empty vtkImageData with point scalars selected by the mapper's scalar mode, one tuple per
- * point. Returns the error to report (empty when the input is usable) and sets image, scalars.
- */
-std::string CheckInput(vtkVolumeMapper* mapper, vtkRenderer* ren, vtkVolume* vol,
-  vtkImageData*& image, vtkDataArray*& scalars);
 
-/// A vtkMatrix4x4 as a glm matrix (glm is column-major).
+/// A vtkMatrix4x4 as a glm matrix (glm is column-major: g[column][row]).
 glm::dmat4 ToGlm(const vtkMatrix4x4* m);
+
+/**
+ * The mapper's input as image data with point scalars of as many tuples as points. Returns an
+ * empty string and sets image and scalars, or the sentence to report with vtkErrorMacro.
+ */
+std::string CheckImageInput(vtkVolumeMapper* mapper, vtkImageData*& image, vtkDataArray*& scalars);
+
+/**
+ * Index → world: the vtkVolume's matrix after the image's origin, direction and spacing. Returns
+ * an empty string, or the error sentence when the transform is singular.
+ */
+std::string IndexToWorld(vtkVolume* volume, vtkImageData* image, glm::dmat4& indexToWorld);
+
+/// The output of RenderToImage: width x height x 1, float RGBA (all zero) as scalars and the
+/// "Depth" array (all 1). The two arrays are returned for filling.
+void PrepareOutputImage(
+  vtkImageData* out, int width, int height, vtkFloatArray*& pixels, vtkFloatArray*& depth);
+
+/**
+ * Draws a premultiplied float RGBA image of size[0] x size[1] (rounded to 8 bits into display)
+ * over the renderer's viewport through the display helper, at the depth of the volume's nearest
+ * bounding-box corner (so that opaque geometry inside or behind the volume does not hide it).
+ */
+void DisplayImage(vtkRayCastImageDisplayHelper* helper, vtkRenderer* ren, vtkVolume* vol,
+  const int size[2], const std::vector<float>& image, std::vector<unsigned char>& display);
 
 /**
  * The renderer's switched-on lights as directional lights in world space, colours times
@@ -51,12 +71,6 @@ vg::BlendMode ToBlendMode(int vtkBlendMode);
 /// The property's finite iso-surface values, ascending, without repeats.
 std::vector<double> IsoValues(vtkVolumeProperty* property);
 
-/**
- * Makes `out` RenderToImage's result: width x height x 1 with a transparent 4-component float
- * "RGBA" scalar array and a "Depth" array filled with 1 (nothing hit), returned in rgba, depth.
- */
-void PrepareImage(vtkImageData* out, int width, int height, vtkFloatArray*& rgba,
-  vtkFloatArray*& depth);
-} // namespace vgSupport
+} // namespace vgmapper
 
 #endif

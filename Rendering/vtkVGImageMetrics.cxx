@@ -98,7 +98,7 @@ bool vtkVGImageMetrics::CompareHits(vtkImageData* a, vtkImageData* b, vtkRendere
   vtkMatrix4x4* viewProjection = ren->GetActiveCamera()->GetCompositeProjectionTransformMatrix(
     static_cast<double>(width) / static_cast<double>(height), -1, 1);
   const vg::RayGenerator rays = vg::RayGenerator::FromInverseViewProjection(
-    glm::inverse(vgSupport::ToGlm(viewProjection)), width, height);
+    glm::inverse(vgmapper::ToGlm(viewProjection)), width, height);
   const std::size_t n = static_cast<std::size_t>(width) * height;
   std::vector<double> ta(n), tb(n);
   const double none = std::numeric_limits<double>::quiet_NaN();

@@ -1,5 +1,6 @@
 #include "vtkVGRayCastMapper.h"
 #include "vgDispatchArrays.h"
+#include "vgMapperSupport.h"
 #include "vtkVGTransferTable.h"
 
 #include "vgBlockGrid.h"
@@ -7,7 +8,6 @@
 #include "vgRayGeneration.h"
 #include "vgTransferTable.h"
 #include "vgVolumeSampler.h"
-#include "vgMapperSupport.h"
 
 #include "vtkArrayDispatch.h"
 #include "vtkAutoInit.h"
@@ -45,14 +45,14 @@ VTK_MODULE_INIT(vtkRenderingVolumeOpenGL2);
 
 vtkStandardNewMacro(vtkVGRayCastMapper);
 
-using vgSupport::CollectLights;
-using vgSupport::ToGlm;
-
 namespace
 {
 // Square tiles of pixels are the unit of parallel work; a pixel's value depends only on its own
 // ray, so the image is the same for any number of threads.
 constexpr int TileSize = 16;
+
+using vgmapper::CollectLights;
+using vgmapper::ToGlm;
 
 using AOSArrays = vg::AOSNumericArrays;
 
@@ -245,9 +245,14 @@ vtkVGRayCastMapper::~vtkVGRayCastMapper()
 bool vtkVGRayCastMapper::CastRays(vtkRenderer* ren, vtkVolume* vol, int width, int height,
   double aspect, float* rgba, float* depth, const float* depthLimit)
 {
+  if (!ren || !vol)
+  {
+    vtkErrorMacro("RenderToImage/Render needs a renderer and a volume.");
+    return false;
+  }
   vtkImageData* input = nullptr;
   vtkDataArray* scalars = nullptr;
-  const std::string inputError = vgSupport::CheckInput(this, ren, vol, input, scalars);
+  const std::string inputError = vgmapper::CheckImageInput(this, input, scalars);
   if (!inputError.empty())
   {
     vtkErrorMacro(<< inputError);
@@ -324,14 +329,11 @@ bool vtkVGRayCastMapper::CastRays(vtkRenderer* ren, vtkVolume* vol, int width, i
     rgbaInput ? property->GetScalarOpacityUnitDistance(0) : in.Transfer->GetUnitDistance();
 
   // Index → world: the vtkVolume's matrix after the image's origin, direction and spacing.
-  vtkNew<vtkMatrix4x4> indexToWorld;
-  vtkMatrix4x4::Multiply4x4(vol->GetMatrix(), input->GetIndexToPhysicalMatrix(), indexToWorld);
-  const glm::dmat4 indexToWorldG = ToGlm(indexToWorld);
-  const double det = glm::determinant(glm::dmat3(indexToWorldG));
-  if (!(std::abs(det) > 0) || !std::isfinite(det))
+  glm::dmat4 indexToWorldG;
+  const std::string transformError = vgmapper::IndexToWorld(vol, input, indexToWorldG);
+  if (!transformError.empty())
   {
-    vtkErrorMacro("The volume's index-to-world transform is singular (zero spacing or a "
-                  "degenerate direction matrix or volume transform).");
+    vtkErrorMacro(<< transformError);
     return false;
   }
 
@@ -402,7 +404,7 @@ bool vtkVGRayCastMapper::CastRays(vtkRenderer* ren, vtkVolume* vol, int width, i
     ds = smallest < VTK_DOUBLE_MAX ? 0.5 * smallest : 1.0;
   }
   vg::RayCastSettings& settings = frame.Settings;
-  settings.Mode = vgSupport::ToBlendMode(this->BlendMode);
+  settings.Mode = vgmapper::ToBlendMode(this->BlendMode);
   settings.SampleDistance = ds;
   settings.UnitDistance = unitDistance;
   settings.ExactOpacity = this->OpacityModel == EXACT;
@@ -468,7 +470,7 @@ bool vtkVGRayCastMapper::CastRays(vtkRenderer* ren, vtkVolume* vol, int width, i
     settings.Mode == vg::BlendMode::Composite || settings.Mode == vg::BlendMode::Isosurface;
   if (settings.Mode == vg::BlendMode::Isosurface)
   {
-    settings.IsoValues = vgSupport::IsoValues(property);
+    settings.IsoValues = vgmapper::IsoValues(property);
     settings.IsoValues.erase(
       std::unique(settings.IsoValues.begin(), settings.IsoValues.end()), settings.IsoValues.end());
   }
@@ -592,7 +594,7 @@ int vtkVGRayCastMapper::RenderToImage(
   }
   vtkFloatArray* pixels = nullptr;
   vtkFloatArray* depth = nullptr;
-  vgSupport::PrepareImage(out, width, height, pixels, depth);
+  vgmapper::PrepareOutputImage(out, width, height, pixels, depth);
 
   vtkNew<vtkTimerLog> timer;
   timer->StartTimer();
@@ -649,36 +651,7 @@ void vtkVGRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     return; // nothing drawn: the frame shows no volume rather than a partial one
   }
-  in.Display.resize(4 * pixels);
-  for (std::size_t p = 0; p < 4 * pixels; ++p)
-  {
-    // Premultiplied [0,1] → 8 bits, rounded to nearest.
-    const float v = std::min(std::max(in.Image[p], 0.0f), 1.0f);
-    in.Display[p] = static_cast<unsigned char>(v * 255.0f + 0.5f);
-  }
-  int inUse[2] = { size[0], size[1] };
-  int imageOrigin[2] = { 0, 0 };
-  // Draw the image at the depth of the volume's nearest bounding-box corner: rays already
-  // stopped at opaque geometry, so the image must pass the depth test wherever that geometry
-  // lies inside or behind the volume (the helper's default, the volume's centre, would hide
-  // the part in front of geometry that cuts through it).
-  double bounds[6];
-  vol->GetBounds(bounds);
-  vtkMatrix4x4* viewProjection = ren->GetActiveCamera()->GetCompositeProjectionTransformMatrix(
-    ren->GetTiledAspectRatio(), -1, 1);
-  double nearest = 1.0;
-  for (int corner = 0; corner < 8; ++corner)
-  {
-    const double p[4] = { bounds[corner & 1], bounds[2 + ((corner >> 1) & 1)],
-      bounds[4 + ((corner >> 2) & 1)], 1.0 };
-    double q[4];
-    viewProjection->MultiplyPoint(p, q);
-    const double depth = q[3] > 0 ? 0.5 * (q[2] / q[3] + 1.0) : 0.0;
-    nearest = std::min(nearest, depth);
-  }
-  const float requestedDepth = static_cast<float>(std::min(std::max(nearest, 1e-6), 1.0));
-  this->ImageDisplayHelper->RenderTexture(
-    vol, ren, size, size, inUse, imageOrigin, requestedDepth, in.Display.data());
+  vgmapper::DisplayImage(this->ImageDisplayHelper, ren, vol, size, in.Image, in.Display);
 }
 
 //------------------------------------------------------------------------------

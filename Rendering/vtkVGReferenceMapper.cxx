@@ -138,9 +138,14 @@ vtkVGReferenceMapper::~vtkVGReferenceMapper() = default;
 bool vtkVGReferenceMapper::Cast(
   vtkRenderer* ren, vtkVolume* vol, int width, int height, float* rgba, float* depth)
 {
+  if (!ren || !vol)
+  {
+    vtkErrorMacro("RenderToImage needs a renderer and a volume.");
+    return false;
+  }
   vtkImageData* input = nullptr;
   vtkDataArray* scalars = nullptr;
-  const std::string inputError = vgSupport::CheckInput(this, ren, vol, input, scalars);
+  const std::string inputError = vgmapper::CheckImageInput(this, input, scalars);
   if (!inputError.empty())
   {
     vtkErrorMacro(<< inputError);
@@ -176,14 +181,11 @@ bool vtkVGReferenceMapper::Cast(
   Frame frame;
   int dims[3];
   input->GetDimensions(dims);
-  vtkNew<vtkMatrix4x4> indexToWorld;
-  vtkMatrix4x4::Multiply4x4(vol->GetMatrix(), input->GetIndexToPhysicalMatrix(), indexToWorld);
-  const glm::dmat4 indexToWorldG = vgSupport::ToGlm(indexToWorld);
-  const double det = glm::determinant(glm::dmat3(indexToWorldG));
-  if (!(std::abs(det) > 0) || !std::isfinite(det))
+  glm::dmat4 indexToWorldG;
+  const std::string transformError = vgmapper::IndexToWorld(vol, input, indexToWorldG);
+  if (!transformError.empty())
   {
-    vtkErrorMacro("The volume's index-to-world transform is singular (zero spacing or a "
-                  "degenerate direction matrix or volume transform).");
+    vtkErrorMacro(<< transformError);
     return false;
   }
   frame.Geometry.WorldToIndex = glm::inverse(indexToWorldG);
@@ -224,7 +226,7 @@ bool vtkVGReferenceMapper::Cast(
   TabulateTransfer(property, range[0], range[1], frame.Transfer);
 
   vg::ReferenceSettings& s = frame.Settings;
-  s.Mode = vgSupport::ToBlendMode(mode);
+  s.Mode = vgmapper::ToBlendMode(mode);
   s.Linear = property->GetInterpolationType() == VTK_LINEAR_INTERPOLATION;
   s.UnitDistance = property->GetScalarOpacityUnitDistance(0);
   s.InitialStep = this->InitialStepVoxels * smallestSpacing;
@@ -236,7 +238,7 @@ bool vtkVGReferenceMapper::Cast(
   s.AverageRange[1] = this->AverageIPScalarRange[1];
   if (s.Mode == vg::BlendMode::Isosurface)
   {
-    s.IsoValues = vgSupport::IsoValues(property);
+    s.IsoValues = vgmapper::IsoValues(property);
   }
   vtkCamera* camera = ren->GetActiveCamera();
   const bool composite = s.Mode == vg::BlendMode::Composite || s.Mode == vg::BlendMode::Isosurface;
@@ -250,7 +252,7 @@ bool vtkVGReferenceMapper::Cast(
     s.Specular = property->GetSpecular(0);
     s.SpecularPower = property->GetSpecularPower(0);
     s.TinyGradient = 1e-6 * span / smallestSpacing; // the ray caster's threshold
-    s.Lights = vgSupport::CollectLights(ren, camera);
+    s.Lights = vgmapper::CollectLights(ren, camera);
   }
   if (composite && vtkVGTransferTable::UsesGradientOpacity(property))
   {
@@ -273,7 +275,7 @@ bool vtkVGReferenceMapper::Cast(
   vtkMatrix4x4* viewProjection = camera->GetCompositeProjectionTransformMatrix(
     static_cast<double>(width) / static_cast<double>(height), -1, 1);
   frame.Rays = vg::RayGenerator::FromInverseViewProjection(
-    glm::inverse(vgSupport::ToGlm(viewProjection)), width, height);
+    glm::inverse(vgmapper::ToGlm(viewProjection)), width, height);
 
   std::atomic<vtkIdType> samples{ 0 }, unconverged{ 0 };
   std::atomic<int> maxRefinements{ 0 };
@@ -307,7 +309,7 @@ int vtkVGReferenceMapper::RenderToImage(
   }
   vtkFloatArray* pixels = nullptr;
   vtkFloatArray* depth = nullptr;
-  vgSupport::PrepareImage(out, width, height, pixels, depth);
+  vgmapper::PrepareOutputImage(out, width, height, pixels, depth);
   vtkNew<vtkTimerLog> timer;
   timer->StartTimer();
   this->LastSampleCount = 0;

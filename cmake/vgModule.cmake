@@ -10,7 +10,8 @@ set(vg_private_classes
 set(vg_rendering_classes
   vtkVGRayCastMapper
   vtkVGReferenceMapper
-  vtkVGImageMetrics)
+  vtkVGImageMetrics
+  vtkVGSplatMapper)
 
 set(vg_classes)
 foreach (cls IN LISTS vg_filters_classes)

@@ -8,6 +8,7 @@ set(vg_core_tests
   TestImageMetrics
   TestRayBox
   TestRayGeneration
+  TestSplatKernel
   TestTransferTable)
 
 foreach(test_name IN LISTS vg_core_tests)

@@ -6,6 +6,7 @@
 #include "vgTransferTable.h"
 
 #include "vtkArrayDispatch.h"
+#include "vtkColorTransferFunction.h"
 #include "vtkDataArrayRange.h"
 #include "vtkDemandDrivenPipeline.h"
 #include "vtkDoubleArray.h"
@@ -16,6 +17,7 @@
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
@@ -186,6 +188,10 @@ struct vtkVGClassifier::Internals
   // The last output array, kept to be overwritten by the next execution when nothing else holds
   // it any more (re-classifying after a transfer-function edit then touches no new memory).
   vtkSmartPointer<vtkDataArray> Reusable;
+  // What SetColorTransferFunction / SetScalarOpacityFunction fill, and what they were given.
+  vtkNew<vtkVolumeProperty> OwnProperty;
+  vtkSmartPointer<vtkColorTransferFunction> Color;
+  vtkSmartPointer<vtkPiecewiseFunction> Opacity;
 };
 
 //------------------------------------------------------------------------------
@@ -206,6 +212,42 @@ vtkVGClassifier::~vtkVGClassifier()
 void vtkVGClassifier::SetVolumeProperty(vtkVolumeProperty* property)
 {
   vtkSetObjectBodyMacro(VolumeProperty, vtkVolumeProperty, property);
+}
+
+//------------------------------------------------------------------------------
+void vtkVGClassifier::SetColorTransferFunction(vtkColorTransferFunction* color)
+{
+  if (this->Internal->Color != color)
+  {
+    this->Internal->Color = color;
+    this->Internal->OwnProperty->SetColor(0, color);
+    this->Modified();
+  }
+  this->SetVolumeProperty(this->Internal->OwnProperty);
+}
+
+//------------------------------------------------------------------------------
+vtkColorTransferFunction* vtkVGClassifier::GetColorTransferFunction()
+{
+  return this->Internal->Color;
+}
+
+//------------------------------------------------------------------------------
+void vtkVGClassifier::SetScalarOpacityFunction(vtkPiecewiseFunction* opacity)
+{
+  if (this->Internal->Opacity != opacity)
+  {
+    this->Internal->Opacity = opacity;
+    this->Internal->OwnProperty->SetScalarOpacity(0, opacity);
+    this->Modified();
+  }
+  this->SetVolumeProperty(this->Internal->OwnProperty);
+}
+
+//------------------------------------------------------------------------------
+vtkPiecewiseFunction* vtkVGClassifier::GetScalarOpacityFunction()
+{
+  return this->Internal->Opacity;
 }
 
 //------------------------------------------------------------------------------
@@ -524,12 +566,15 @@ void vtkVGClassifier::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "VolumeProperty: ";
   if (this->VolumeProperty)
   {
-    os << this->VolumeProperty << "\n";
+    os << this->VolumeProperty
+       << (this->VolumeProperty == this->Internal->OwnProperty.Get() ? " (owned)" : "") << "\n";
   }
   else
   {
     os << "(none)\n";
   }
+  os << indent << "ColorTransferFunction: " << this->Internal->Color.Get() << "\n";
+  os << indent << "ScalarOpacityFunction: " << this->Internal->Opacity.Get() << "\n";
   os << indent
      << "OutputScalarType: " << (this->OutputScalarType == VTK_FLOAT ? "float" : "unsigned char")
      << "\n";

@@ -56,6 +56,8 @@
 
 #include <memory> // For std::unique_ptr
 
+class vtkColorTransferFunction;
+class vtkPiecewiseFunction;
 class vtkVolumeProperty;
 
 class VOLUMEGRAPHICS_EXPORT vtkVGClassifier : public vtkImageAlgorithm
@@ -70,6 +72,23 @@ public:
    * filter's. */
   virtual void SetVolumeProperty(vtkVolumeProperty* property);
   vtkGetObjectMacro(VolumeProperty, vtkVolumeProperty);
+  ///@}
+
+  ///@{
+  /**
+   * For pipelines that hold transfer functions rather than a vtkVolumeProperty (ParaView's
+   * "VG Classify" filter, whose colour map and opacity function are separate proxies): set
+   * component 0's colour or scalar-opacity function of a property this filter owns, and make
+   * that owned property the VolumeProperty. A later SetVolumeProperty() replaces it; calling
+   * either setter again switches back to the owned property, which keeps both functions.
+   * nullptr removes the function, and the next execution then reports it missing. The getters
+   * return what these setters were last given (nullptr if never), without creating anything.
+   * The owned property's ScalarOpacityUnitDistance is 1 (the classifier does not use it).
+   */
+  virtual void SetColorTransferFunction(vtkColorTransferFunction* color);
+  vtkColorTransferFunction* GetColorTransferFunction();
+  virtual void SetScalarOpacityFunction(vtkPiecewiseFunction* opacity);
+  vtkPiecewiseFunction* GetScalarOpacityFunction();
   ///@}
 
   ///@{

@@ -222,7 +222,7 @@ bool AppendEqualLabels(const vtkVariant& value, std::vector<T>& out, std::string
 // first annotation equal to a label decides its entry (j modulo the number of table values),
 // as in vtkScalarsToColors::GetAnnotatedValueIndexInternal; the colour is GetIndexedColor().
 template<typename T>
-std::unique_ptr<LabelMapBase> BuildLabelMap(vtkLookupTable* table)
+std::unique_ptr<LabelMapBase> BuildLabelMap(vtkScalarsToColors* table)
 {
   auto map = std::unique_ptr<LabelMap<T>>(new LabelMap<T>);
   vtkAbstractArray* values = table->GetAnnotatedValues();
@@ -428,7 +428,7 @@ struct MapWorker
 struct BuildWorker
 {
   template<typename ArrayT>
-  void operator()(ArrayT*, vtkLookupTable* table, std::unique_ptr<LabelMapBase>& map)
+  void operator()(ArrayT*, vtkScalarsToColors* table, std::unique_ptr<LabelMapBase>& map)
   {
     map = BuildLabelMap<vtk::GetAPIType<ArrayT>>(table);
   }
@@ -438,12 +438,13 @@ using LabelDispatch = vtkArrayDispatch::DispatchByValueType<vtkArrayDispatch::In
 
 // The time the table last changed, its byte table and annotation arrays included (they can be
 // edited through their getters without the table's own Modified()).
-vtkMTimeType TableTime(vtkLookupTable* table)
+vtkMTimeType TableTime(vtkScalarsToColors* table)
 {
   vtkMTimeType t = table->GetMTime();
-  if (table->GetTable())
+  vtkLookupTable* lut = vtkLookupTable::SafeDownCast(table);
+  if (lut && lut->GetTable())
   {
-    t = std::max(t, table->GetTable()->GetMTime());
+    t = std::max(t, lut->GetTable()->GetMTime());
   }
   if (table->GetAnnotatedValues())
   {
@@ -469,14 +470,14 @@ const char* TypeName(int type)
 struct vtkVGLabelClassifier::Internals
 {
   std::unique_ptr<LabelMapBase> Map;
-  const vtkLookupTable* MapTable = nullptr; // identity only, never dereferenced
+  const vtkScalarsToColors* MapTable = nullptr; // identity only, never dereferenced
   vtkMTimeType MapTableTime = 0;
   int MapScalarType = -1;
   std::vector<vtkIdType> LabelCounts; // per listed label of the last execution; empty if off
 };
 
 vtkStandardNewMacro(vtkVGLabelClassifier);
-vtkCxxSetObjectMacro(vtkVGLabelClassifier, LookupTable, vtkLookupTable);
+vtkCxxSetObjectMacro(vtkVGLabelClassifier, LookupTable, vtkScalarsToColors);
 
 //------------------------------------------------------------------------------
 vtkVGLabelClassifier::vtkVGLabelClassifier()
@@ -558,7 +559,7 @@ int vtkVGLabelClassifier::RequestData(vtkInformation*,
   } guard{ output };
 
   // The table.
-  vtkLookupTable* table = this->LookupTable;
+  vtkScalarsToColors* table = this->LookupTable;
   if (!table)
   {
     vtkErrorMacro("No lookup table: SetLookupTable() with one annotated value per label.");
@@ -741,8 +742,8 @@ void vtkVGLabelClassifier::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LookupTable: ";
   if (this->LookupTable)
   {
-    os << this->LookupTable << " (" << this->LookupTable->GetNumberOfTableValues()
-       << " table values, " << this->LookupTable->GetNumberOfAnnotatedValues()
+    os << this->LookupTable << " (" << this->LookupTable->GetClassName() << ", "
+       << this->LookupTable->GetNumberOfAvailableColors() << " entries, " << this->LookupTable->GetNumberOfAnnotatedValues()
        << " annotated values; looked up indexed whatever its IndexedLookup flag)\n";
   }
   else

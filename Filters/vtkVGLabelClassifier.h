@@ -52,7 +52,7 @@
 
 #include <memory> // For std::unique_ptr
 
-class vtkLookupTable;
+class vtkScalarsToColors;
 
 class VOLUMEGRAPHICS_EXPORT vtkVGLabelClassifier : public vtkImageAlgorithm
 {
@@ -62,9 +62,15 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /** The categorical colour map: annotated values are the labels, table entries their RGBA. */
-  virtual void SetLookupTable(vtkLookupTable*);
-  vtkGetObjectMacro(LookupTable, vtkLookupTable);
+  /**
+   * The categorical colour map: annotated values are the labels, table entries their RGBA.
+   * Usually a vtkLookupTable; any vtkScalarsToColors with annotations works the same way
+   * (GetAnnotatedValueIndex, GetIndexedColor, GetNumberOfAvailableColors), among them
+   * vtkDiscretizableColorTransferFunction, ParaView's categorical colour maps, whose entries
+   * are its indexed colours (opacity 1 unless its indexed opacities say otherwise).
+   */
+  virtual void SetLookupTable(vtkScalarsToColors*);
+  vtkGetObjectMacro(LookupTable, vtkScalarsToColors);
   ///@}
 
   ///@{
@@ -132,7 +138,7 @@ protected:
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  vtkLookupTable* LookupTable = nullptr;
+  vtkScalarsToColors* LookupTable = nullptr;
   int OutputScalarType = VTK_UNSIGNED_CHAR;
   int NumberOfThreads = 0;
   bool ComputeLabelCounts = false;

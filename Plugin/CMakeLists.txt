@@ -11,6 +11,28 @@
 # so the plugin lives one level down. It is called VolumeGraphicsPlugin because the module's own
 # target is already named VolumeGraphics (module VolumeGraphics::VolumeGraphics) and
 # paraview_add_plugin() names its library target after the plugin.
+# The "VG Volume" representation is a module of its own (it depends on ParaView::RemotingViews,
+# which the VolumeGraphics module must not), built here like the top level builds the main module
+# and linked against the already-built VolumeGraphics::VolumeGraphics target: the VTK build
+# cannot load one module twice, so the plugin wraps both built modules (MODULES) and declares
+# neither again.
+vtk_module_scan(
+  MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Representation/vtk.module"
+  REQUEST_MODULES VolumeGraphics::VolumeRepresentation
+  PROVIDES_MODULES vg_representation_modules
+  HIDE_MODULES_FROM_CACHE ON
+  ENABLE_TESTS OFF)
+vtk_module_build(
+  MODULES ${vg_representation_modules}
+  INSTALL_EXPORT VolumeGraphicsRepresentation
+  PACKAGE VolumeGraphicsRepresentation
+  CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/VolumeGraphics"
+  HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/VolumeGraphics"
+  LIBRARY_NAME_SUFFIX ""
+  VERSION "${PROJECT_VERSION}"
+  SOVERSION "0"
+  TEST_DIRECTORY_NAME "NONE")
+
 paraview_plugin_scan(
   PLUGIN_FILES "${CMAKE_CURRENT_SOURCE_DIR}/VolumeGraphicsPlugin/paraview.plugin"
   PROVIDES_PLUGINS vg_plugins

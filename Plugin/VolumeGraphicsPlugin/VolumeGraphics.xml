@@ -1,5 +1,28 @@
 <ServerManagerConfiguration>
   <ProxyGroup name="sources">
+    <SourceProxy name="VGNIfTIReader"
+                 class="vtkNIFTIImageReader"
+                 label="NIfTI Reader (VG)">
+      <Documentation
+        short_help="Reads NIfTI-1 and NIfTI-2 images (.nii, .nii.gz, .hdr/.img)."
+        long_help="VTK's vtkNIFTIImageReader as a ParaView reader: ParaView 5.11 ships none for NIfTI.">
+        Reads a NIfTI image (.nii, .nii.gz, or an .hdr/.img pair) as image data with the file's
+        voxel spacing; the origin is 0 and the qform/sform orientation is not applied (the
+        reader's own convention). The point array is named after the file's data.
+      </Documentation>
+      <StringVectorProperty name="FileName"
+                            command="SetFileName"
+                            number_of_elements="1"
+                            animateable="0"
+                            panel_visibility="never">
+        <FileListDomain name="files" />
+        <Documentation>The NIfTI file to read.</Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <ReaderFactory extensions="nii nii.gz hdr img img.gz"
+                       file_description="NIfTI Image Files (VolumeGraphics)" />
+      </Hints>
+    </SourceProxy>
     <SourceProxy name="VGMarschnerLobb"
                  class="vtkVGMarschnerLobbSource"
                  label="VG Marschner-Lobb">
@@ -50,5 +73,354 @@
         <ShowInMenu category="VolumeGraphics" />
       </Hints>
     </SourceProxy>
+  </ProxyGroup>
+
+  <ProxyGroup name="filters">
+    <SourceProxy name="VGClassify"
+                 class="vtkVGClassifier"
+                 label="VG Classify">
+      <Documentation
+        short_help="Scalars to RGBA through a colour map and an opacity function."
+        long_help="Classifies a scalar image: every voxel gets the colour map's colour and the opacity function's opacity, as a 4-component RGBA point array.">
+        VolumeGraphics' classification filter (vtkVGClassifier). Input: image data with a
+        one-component point array of any numeric type. Output: the same geometry with one
+        4-component point array "RGBA", not premultiplied: R, G, B from the colour map, A from
+        the opacity function (the opacity per unit distance, uncorrected for any sample
+        distance). The functions are sampled into the same table the VolumeGraphics mappers use,
+        exactly per value for 8- and 16-bit data, within 1e-4 otherwise. NaN and Inf voxels
+        become (0, 0, 0, 0).
+      </Documentation>
+
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData" />
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="point" number_of_components="1" />
+        <Documentation>Image data with a one-component point array to classify.</Documentation>
+      </InputProperty>
+
+      <StringVectorProperty name="SelectInputScalars"
+                            label="Scalars"
+                            command="SetInputArrayToProcess"
+                            number_of_elements="5"
+                            element_types="0 0 0 0 2"
+                            animateable="0">
+        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array">
+          <RequiredProperties>
+            <Property name="Input" function="Input" />
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>The point array to classify (one component).</Documentation>
+      </StringVectorProperty>
+
+      <ProxyProperty name="ColorTransferFunction"
+                     label="Color Map"
+                     command="SetColorTransferFunction">
+        <ProxyListDomain name="proxy_list">
+          <Proxy group="lookup_tables" name="PVLookupTable" />
+        </ProxyListDomain>
+        <Documentation>
+          The colour map (R, G, B of every voxel). By default a colour map of the filter's own,
+          rescaled to the array's range; from Python any colour map works, for example
+          GetColorTransferFunction('scalars'), which ParaView's colour map editor edits.
+        </Documentation>
+      </ProxyProperty>
+
+      <ProxyProperty name="ScalarOpacityFunction"
+                     label="Opacity Function"
+                     command="SetScalarOpacityFunction"
+                     panel_widget="transfer_function_editor">
+        <RangedTransferFunctionDomain name="proxy_list">
+          <Proxy group="piecewise_functions" name="PiecewiseFunction" />
+          <RequiredProperties>
+            <Property name="Input" function="Input" />
+            <Property name="SelectInputScalars" function="ArraySelection" />
+          </RequiredProperties>
+        </RangedTransferFunctionDomain>
+        <Documentation>
+          The opacity function (A of every voxel, per unit distance). By default a ramp of the
+          filter's own over the array's range, edited in the panel; from Python any opacity
+          function works, for example GetOpacityTransferFunction('scalars').
+        </Documentation>
+      </ProxyProperty>
+
+      <IntVectorProperty name="OutputScalarType"
+                         command="SetOutputScalarType"
+                         number_of_elements="1"
+                         default_values="3">
+        <EnumerationDomain name="enum">
+          <Entry value="3" text="Unsigned Char" />
+          <Entry value="10" text="Float" />
+        </EnumerationDomain>
+        <Documentation>
+          Unsigned char RGBA (0 to 255, rounded to nearest: at most 0.5/255 off) or float RGBA
+          (0 to 1).
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="NumberOfThreads"
+                         command="SetNumberOfThreads"
+                         number_of_elements="1"
+                         default_values="0"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="256" />
+        <Documentation>
+          At most this many threads (0: all cores). The output does not depend on it.
+        </Documentation>
+      </IntVectorProperty>
+
+      <Hints>
+        <ShowInMenu category="VolumeGraphics" />
+      </Hints>
+    </SourceProxy>
+
+    <SourceProxy name="VGLabelClassify"
+                 class="vtkVGLabelClassifier"
+                 label="VG Label Classify">
+      <Documentation
+        short_help="Integer label map to RGBA through a categorical colour map."
+        long_help="Colours an integer label map (material tags): each annotated label gets its indexed colour, other labels become transparent.">
+        VolumeGraphics' label classification (vtkVGLabelClassifier). Input: image data with a
+        one-component integer point array of labels. Output: the same geometry with one
+        4-component point array "RGBA": each label the colour map annotates gets the colour map's
+        indexed colour for that annotation (ParaView's categorical colour maps: Interpret Values
+        As Categories with annotations), every other label (0, 0, 0, 0).
+      </Documentation>
+
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData" />
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="point" number_of_components="1" />
+        <Documentation>Image data with a one-component integer label array.</Documentation>
+      </InputProperty>
+
+      <StringVectorProperty name="SelectInputScalars"
+                            label="Labels"
+                            command="SetInputArrayToProcess"
+                            number_of_elements="5"
+                            element_types="0 0 0 0 2"
+                            animateable="0">
+        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array">
+          <RequiredProperties>
+            <Property name="Input" function="Input" />
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>The integer point array of labels.</Documentation>
+      </StringVectorProperty>
+
+      <ProxyProperty name="LookupTable"
+                     label="Categorical Color Map"
+                     command="SetLookupTable">
+        <ProxyListDomain name="proxy_list">
+          <Proxy group="lookup_tables" name="PVLookupTable" />
+        </ProxyListDomain>
+        <Documentation>
+          The categorical colour map: its annotations are the labels, its indexed colours their
+          colours. A map without annotations is an error. From Python, for example
+          GetColorTransferFunction('labels') with InterpretValuesAsCategories = 1, Annotations
+          and IndexedColors set.
+        </Documentation>
+      </ProxyProperty>
+
+      <IntVectorProperty name="OutputScalarType"
+                         command="SetOutputScalarType"
+                         number_of_elements="1"
+                         default_values="3">
+        <EnumerationDomain name="enum">
+          <Entry value="3" text="Unsigned Char" />
+          <Entry value="10" text="Float" />
+        </EnumerationDomain>
+        <Documentation>Unsigned char RGBA (the map's bytes) or float RGBA (those bytes / 255).</Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="NumberOfThreads"
+                         command="SetNumberOfThreads"
+                         number_of_elements="1"
+                         default_values="0"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="256" />
+        <Documentation>
+          At most this many threads (0: all cores). The output does not depend on it.
+        </Documentation>
+      </IntVectorProperty>
+
+      <Hints>
+        <ShowInMenu category="VolumeGraphics" />
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+
+  <ProxyGroup name="representations">
+    <RepresentationProxy name="VGVolumeRepresentation"
+                         class="vtkVGVolumeRepresentation"
+                         processes="client|renderserver|dataserver"
+                         si_class="vtkSIProxy"
+                         base_proxygroup="representations"
+                         base_proxyname="UniformGridVolumeRepresentation">
+      <Documentation>
+        ParaView's image volume representation rendered by the VolumeGraphics mappers: the
+        colour map (LookupTable) and opacity function (ScalarOpacityFunction) are the
+        representation's, edited with ParaView's colour map editor.
+      </Documentation>
+
+      <IntVectorProperty name="Technique"
+                         command="SetTechnique"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Ray Cast" />
+          <Entry value="1" text="Splat" />
+        </EnumerationDomain>
+        <Documentation>
+          Ray Cast: vtkVGRayCastMapper (image order). Splat: vtkVGSplatMapper (object order);
+          a build without the splatter renders with the ray caster and warns.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="VGBlendMode"
+                         label="Blend Mode"
+                         command="SetVGBlendMode"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Composite" />
+          <Entry value="1" text="Maximum Intensity" />
+          <Entry value="2" text="Minimum Intensity" />
+          <Entry value="3" text="Average Intensity" />
+          <Entry value="4" text="Additive" />
+          <Entry value="5" text="Isosurface" />
+        </EnumerationDomain>
+        <Documentation>
+          How samples along a ray combine, with VTK's meaning: Composite (emission-absorption),
+          Maximum / Minimum Intensity (the extreme scalar, classified), Average Intensity,
+          Additive (X-ray), Isosurface (the Isosurfaces values).
+        </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="SampleDistance"
+                            command="SetSampleDistance"
+                            number_of_elements="1"
+                            default_values="0">
+        <DoubleRangeDomain name="range" min="0" />
+        <Documentation>
+          Ray Cast: distance between samples along a ray in world units; 0 means half the
+          smallest voxel spacing.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="EarlyRayTerminationOpacity"
+                            command="SetEarlyRayTerminationOpacity"
+                            number_of_elements="1"
+                            default_values="0.99">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>
+          Ray Cast, front to back: a ray stops once its opacity reaches this value; what is left
+          out changes a channel by at most 1 minus the value. 1 disables it.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="OpacityModel"
+                         command="SetOpacityModel"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Exact" />
+          <Entry value="1" text="Taylor" />
+        </EnumerationDomain>
+        <Documentation>
+          Opacity of one step of length ds: Exact 1 - exp(-mu ds), Taylor mu ds (error about
+          (mu ds)^2 / 2).
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="CompositeOrder"
+                         command="SetCompositeOrder"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Front To Back" />
+          <Entry value="1" text="Back To Front" />
+        </EnumerationDomain>
+        <Documentation>
+          Compositing order; both give the same image up to rounding (early termination only
+          front to back).
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="SplatMode"
+                         command="SetSplatMode"
+                         number_of_elements="1"
+                         default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Axis Aligned Sheets" />
+          <Entry value="1" text="Image Aligned Sheets" />
+          <Entry value="2" text="EWA" />
+        </EnumerationDomain>
+        <Documentation>
+          Splat: how footprints are composited: in sheets along the volume axis closest to the
+          view direction, in sheets parallel to the image plane, or as elliptical weighted
+          average splats.
+        </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="KernelRadius"
+                            command="SetKernelRadius"
+                            number_of_elements="1"
+                            default_values="2">
+        <DoubleRangeDomain name="range" min="0.5" max="16" />
+        <Documentation>Splat: radius of the reconstruction kernel, in voxels.</Documentation>
+      </DoubleVectorProperty>
+    </RepresentationProxy>
+
+    <Extension name="UniformGridRepresentation">
+      <Documentation>Adds the VG Volume representation type for image data.</Documentation>
+      <RepresentationType subproxy="VGVolumeRepresentation" text="VG Volume" />
+      <SubProxy>
+        <Proxy name="VGVolumeRepresentation"
+               proxygroup="representations"
+               proxyname="VGVolumeRepresentation" />
+        <!-- As ParaView's own VolumeRepresentation: colour array, colour map and the other
+             display settings follow the surface representation ... -->
+        <ShareProperties subproxy="SurfaceRepresentation">
+          <Exception name="Input" />
+          <Exception name="Visibility" />
+        </ShareProperties>
+        <!-- ... and the volume settings (opacity function, unit distance, shading, isosurface
+             values, cropping) follow the Volume representation's, so ParaView's editors drive
+             both. BlendMode is left out: VG Volume has its own, with every VTK blend mode. -->
+        <ShareProperties subproxy="VolumeRepresentation">
+          <Exception name="Input" />
+          <Exception name="Visibility" />
+          <Exception name="BlendMode" />
+        </ShareProperties>
+        <ExposedProperties>
+          <PropertyGroup label="VG Volume">
+            <Property name="Technique" />
+            <Property name="VGBlendMode" />
+            <Property name="SampleDistance" />
+            <Property name="EarlyRayTerminationOpacity" />
+            <Property name="OpacityModel" />
+            <Property name="CompositeOrder" />
+            <Property name="SplatMode" />
+            <Property name="KernelRadius" />
+            <Hints>
+              <PropertyWidgetDecorator type="GenericDecorator"
+                                       mode="visibility"
+                                       property="Representation"
+                                       value="VG Volume" />
+            </Hints>
+          </PropertyGroup>
+        </ExposedProperties>
+      </SubProxy>
+    </Extension>
   </ProxyGroup>
 </ServerManagerConfiguration>

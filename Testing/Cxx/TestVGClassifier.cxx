@@ -428,6 +428,79 @@ void TestPipeline()
       text.find("MaximumTableError") != std::string::npos,
     "PrintSelf prints every setting");
 }
+
+// The transfer-function setters (what ParaView's VG Classify drives): they must classify exactly
+// as a property holding the same functions, switch back and forth with SetVolumeProperty()
+// without losing a function, follow edits of the functions, and refuse a removed function.
+void TestFunctionSetters()
+{
+  auto image = MakeImage<unsigned char>(0, 255);
+  auto property = MakeProperty(0, 255, true, false);
+  const Run reference = Classify(image, property, VTK_UNSIGNED_CHAR, 0);
+  vtkDataArray* want = reference.Output->GetPointData()->GetScalars();
+
+  vtkNew<vtkVGClassifier> classifier;
+  vtkNew<vgtest::MessageObserver> observer;
+  classifier->AddObserver(vtkCommand::ErrorEvent, observer);
+  classifier->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, observer);
+  Expect(classifier->GetColorTransferFunction() == nullptr &&
+      classifier->GetScalarOpacityFunction() == nullptr,
+    "the function getters create nothing");
+  classifier->SetInputData(image);
+  classifier->SetColorTransferFunction(property->GetRGBTransferFunction(0));
+  classifier->SetScalarOpacityFunction(property->GetScalarOpacity(0));
+  Expect(classifier->GetColorTransferFunction() == property->GetRGBTransferFunction(0) &&
+      classifier->GetScalarOpacityFunction() == property->GetScalarOpacity(0),
+    "the getters return the functions set");
+  vtkVolumeProperty* owned = classifier->GetVolumeProperty();
+  Expect(owned && owned != property, "the setters fill a property of the filter's own");
+  classifier->Update();
+  auto same = [&](vtkDataArray* a, vtkDataArray* b)
+  {
+    return a && b && a->GetNumberOfValues() == b->GetNumberOfValues() &&
+      std::memcmp(a->GetVoidPointer(0), b->GetVoidPointer(0), a->GetNumberOfValues()) == 0;
+  };
+  Expect(observer->Errors == 0 &&
+      same(classifier->GetOutput()->GetPointData()->GetScalars(), want),
+    "functions set one by one classify byte for byte as the property holding them");
+
+  // An edit of the function reaches the output (the owned property's MTime includes it).
+  vtkNew<vtkPiecewiseFunction> zero;
+  zero->AddPoint(0, 0);
+  zero->AddPoint(255, 0);
+  classifier->SetScalarOpacityFunction(zero);
+  classifier->Update();
+  Expect(classifier->GetOutput()->GetPointData()->GetScalars()->GetRange(3)[1] == 0,
+    "a new opacity function re-executes the filter");
+  const vtkMTimeType before = classifier->GetMTime();
+  zero->AddPoint(128, 1.0);
+  Expect(classifier->GetMTime() > before, "GetMTime follows edits of the function set");
+
+  // SetVolumeProperty() takes over; the setters switch back with both functions kept.
+  classifier->SetVolumeProperty(property);
+  Expect(classifier->GetVolumeProperty() == property.Get(), "SetVolumeProperty() replaces it");
+  classifier->SetScalarOpacityFunction(property->GetScalarOpacity(0));
+  Expect(classifier->GetVolumeProperty() == owned &&
+      owned->GetRGBTransferFunction(0) == property->GetRGBTransferFunction(0),
+    "a setter switches back to the owned property, which kept the colour function");
+  classifier->Update();
+  Expect(same(classifier->GetOutput()->GetPointData()->GetScalars(), want),
+    "and classifies as before");
+
+  // A removed function is an error, not a placeholder ramp.
+  observer->Reset();
+  classifier->SetColorTransferFunction(nullptr);
+  classifier->Update();
+  Expect(observer->Errors > 0 && classifier->GetOutput()->GetPointData()->GetScalars() == nullptr,
+    "a removed colour function is refused with an error and no output");
+
+  std::ostringstream print;
+  classifier->Print(print);
+  Expect(print.str().find("ColorTransferFunction") != std::string::npos &&
+      print.str().find("ScalarOpacityFunction") != std::string::npos &&
+      print.str().find("(owned)") != std::string::npos,
+    "PrintSelf prints the functions and whether the property is the filter's own");
+}
 } // namespace
 
 int main()
@@ -448,6 +521,7 @@ int main()
   TestNonFinite();
   TestThreads();
   TestPipeline();
+  TestFunctionSetters();
   std::cout << (failures ? "FAILED" : "passed") << "\n";
   return failures ? EXIT_FAILURE : EXIT_SUCCESS;
 }

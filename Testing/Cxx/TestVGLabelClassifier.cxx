@@ -11,6 +11,7 @@
 #include "vtkBitArray.h"
 #include "vtkCellData.h"
 #include "vtkCharArray.h"
+#include "vtkDiscretizableColorTransferFunction.h"
 #include "vtkDoubleArray.h"
 #include "vtkExecutive.h"
 #include "vtkFloatArray.h"
@@ -26,11 +27,13 @@
 #include "vgTestUtilities.h"
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
 #include <limits>
+#include <map>
 #include <random>
 #include <sstream>
 #include <string>
@@ -526,7 +529,7 @@ void CheckPrintSelf()
   c->PrintSelf(os, vtkIndent());
   const std::string s = os.str();
   for (const char* key : { "LookupTable: ",
-         "4 table values",
+         "vtkLookupTable, 4 entries",
          "OutputScalarType: float",
          "NumberOfThreads: 3",
          "ComputeLabelCounts: Off",
@@ -536,6 +539,61 @@ void CheckPrintSelf()
   {
     Expect(s.find(key) != std::string::npos, std::string("PrintSelf prints '") + key + "'");
   }
+}
+
+// ParaView's categorical colour maps are vtkDiscretizableColorTransferFunctions, not
+// vtkLookupTables: guards against the filter reading them any other way than VTK's indexed
+// lookup (annotation -> indexed colour), e.g. through their continuous colour function.
+void CheckDiscretizableTable()
+{
+  vtkNew<vtkDiscretizableColorTransferFunction> map;
+  // A continuous function that disagrees with every indexed colour.
+  map->AddRGBPoint(0.0, 0.5, 0.5, 0.5);
+  map->AddRGBPoint(20.0, 0.5, 0.5, 0.5);
+  map->IndexedLookupOn();
+  map->SetNumberOfIndexedColors(3);
+  map->SetIndexedColor(0, 1.0, 0.0, 0.0);
+  map->SetIndexedColor(1, 0.0, 1.0, 0.0);
+  map->SetIndexedColor(2, 0.0, 0.0, 1.0);
+  map->SetAnnotation(vtkVariant(3), "three");
+  map->SetAnnotation(vtkVariant(7), "seven");
+  map->SetAnnotation(vtkVariant(11), "eleven");
+  auto image = LabelImage<short>(VTK_SHORT, { 3, 7, 11, 5 }, 8, 6, 4);
+  vtkNew<vtkVGLabelClassifier> classifier;
+  vtkNew<vgtest::MessageObserver> observer;
+  classifier->AddObserver(vtkCommand::ErrorEvent, observer);
+  classifier->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, observer);
+  classifier->SetInputData(image);
+  classifier->SetLookupTable(map);
+  classifier->Update();
+  vtkDataArray* rgba = classifier->GetOutput()->GetPointData()->GetScalars();
+  Expect(observer->Errors == 0 && rgba && rgba->GetNumberOfComponents() == 4,
+    "a vtkDiscretizableColorTransferFunction is accepted as the table");
+  if (!rgba)
+  {
+    return;
+  }
+  const std::map<int, std::array<double, 4>> want = { { 3, { 255, 0, 0, 255 } },
+    { 7, { 0, 255, 0, 255 } }, { 11, { 0, 0, 255, 255 } }, { 5, { 0, 0, 0, 0 } } };
+  vtkDataArray* labels = image->GetPointData()->GetScalars();
+  bool all = true;
+  for (vtkIdType p = 0; p < labels->GetNumberOfTuples(); ++p)
+  {
+    const auto& w = want.at(static_cast<int>(labels->GetComponent(p, 0)));
+    for (int c = 0; c < 4; ++c)
+    {
+      all = all && rgba->GetComponent(p, c) == w[c];
+    }
+  }
+  Expect(all, "annotated labels get their indexed colours (opacity 1), others are transparent");
+  Expect(classifier->GetNumberOfUnlistedVoxels() == labels->GetNumberOfTuples() / 4,
+    "the unannotated label 5 is counted as unlisted");
+  // An edit of an indexed colour re-executes.
+  map->SetIndexedColor(1, 1.0, 1.0, 1.0);
+  classifier->Update();
+  rgba = classifier->GetOutput()->GetPointData()->GetScalars();
+  Expect(rgba->GetComponent(1, 0) == 255 && rgba->GetComponent(1, 2) == 255,
+    "an edited indexed colour reaches the output");
 }
 } // namespace
 
@@ -587,6 +645,7 @@ int main()
   CheckProgressAndAbort();
   CheckBadInput();
   CheckPrintSelf();
+  CheckDiscretizableTable();
 
   std::cout << (failures ? "FAILED" : "passed") << "\n";
   return failures ? EXIT_FAILURE : EXIT_SUCCESS;

@@ -1,0 +1,106 @@
+#include "vtkVGVolumeRepresentation.h"
+
+#include "vtkAlgorithmOutput.h"
+#include "vtkObjectFactory.h"
+#include "vtkVGRayCastMapper.h"
+#include "vtkVolumeMapper.h"
+
+#if defined(VG_HAVE_SPLAT_MAPPER)
+#include "vtkVGSplatMapper.h"
+#endif
+
+vtkStandardNewMacro(vtkVGVolumeRepresentation);
+
+//------------------------------------------------------------------------------
+vtkVGVolumeRepresentation::vtkVGVolumeRepresentation()
+{
+  // The superclass made its own mapper; ours renders from the first frame on.
+  this->VolumeMapper = this->RayCaster.Get();
+}
+
+//------------------------------------------------------------------------------
+vtkVGVolumeRepresentation::~vtkVGVolumeRepresentation() = default;
+
+//------------------------------------------------------------------------------
+bool vtkVGVolumeRepresentation::HasSplatMapper()
+{
+#if defined(VG_HAVE_SPLAT_MAPPER)
+  return true;
+#else
+  return false;
+#endif
+}
+
+//------------------------------------------------------------------------------
+vtkVolumeMapper* vtkVGVolumeRepresentation::ActiveMapper()
+{
+  if (this->Technique != SPLAT)
+  {
+    return this->RayCaster;
+  }
+#if defined(VG_HAVE_SPLAT_MAPPER)
+  if (!this->Splatter)
+  {
+    this->Splatter = vtkSmartPointer<vtkVGSplatMapper>::New();
+  }
+  return this->Splatter;
+#else
+  if (!this->WarnedNoSplatter)
+  {
+    vtkWarningMacro("This build has no vtkVGSplatMapper: Technique Splat renders with the ray "
+                    "caster.");
+    this->WarnedNoSplatter = true;
+  }
+  return this->RayCaster;
+#endif
+}
+
+//------------------------------------------------------------------------------
+void vtkVGVolumeRepresentation::UpdateMapperParameters()
+{
+  vtkVolumeMapper* mapper = this->ActiveMapper();
+  if (mapper != this->VolumeMapper.Get())
+  {
+    // The view gave its data to the previous mapper just before this call; the cropping flag is
+    // the one superclass setting kept in the mapper rather than in the property.
+    mapper->SetInputConnection(this->VolumeMapper->GetInputConnection(0, 0));
+    mapper->SetCropping(this->VolumeMapper->GetCropping());
+    this->VolumeMapper->RemoveAllInputConnections(0);
+    this->VolumeMapper = mapper;
+  }
+  this->Superclass::UpdateMapperParameters();
+
+  mapper->SetBlendMode(this->VGBlendMode);
+  if (auto* rayCaster = vtkVGRayCastMapper::SafeDownCast(mapper))
+  {
+    rayCaster->SetSampleDistance(this->SampleDistance);
+    rayCaster->SetEarlyRayTerminationOpacity(this->EarlyRayTerminationOpacity);
+    rayCaster->SetOpacityModel(this->OpacityModel);
+    rayCaster->SetCompositeOrder(this->CompositeOrder);
+  }
+#if defined(VG_HAVE_SPLAT_MAPPER)
+  else if (auto* splatter = vtkVGSplatMapper::SafeDownCast(mapper))
+  {
+    splatter->SetKernelRadius(this->KernelRadius);
+    splatter->SetSplatMode(this->SplatMode);
+  }
+#endif
+}
+
+//------------------------------------------------------------------------------
+void vtkVGVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Technique: " << (this->Technique == SPLAT ? "Splat" : "Ray Cast")
+     << (this->Technique == SPLAT && !HasSplatMapper() ? " (no splatter in this build)" : "")
+     << "\n";
+  os << indent << "VGBlendMode: " << this->VGBlendMode << "\n";
+  os << indent << "SampleDistance: " << this->SampleDistance
+     << (this->SampleDistance == 0.0 ? " (half the smallest spacing)" : "") << "\n";
+  os << indent << "EarlyRayTerminationOpacity: " << this->EarlyRayTerminationOpacity << "\n";
+  os << indent << "OpacityModel: " << (this->OpacityModel ? "Taylor" : "Exact") << "\n";
+  os << indent << "CompositeOrder: " << (this->CompositeOrder ? "BackToFront" : "FrontToBack")
+     << "\n";
+  os << indent << "SplatMode: " << this->SplatMode << "\n";
+  os << indent << "KernelRadius: " << this->KernelRadius << "\n";
+}

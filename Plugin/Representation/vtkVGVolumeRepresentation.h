@@ -1,0 +1,130 @@
+/**
+ * @class   vtkVGVolumeRepresentation
+ * @brief   ParaView's image volume representation rendered by the VolumeGraphics mappers
+ *          ("VG Volume" in the representation menu).
+ *
+ * Everything ParaView does for a volume (data delivery, outline on ranks without data, the
+ * colour map and opacity function from the representation's LookupTable and
+ * ScalarOpacityFunction, i.e. ParaView's own transfer-function editors, scalar opacity unit
+ * distance, shading, interpolation, isosurface values, cropping) is vtkImageVolumeRepresentation's;
+ * this class only changes which mapper renders and how it is configured.
+ *
+ * The mapper is chosen in one place, ActiveMapper(), from Technique: RAY_CAST
+ * (vtkVGRayCastMapper) or SPLAT (vtkVGSplatMapper, when the VolumeGraphics module has it; a build
+ * without it renders SPLAT with the ray caster and warns once). The settings below are kept
+ * here, not in a mapper, and given to the active mapper before every render, so switching the
+ * technique loses none of them.
+ *
+ * VGBlendMode is VTK's vtkVolumeMapper::BlendModes (composite, maximum / minimum / average
+ * intensity, additive, isosurface). It replaces the inherited SetBlendMode(), whose ParaView
+ * property only offers composite, isosurface and slice and writes straight into the mapper of
+ * the moment.
+ *
+ * Limits: image data only (no vtkPartitionedDataSet, no vtkRectilinearGrid: the mappers refuse
+ * them with an error); the mappers' own limits apply (one-component scalars, or 4-component
+ * dependent RGBA with MapScalars off).
+ */
+#ifndef vtkVGVolumeRepresentation_h
+#define vtkVGVolumeRepresentation_h
+
+#include "VolumeGraphicsRepresentationModule.h" // For export macro
+#include "vtkImageVolumeRepresentation.h"
+#include "vtkNew.h" // For vtkNew
+
+class vtkVGRayCastMapper;
+class vtkVolumeMapper;
+
+class VOLUMEGRAPHICSREPRESENTATION_EXPORT vtkVGVolumeRepresentation
+  : public vtkImageVolumeRepresentation
+{
+public:
+  static vtkVGVolumeRepresentation* New();
+  vtkTypeMacro(vtkVGVolumeRepresentation, vtkImageVolumeRepresentation);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum TechniqueType
+  {
+    RAY_CAST = 0,
+    SPLAT = 1
+  };
+  ///@{
+  /** Which of the VolumeGraphics mappers renders (default RAY_CAST). */
+  vtkSetClampMacro(Technique, int, RAY_CAST, SPLAT);
+  vtkGetMacro(Technique, int);
+  ///@}
+
+  /** Whether this build has the splatter (otherwise SPLAT renders with the ray caster). */
+  static bool HasSplatMapper();
+
+  ///@{
+  /** vtkVolumeMapper::BlendModes value for the active mapper (default COMPOSITE_BLEND). */
+  vtkSetClampMacro(VGBlendMode, int, 0, 5);
+  vtkGetMacro(VGBlendMode, int);
+  ///@}
+
+  ///@{
+  /** Ray caster: sample distance in world units; 0 (default) is half the smallest spacing. */
+  vtkSetClampMacro(SampleDistance, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(SampleDistance, double);
+  ///@}
+
+  ///@{
+  /** Ray caster: front-to-back early termination threshold (default 0.99; 1 disables). */
+  vtkSetClampMacro(EarlyRayTerminationOpacity, double, 0.0, 1.0);
+  vtkGetMacro(EarlyRayTerminationOpacity, double);
+  ///@}
+
+  ///@{
+  /** Ray caster: 0 exact (1 - exp(-mu ds), default), 1 Taylor (mu ds). */
+  vtkSetClampMacro(OpacityModel, int, 0, 1);
+  vtkGetMacro(OpacityModel, int);
+  ///@}
+
+  ///@{
+  /** Ray caster: 0 front to back (default), 1 back to front. */
+  vtkSetClampMacro(CompositeOrder, int, 0, 1);
+  vtkGetMacro(CompositeOrder, int);
+  ///@}
+
+  ///@{
+  /** Splatter: 0 axis-aligned sheets, 1 image-aligned sheets (default), 2 EWA. */
+  vtkSetClampMacro(SplatMode, int, 0, 2);
+  vtkGetMacro(SplatMode, int);
+  ///@}
+
+  ///@{
+  /** Splatter: reconstruction kernel radius in voxels (default 2). */
+  vtkSetClampMacro(KernelRadius, double, 0.5, 16.0);
+  vtkGetMacro(KernelRadius, double);
+  ///@}
+
+  /** The mapper the next render uses (the one place where Technique picks it). */
+  vtkVolumeMapper* ActiveMapper();
+
+protected:
+  vtkVGVolumeRepresentation();
+  ~vtkVGVolumeRepresentation() override;
+
+  /** Swaps in the active mapper, then lets the superclass set array, scalar mode and property,
+   * then applies this class's settings. */
+  void UpdateMapperParameters() override;
+
+  int Technique = RAY_CAST;
+  int VGBlendMode = 0;
+  double SampleDistance = 0.0;
+  double EarlyRayTerminationOpacity = 0.99;
+  int OpacityModel = 0;
+  int CompositeOrder = 0;
+  int SplatMode = 1;
+  double KernelRadius = 2.0;
+
+private:
+  vtkVGVolumeRepresentation(const vtkVGVolumeRepresentation&) = delete;
+  void operator=(const vtkVGVolumeRepresentation&) = delete;
+
+  vtkNew<vtkVGRayCastMapper> RayCaster;
+  vtkSmartPointer<vtkVolumeMapper> Splatter; // created on first use, when the build has one
+  bool WarnedNoSplatter = false;
+};
+
+#endif

@@ -3,6 +3,8 @@
 set(VG_BASELINE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/Data/Baseline")
 set(VG_TEST_TEMP_DIR "${CMAKE_BINARY_DIR}/Testing/Temporary")
 file(MAKE_DIRECTORY "${VG_TEST_TEMP_DIR}")
+set(VG_HEAD_VOLUME "/usr/share/mricron/templates/ch2.nii.gz" CACHE FILEPATH
+  "mricron's MRI head template (Debian package mricron-data), used by the ParaView tests and examples")
 
 find_package(GTest QUIET)
 if (GTest_FOUND)

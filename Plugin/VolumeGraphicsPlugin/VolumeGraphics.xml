@@ -218,7 +218,7 @@
       </StringVectorProperty>
 
       <ProxyProperty name="LookupTable"
-                     label="Categorical Color Map"
+                     label="Color Map"
                      command="SetLookupTable">
         <ProxyListDomain name="proxy_list">
           <Proxy group="lookup_tables" name="PVLookupTable" />

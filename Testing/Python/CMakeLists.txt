@@ -1,15 +1,22 @@
 # Python tests run in pvpython (ParaView's interpreter, which sees vtkmodules) with the build's
 # package folder on PYTHONPATH, exactly as `./vg python` runs scripts.
 find_program(VG_PVPYTHON NAMES pvpython)
+find_program(VG_PVBATCH NAMES pvbatch)
 if (NOT VG_PVPYTHON)
   message(WARNING "pvpython not found: the Python tests are not added.")
   return ()
 endif ()
 set(VG_PYTHONPATH "${CMAKE_BINARY_DIR}/${VG_PYTHON_DESTINATION}")
 
+# vg_add_python_test(<name> <script> [BATCH] [BASELINE <png>] [ARGS ...]): BATCH runs the script
+# in pvbatch (ParaView's batch interpreter, offscreen) instead of pvpython.
 function (vg_add_python_test test_name script)
-  cmake_parse_arguments(arg "" "BASELINE" "ARGS" ${ARGN})
-  set(command "${VG_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/${script}" ${arg_ARGS})
+  cmake_parse_arguments(arg "BATCH" "BASELINE" "ARGS" ${ARGN})
+  set(interpreter "${VG_PVPYTHON}")
+  if (arg_BATCH)
+    set(interpreter "${VG_PVBATCH}" --force-offscreen-rendering)
+  endif ()
+  set(command ${interpreter} "${CMAKE_CURRENT_SOURCE_DIR}/${script}" ${arg_ARGS})
   if (arg_BASELINE)
     list(APPEND command -V "${VG_BASELINE_DIR}/${arg_BASELINE}" -T "${VG_TEST_TEMP_DIR}")
   endif ()
@@ -24,6 +31,15 @@ endfunction ()
 if (VG_ENABLE_PLUGIN AND TARGET "${VG_PLUGIN_TARGET}")
   vg_add_python_test(VG.Python.Plugin TestVGPlugin.py ARGS "$<TARGET_FILE:${VG_PLUGIN_TARGET}>")
   set_property(TEST VG.Python.Plugin APPEND PROPERTY LABELS plugin)
+  # The pipeline test: NIfTI reader -> VG Classify / VG Label Classify, and -> VG Volume.
+  if (VG_PVBATCH)
+    vg_add_python_test(VG.Python.PluginPipeline TestVGPluginPipeline.py BATCH
+      BASELINE "VGPluginVolume.png"
+      ARGS "$<TARGET_FILE:${VG_PLUGIN_TARGET}>" "${VG_HEAD_VOLUME}" "${VG_AAL_LABEL_MAP}")
+    set_property(TEST VG.Python.PluginPipeline APPEND PROPERTY LABELS plugin)
+  else ()
+    message(WARNING "pvbatch not found: VG.Python.PluginPipeline is not added.")
+  endif ()
 endif ()
 
 vg_add_python_test(VG.Python.Render TestVGPythonRender.py BASELINE "RayCastSlice_ortho_linear.png")

@@ -1,0 +1,211 @@
+"""The VolumeGraphics plugin in a ParaView pipeline, run by pvbatch: NIfTI reader -> VG Classify
+(checked byte for byte against vtkVGClassifier run directly on the same data with the same
+ParaView colour map and opacity function), reader -> VG Label Classify with a categorical colour
+map, and reader -> Show as 'VG Volume', compared with a committed baseline. Guards against the
+plugin's proxies not reaching the VTK objects: a property that did not arrive (transfer
+functions, blend mode, sample distance, early termination, opacity model, compositing order) or
+a representation that renders with ParaView's own mapper fails here.
+
+usage: pvbatch TestVGPluginPipeline.py PLUGIN_FILE HEAD.nii.gz LABELS.nii.gz -V baseline.png -T tempdir
+"""
+import os
+import sys
+
+import volumegraphics as vg
+from paraview import servermanager
+from paraview.simple import (ColorBy, CreateRenderView, GetColorTransferFunction,
+                             GetOpacityTransferFunction, LoadPlugin, OpenDataFile, Render,
+                             SaveScreenshot, Show)
+from vtkmodules.vtkCommonExecutionModel import vtkTrivialProducer
+from vtkmodules.vtkIOImage import vtkPNGReader
+from vtkmodules.vtkRenderingCore import vtkVolumeProperty
+from vtkmodules.vtkTestingRendering import vtkTesting
+
+failures = []
+
+
+def expect(ok, what):
+    print(("ok: " if ok else "FAILED: ") + what)
+    if not ok:
+        failures.append(what)
+
+
+plugin, head_file, label_file = sys.argv[1:4]
+testing = vtkTesting()
+for arg in sys.argv[4:]:
+    testing.AddArgument(arg)
+temp_dir = testing.GetTempDirectory()
+
+LoadPlugin(plugin, remote=False, ns=globals())
+pxm = servermanager.ProxyManager()
+for group, name, label in (("filters", "VGClassify", "VG Classify"),
+                           ("filters", "VGLabelClassify", "VG Label Classify"),
+                           ("sources", "VGNIfTIReader", "NIfTI Reader (VG)")):
+    proto = pxm.GetPrototypeProxy(group, name)
+    expect(proto is not None and proto.GetXMLLabel() == label, "%s/%s is '%s'" % (group, name, label))
+    if proto is None:
+        continue
+    undocumented = []
+    it = proto.NewPropertyIterator()
+    it.Begin()
+    while not it.IsAtEnd():
+        doc = it.GetProperty().GetDocumentation()
+        if not it.GetProperty().GetIsInternal() and (doc is None or not doc.GetDescription().strip()):
+            undocumented.append(it.GetKey())
+        it.Next()
+    expect(not undocumented and proto.GetDocumentation().GetShortHelp(),
+           "%s and its properties are documented (missing: %s)" % (name, undocumented))
+
+# --- reader -> VG Classify ------------------------------------------------------------------
+reader = OpenDataFile(head_file)
+expect(reader is not None and reader.GetXMLName() == "VGNIfTIReader",
+       "OpenDataFile picks the plugin's NIfTI reader for .nii.gz")
+reader.UpdatePipeline()
+array_name = reader.PointData.keys()[0]
+
+lut = GetColorTransferFunction(array_name)
+lut.RGBPoints = [0, 0.0, 0.0, 0.0, 60, 0.9, 0.45, 0.3, 120, 1.0, 0.9, 0.8, 255, 1.0, 1.0, 1.0]
+lut.ColorSpace = "RGB"
+pwf = GetOpacityTransferFunction(array_name)
+pwf.Points = [0, 0.0, 0.5, 0.0, 40, 0.0, 0.5, 0.0, 90, 0.3, 0.5, 0.0, 255, 0.8, 0.5, 0.0]
+
+classify = VGClassify(Input=reader, ColorMap=lut, OpacityFunction=pwf)  # noqa: F821
+expect(list(classify.Scalars) == ["POINTS", array_name], "Scalars defaults to the reader's array")
+classify.UpdatePipeline()
+rgba_info = classify.PointData["RGBA"]
+expect(rgba_info is not None and rgba_info.GetNumberOfComponents() == 4,
+       "VG Classify writes a 4-component RGBA point array")
+
+out = servermanager.Fetch(classify)
+head = servermanager.Fetch(reader)
+direct = vg.vtkVGClassifier()
+direct.SetInputData(head)
+prop = vtkVolumeProperty()
+prop.SetColor(lut.GetClientSideObject())
+prop.SetScalarOpacity(pwf.GetClientSideObject())
+direct.SetVolumeProperty(prop)
+direct.Update()
+got = out.GetPointData().GetArray("RGBA")
+want = direct.GetOutput().GetPointData().GetArray("RGBA")
+same = (got is not None and got.GetDataType() == want.GetDataType() == 3 and
+        got.GetNumberOfTuples() == want.GetNumberOfTuples() == head.GetNumberOfPoints())
+if same:
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    g, w = vtk_to_numpy(got), vtk_to_numpy(want)
+    same = bool((g == w).all())
+    scalars = vtk_to_numpy(head.GetPointData().GetScalars())
+    # Plausibility against the functions themselves: transparent below 40, opaque-ish tissue
+    # only where the opacity function says so (0.8 * 255 at most).
+    expect(int(g[scalars < 40, 3].max()) == 0 and int(g[:, 3].max()) <= 204 and
+           int(g[scalars > 200, 3].min()) >= int(0.3 * 255),
+           "alpha follows the opacity function (0 below 40, at most 0.8, high in bright tissue)")
+expect(same, "VG Classify's unsigned char RGBA equals vtkVGClassifier's on the same data, byte for byte")
+
+own = VGClassify(Input=reader)  # noqa: F821
+rng = own.OpacityFunction.Points
+expect(abs(rng[0] - head.GetScalarRange()[0]) < 1e-9 and abs(rng[-4] - head.GetScalarRange()[1]) < 1e-9,
+       "the filter's own opacity function spans the array's range (%g .. %g)" % (rng[0], rng[-4]))
+own.OutputScalarType = "Float"
+own.UpdatePipeline()
+expect(own.PointData["RGBA"].GetDataType() == 10, "OutputScalarType Float gives float RGBA")
+
+# --- reader -> VG Label Classify -------------------------------------------------------------
+labels = OpenDataFile(label_file)
+labels.UpdatePipeline()
+label_name = labels.PointData.keys()[0]
+categories = GetColorTransferFunction("VGTestLabels")
+categories.InterpretValuesAsCategories = 1
+categories.Annotations = ["1", "left precentral", "2", "right precentral"]
+categories.IndexedColors = [1.0, 0.0, 0.0, 0.0, 0.0, 1.0]
+label_classify = VGLabelClassify(Input=labels, ColorMap=categories)  # noqa: F821
+label_classify.UpdatePipeline()
+lab = servermanager.Fetch(labels)
+lab_out = servermanager.Fetch(label_classify).GetPointData().GetArray("RGBA")
+if lab_out is None:
+    expect(False, "VG Label Classify writes RGBA")
+else:
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    lv = vtk_to_numpy(lab.GetPointData().GetScalars())
+    lo = vtk_to_numpy(lab_out)
+    left, right, other = lv == 1, lv == 2, (lv != 1) & (lv != 2)
+    expect(left.any() and right.any() and
+           (lo[left] == [255, 0, 0, 255]).all() and (lo[right] == [0, 0, 255, 255]).all() and
+           (lo[other] == 0).all(),
+           "VG Label Classify: annotated labels get their indexed colours, all others (0,0,0,0)")
+
+# --- reader -> Show as VG Volume -------------------------------------------------------------
+view = CreateRenderView()
+view.ViewSize = [240, 240]
+view.OrientationAxesVisibility = 0
+view.Background = [0, 0, 0]
+try:
+    view.UseColorPaletteForBackground = 0
+except AttributeError:
+    pass
+display = Show(reader, view)
+display.SetRepresentationType("VG Volume")
+ColorBy(display, ("POINTS", array_name))
+display.LookupTable = lut
+display.ScalarOpacityFunction = pwf
+display.ScalarOpacityUnitDistance = 2.0
+view.CameraPosition = [-600, 108, 90]
+view.CameraFocalPoint = [90, 108, 90]
+view.CameraViewUp = [0, 0, 1]
+view.CameraParallelProjection = 0
+view.CameraViewAngle = 30
+Render(view)
+
+rep = display.GetClientSideObject().GetActiveRepresentation()
+mapper = rep.GetActor().GetMapper()
+expect(mapper is not None and mapper.IsA("vtkVGRayCastMapper"),
+       "VG Volume renders with vtkVGRayCastMapper (%s)" % (mapper.GetClassName() if mapper else None))
+expect(mapper.GetLastSampleCount() > 0, "the ray caster took samples")
+property_used = rep.GetActor().GetProperty()
+expect(property_used.GetRGBTransferFunction(0) is lut.GetClientSideObject() and
+       property_used.GetScalarOpacity(0) is pwf.GetClientSideObject(),
+       "the representation's colour map and opacity function are ParaView's")
+
+shot = os.path.join(temp_dir, "VGPluginVolume.png")
+SaveScreenshot(shot, view, ImageResolution=[240, 240])
+png = vtkPNGReader()
+png.SetFileName(shot)
+png.Update()
+if not testing.IsValidImageSpecified():
+    expect(False, "a baseline is given with -V")
+else:
+    producer = vtkTrivialProducer()
+    producer.SetOutput(png.GetOutput())
+    expect(testing.RegressionTest(producer, 0.05) == vtkTesting.PASSED,
+           "the VG Volume screenshot matches the baseline")
+
+# Each ray-cast property reaches the mapper, and a property that changes the picture does.
+before = mapper.GetLastSampleCount()
+display.VGBlendMode = "Maximum Intensity"
+display.SampleDistance = 1.5
+display.EarlyRayTerminationOpacity = 0.9
+display.OpacityModel = "Taylor"
+display.CompositeOrder = "Back To Front"
+Render(view)
+expect(mapper.GetBlendMode() == 1, "VGBlendMode reaches the mapper")
+expect(abs(mapper.GetSampleDistance() - 1.5) < 1e-12, "SampleDistance reaches the mapper")
+expect(abs(mapper.GetEarlyRayTerminationOpacity() - 0.9) < 1e-12,
+       "EarlyRayTerminationOpacity reaches the mapper")
+expect(mapper.GetOpacityModel() == 1, "OpacityModel reaches the mapper")
+expect(mapper.GetCompositeOrder() == 1, "CompositeOrder reaches the mapper")
+expect(mapper.GetLastSampleCount() != before,
+       "a new sample distance changes the number of samples (%d -> %d)"
+       % (before, mapper.GetLastSampleCount()))
+
+# Technique: Splat uses the splatter when the build has it, else the ray caster (with a warning).
+display.Technique = "Splat"
+Render(view)
+active = rep.GetActor().GetMapper()
+expect(active.IsA("vtkVGSplatMapper") if hasattr(vg, "vtkVGSplatMapper") else active is mapper,
+       "Technique Splat renders with %s" % active.GetClassName())
+display.Technique = "Ray Cast"
+Render(view)
+expect(rep.GetActor().GetMapper() is mapper and mapper.GetBlendMode() == 1,
+       "back to Ray Cast: the same ray caster, settings kept")
+
+print("FAILED" if failures else "passed")
+sys.exit(1 if failures else 0)

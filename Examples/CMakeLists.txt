@@ -15,3 +15,5 @@ target_link_libraries(vgSpeed PRIVATE
   VTK::RenderingCore VTK::RenderingVolume VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
 target_compile_options(vgSpeed PRIVATE -Wall -Wextra)
 vtk_module_autoinit(TARGETS vgSpeed MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
+
+# Examples/Python/ (ParaView pipeline scripts) are run as tests by Testing/Python/CMakeLists.txt.

@@ -37,6 +37,23 @@ if (VG_ENABLE_PLUGIN AND TARGET "${VG_PLUGIN_TARGET}")
       BASELINE "VGPluginVolume.png"
       ARGS "$<TARGET_FILE:${VG_PLUGIN_TARGET}>" "${VG_HEAD_VOLUME}" "${VG_AAL_LABEL_MAP}")
     set_property(TEST VG.Python.PluginPipeline APPEND PROPERTY LABELS plugin)
+
+    # Examples/Python/: ParaView-style pipeline scripts (reader -> filter -> representation ->
+    # screenshot), each run by pvbatch; the script checks its screenshot shows data. The plugin
+    # comes from $VG_PLUGIN (the scripts also take it as their first argument).
+    foreach (example IN ITEMS "pv_classify_head;${VG_HEAD_VOLUME}" "pv_vg_volume;${VG_HEAD_VOLUME}"
+        "pv_label_map;${VG_AAL_LABEL_MAP}")
+      list(GET example 0 script)
+      list(GET example 1 data)
+      add_test(NAME VG.Example.${script}
+        COMMAND "${VG_PVBATCH}" --force-offscreen-rendering
+          "${CMAKE_SOURCE_DIR}/Examples/Python/${script}.py" "${data}"
+          "${VG_TEST_TEMP_DIR}/${script}.png")
+      set_tests_properties(VG.Example.${script} PROPERTIES
+        LABELS "python;render;plugin;example"
+        ENVIRONMENT "VG_PLUGIN=$<TARGET_FILE:${VG_PLUGIN_TARGET}>"
+        TIMEOUT 600)
+    endforeach ()
   else ()
     message(WARNING "pvbatch not found: VG.Python.PluginPipeline is not added.")
   endif ()

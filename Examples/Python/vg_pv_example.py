@@ -1,0 +1,43 @@
+"""What the ParaView example scripts share: loading the plugin and checking a screenshot.
+
+The plugin file comes from the first command-line argument or the VG_PLUGIN environment variable
+(the path of VolumeGraphicsPlugin.so, e.g. build/lib/paraview-5.11/plugins/VolumeGraphicsPlugin/).
+"""
+import os
+import sys
+
+from paraview.simple import LoadPlugin
+
+
+def parse_args(usage, count):
+    """PLUGIN (or $VG_PLUGIN) followed by `count` more arguments."""
+    args = sys.argv[1:]
+    if len(args) == count and os.environ.get("VG_PLUGIN"):
+        args = [os.environ["VG_PLUGIN"]] + args
+    if len(args) != count + 1:
+        sys.exit(usage)
+    return args
+
+
+def load_plugin(path, namespace):
+    LoadPlugin(path, remote=False, ns=namespace)
+
+
+def check_screenshot(path, background, min_fraction):
+    """Exit non-zero unless `path` is a PNG in which at least `min_fraction` of the pixels differ
+    from the `background` RGB (0-255) by more than 8 levels; returns that fraction."""
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    from vtkmodules.vtkIOImage import vtkPNGReader
+
+    if not os.path.isfile(path):
+        sys.exit("no screenshot written at " + path)
+    reader = vtkPNGReader()
+    reader.SetFileName(path)
+    reader.Update()
+    pixels = vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars())[:, :3].astype(int)
+    differs = (abs(pixels - background) > 8).any(axis=1)
+    fraction = float(differs.mean())
+    print("%s: %.1f%% of the pixels show data" % (path, 100 * fraction))
+    if fraction < min_fraction:
+        sys.exit("the screenshot is (nearly) blank: %.3f < %.3f" % (fraction, min_fraction))
+    return fraction

@@ -15,3 +15,14 @@ target_link_libraries(vgSpeed PRIVATE
   VTK::RenderingCore VTK::RenderingVolume VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
 target_compile_options(vgSpeed PRIVATE -Wall -Wextra)
 vtk_module_autoinit(TARGETS vgSpeed MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
+
+# vgRender: the command-line renderer behind `./vg render` (RenderToImage: no window needed).
+# VTK's bundled jsoncpp reads ParaView's colour-map preset JSON.
+find_package(VTK REQUIRED COMPONENTS jsoncpp IOXML IOImage)
+find_package(Threads REQUIRED)
+add_executable(vgRender Cxx/vgRender.cxx Cxx/vgRenderOptions.cxx Cxx/vgRenderPresets.cxx)
+target_link_libraries(vgRender PRIVATE
+  VolumeGraphics::VolumeGraphics
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem VTK::IOImage VTK::IOXML VTK::jsoncpp
+  VTK::RenderingCore VTK::RenderingVolume Threads::Threads)
+target_compile_options(vgRender PRIVATE -Wall -Wextra)

@@ -1,0 +1,602 @@
+// vgRender — the command-line renderer behind `./vg render VOLUME -o out.png [options]`.
+//
+// Reads a NIfTI, MetaImage, VTK XML image or NRRD volume, classifies it with a built-in or a
+// ParaView-preset transfer function and renders it with vtkVGRayCastMapper::RenderToImage
+// (no OpenGL, no window) into a PNG, printing what it read, the time and the sample count.
+// Every failure — a missing or unreadable file, a file that is not a volume, a malformed preset,
+// a bad option — ends in one line on stderr and a non-zero exit (vgRenderOptions.h lists the
+// codes); VTK's own error output is captured so that it never reaches the user as a dump.
+// `vgRender --help` prints the options.
+#include "vgRenderOptions.h"
+#include "vgRenderPresets.h"
+
+#include "vtkVGRayCastMapper.h"
+#if __has_include("vtkVGSplatMapper.h")
+#include "vtkVGSplatMapper.h"
+#define VG_RENDER_HAVE_SPLAT 1
+#endif
+
+#include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkContourValues.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkImageReader2.h"
+#include "vtkLogger.h"
+#include "vtkMetaImageReader.h"
+#include "vtkNIFTIImageReader.h"
+#include "vtkNew.h"
+#include "vtkNrrdReader.h"
+#include "vtkObjectFactory.h"
+#include "vtkOutputWindow.h"
+#include "vtkPNGWriter.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkRenderer.h"
+#include "vtkSmartPointer.h"
+#include "vtkTimerLog.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+#include "vtkXMLImageDataReader.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <cstdio>
+#include <functional>
+#include <mutex>
+#include <string>
+#include <sys/stat.h>
+#include <thread>
+#include <unistd.h>
+#include <vector>
+
+namespace
+{
+using vgrender::Options;
+
+/**
+ * @class vgCapturedOutputWindow
+ * @brief Collects VTK's error and warning messages instead of printing them, so that the
+ * program can report the first error as one line of its own.
+ */
+class vgCapturedOutputWindow : public vtkOutputWindow
+{
+public:
+  static vgCapturedOutputWindow* New();
+  vtkTypeMacro(vgCapturedOutputWindow, vtkOutputWindow);
+
+  void DisplayErrorText(const char* text) override
+  {
+    this->Record(text, this->Errors);
+  }
+  void DisplayWarningText(const char* text) override
+  {
+    this->Record(text, this->Warnings);
+  }
+  void DisplayGenericWarningText(const char* text) override
+  {
+    this->Record(text, this->Warnings);
+  }
+  void DisplayText(const char*) override {}
+  void DisplayDebugText(const char*) override {}
+
+  std::vector<std::string> Errors;
+  std::vector<std::string> Warnings;
+
+protected:
+  vgCapturedOutputWindow() = default;
+
+private:
+  vgCapturedOutputWindow(const vgCapturedOutputWindow&) = delete;
+  void operator=(const vgCapturedOutputWindow&) = delete;
+
+  // VTK's text is "ERROR: In FILE, line N\nvtkClass (0x...): message\n\n": keep
+  // "vtkClass: message" on one line.
+  static void Record(const char* text, std::vector<std::string>& into)
+  {
+    std::string message = text ? text : "";
+    if (message.compare(0, 3, "In ") == 0 || message.find(": In ") != std::string::npos)
+    {
+      const auto newline = message.find('\n');
+      message = newline == std::string::npos ? message : message.substr(newline + 1);
+    }
+    const auto open = message.find(" (0x");
+    const auto close = message.find("): ");
+    if (open != std::string::npos && close != std::string::npos && open < close)
+    {
+      message = message.substr(0, open) + message.substr(close + 1);
+    }
+    std::string line;
+    for (char c : message)
+    {
+      const char d = (c == '\n' || c == '\r' || c == '\t') ? ' ' : c;
+      if (!(d == ' ' && (line.empty() || line.back() == ' ')))
+      {
+        line += d;
+      }
+    }
+    while (!line.empty() && line.back() == ' ')
+    {
+      line.pop_back();
+    }
+    into.push_back(line);
+  }
+};
+vtkStandardNewMacro(vgCapturedOutputWindow);
+
+vgCapturedOutputWindow* Captured()
+{
+  return static_cast<vgCapturedOutputWindow*>(vtkOutputWindow::GetInstance());
+}
+
+/// The first VTK error since `since` errors were recorded, or `fallback` if there is none.
+std::string FirstErrorSince(size_t since, const std::string& fallback)
+{
+  const auto& errors = Captured()->Errors;
+  return errors.size() > since ? errors[since] : fallback;
+}
+
+std::string Lowercase(std::string s)
+{
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+  return s;
+}
+
+bool EndsWith(const std::string& s, const std::string& suffix)
+{
+  return s.size() >= suffix.size() &&
+    s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+/**
+ * Reads `fileName` with the reader its extension names, after that reader's CanReadFile
+ * accepts it, and checks that the result is a volume of single-component scalars.
+ */
+bool ReadVolume(
+  const std::string& fileName, vtkSmartPointer<vtkImageData>& volume, std::string& error)
+{
+  struct stat info;
+  if (stat(fileName.c_str(), &info) != 0)
+  {
+    error = "cannot open '" + fileName + "': no such file";
+    return false;
+  }
+  if (!S_ISREG(info.st_mode))
+  {
+    error = "'" + fileName + "' is not a regular file";
+    return false;
+  }
+  const std::string name = Lowercase(fileName);
+  vtkSmartPointer<vtkAlgorithm> reader;
+  std::string format;
+  bool canRead = false;
+  if (EndsWith(name, ".nii") || EndsWith(name, ".nii.gz"))
+  {
+    auto r = vtkSmartPointer<vtkNIFTIImageReader>::New();
+    canRead = r->CanReadFile(fileName.c_str()) != 0;
+    r->SetFileName(fileName.c_str());
+    reader = r;
+    format = "NIfTI";
+  }
+  else if (EndsWith(name, ".mha") || EndsWith(name, ".mhd"))
+  {
+    auto r = vtkSmartPointer<vtkMetaImageReader>::New();
+    canRead = r->CanReadFile(fileName.c_str()) != 0;
+    r->SetFileName(fileName.c_str());
+    reader = r;
+    format = "MetaImage";
+  }
+  else if (EndsWith(name, ".nrrd") || EndsWith(name, ".nhdr"))
+  {
+    auto r = vtkSmartPointer<vtkNrrdReader>::New();
+    canRead = r->CanReadFile(fileName.c_str()) != 0;
+    r->SetFileName(fileName.c_str());
+    reader = r;
+    format = "NRRD";
+  }
+  else if (EndsWith(name, ".vti"))
+  {
+    auto r = vtkSmartPointer<vtkXMLImageDataReader>::New();
+    canRead = r->CanReadFile(fileName.c_str()) != 0;
+    r->SetFileName(fileName.c_str());
+    reader = r;
+    format = "VTK XML image (.vti)";
+  }
+  else
+  {
+    error = "'" + fileName +
+      "': unknown volume format (expected .nii, .nii.gz, .mha, .mhd, .vti, .nrrd or .nhdr)";
+    return false;
+  }
+  if (!canRead)
+  {
+    error = "'" + fileName + "' is not a readable " + format + " file";
+    return false;
+  }
+  const size_t errorsBefore = Captured()->Errors.size();
+  reader->Update();
+  volume = vtkImageData::SafeDownCast(reader->GetOutputDataObject(0));
+  if (Captured()->Errors.size() > errorsBefore || reader->GetErrorCode() != 0 || !volume)
+  {
+    error = "'" + fileName + "': " + FirstErrorSince(errorsBefore, "the reader failed");
+    return false;
+  }
+  int dims[3];
+  volume->GetDimensions(dims);
+  vtkDataArray* scalars = volume->GetPointData()->GetScalars();
+  if (!scalars || volume->GetNumberOfPoints() == 0)
+  {
+    error = "'" + fileName + "' holds no point scalars";
+    return false;
+  }
+  if (dims[0] < 2 || dims[1] < 2 || dims[2] < 2)
+  {
+    error = "'" + fileName + "' is " + std::to_string(dims[0]) + " x " + std::to_string(dims[1]) +
+      " x " + std::to_string(dims[2]) + ": a volume needs at least 2 samples along each axis";
+    return false;
+  }
+  if (scalars->GetNumberOfComponents() != 1)
+  {
+    error = "'" + fileName + "' has " + std::to_string(scalars->GetNumberOfComponents()) +
+      " components per voxel; vg render renders single-component scalars";
+    return false;
+  }
+  double range[2];
+  scalars->GetRange(range, 0);
+  if (!std::isfinite(range[0]) || !std::isfinite(range[1]))
+  {
+    error = "'" + fileName + "' has no finite scalar range";
+    return false;
+  }
+  const double* spacing = volume->GetSpacing();
+  if (!(spacing[0] > 0 && spacing[1] > 0 && spacing[2] > 0))
+  {
+    error = "'" + fileName + "' has a non-positive voxel spacing";
+    return false;
+  }
+  return true;
+}
+
+/// What the program needs of a mapper, whichever technique it is.
+struct Technique
+{
+  vtkSmartPointer<vtkVolumeMapper> Mapper;
+  std::function<int(vtkRenderer*, vtkVolume*, int, int, vtkImageData*)> RenderToImage;
+  std::function<double()> RenderSeconds;
+  std::function<vtkIdType()> SampleCount;
+};
+
+template <class MapperT>
+Technique Wrap(const Options& options)
+{
+  auto mapper = vtkSmartPointer<MapperT>::New();
+  mapper->SetSampleDistance(options.SampleDistanceWorld);
+  mapper->SetNumberOfThreads(options.Threads);
+  Technique t;
+  t.Mapper = mapper;
+  t.RenderToImage = [mapper](vtkRenderer* ren, vtkVolume* vol, int w, int h, vtkImageData* out)
+  {
+    return mapper->RenderToImage(ren, vol, w, h, out);
+  };
+  t.RenderSeconds = [mapper]()
+  {
+    return mapper->GetLastRenderTimeInSeconds();
+  };
+  t.SampleCount = [mapper]()
+  {
+    return mapper->GetLastSampleCount();
+  };
+  return t;
+}
+
+/// The one place a technique name becomes a mapper.
+bool CreateTechnique(const Options& options, Technique& technique, std::string& error)
+{
+  if (options.Technique == "splat")
+  {
+#ifdef VG_RENDER_HAVE_SPLAT
+    technique = Wrap<vtkVGSplatMapper>(options);
+    return true;
+#else
+    error = "splatting is not available in this build";
+    return false;
+#endif
+  }
+  technique = Wrap<vtkVGRayCastMapper>(options);
+  return true;
+}
+
+int BlendMode(const std::string& mode)
+{
+  if (mode == "mip")
+  {
+    return vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND;
+  }
+  if (mode == "minip")
+  {
+    return vtkVolumeMapper::MINIMUM_INTENSITY_BLEND;
+  }
+  if (mode == "average")
+  {
+    return vtkVolumeMapper::AVERAGE_INTENSITY_BLEND;
+  }
+  if (mode == "additive")
+  {
+    return vtkVolumeMapper::ADDITIVE_BLEND;
+  }
+  if (mode == "iso")
+  {
+    return vtkVolumeMapper::ISOSURFACE_BLEND;
+  }
+  return vtkVolumeMapper::COMPOSITE_BLEND;
+}
+
+/**
+ * The camera: looking at the volume's centre along -y with +z up (the front of a RAS-oriented
+ * head), at the distance where the bounding sphere just fits the 30° view (parallel: a
+ * parallel scale of the sphere's radius), the way vtkRenderer::ResetCamera places it; then the
+ * azimuth and elevation turn it about the centre and the zoom narrows the view.
+ */
+void PlaceCamera(vtkRenderer* renderer, const double bounds[6], const Options& options)
+{
+  const double centre[3] = { 0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]),
+    0.5 * (bounds[4] + bounds[5]) };
+  const double radius = 0.5 *
+    std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
+      (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
+      (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
+  const double viewAngleDegrees = 30.0;
+  const double distance = radius / std::sin(0.5 * viewAngleDegrees * M_PI / 180.0);
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetFocalPoint(centre);
+  camera->SetPosition(centre[0], centre[1] + distance, centre[2]);
+  camera->SetViewUp(0, 0, 1);
+  camera->SetViewAngle(viewAngleDegrees);
+  camera->SetParallelProjection(options.Parallel);
+  camera->SetParallelScale(radius);
+  camera->Azimuth(options.AzimuthDegrees);
+  camera->Elevation(options.ElevationDegrees);
+  camera->OrthogonalizeViewUp();
+  camera->Zoom(options.Zoom);
+  renderer->ResetCameraClippingRange(const_cast<double*>(bounds));
+}
+
+/// Premultiplied float RGBA over the background, rounded to 8-bit RGB.
+vtkSmartPointer<vtkImageData> OverBackground(vtkImageData* rgba, const double background[3])
+{
+  int dims[3];
+  rgba->GetDimensions(dims);
+  auto* in = vtkFloatArray::SafeDownCast(rgba->GetPointData()->GetScalars());
+  vtkNew<vtkUnsignedCharArray> rgb;
+  rgb->SetNumberOfComponents(3);
+  rgb->SetNumberOfTuples(in->GetNumberOfTuples());
+  for (vtkIdType p = 0; p < in->GetNumberOfTuples(); ++p)
+  {
+    const float* c = in->GetPointer(4 * p);
+    for (int k = 0; k < 3; ++k)
+    {
+      const double v = c[k] + (1.0 - c[3]) * background[k];
+      rgb->SetValue(3 * p + k, static_cast<unsigned char>(std::clamp(v, 0.0, 1.0) * 255.0 + 0.5));
+    }
+  }
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(dims[0], dims[1], 1);
+  image->GetPointData()->SetScalars(rgb);
+  return image;
+}
+
+/**
+ * While it lives, prints the elapsed time to stderr once a second after the first, when stderr
+ * is a terminal (the mapper's tile loop reports no progress of its own).
+ */
+class ProgressTicker
+{
+public:
+  ProgressTicker()
+  {
+    if (!isatty(STDERR_FILENO))
+    {
+      return;
+    }
+    this->Thread = std::thread(
+      [this]()
+      {
+        std::unique_lock<std::mutex> lock(this->Mutex);
+        for (int seconds = 1; !this->Done; ++seconds)
+        {
+          if (this->Wake.wait_for(lock, std::chrono::seconds(1), [this] { return this->Done; }))
+          {
+            break;
+          }
+          std::fprintf(stderr, "\rrendering... %d s", seconds);
+          this->Printed = true;
+        }
+        if (this->Printed)
+        {
+          std::fprintf(stderr, "\r\033[K");
+        }
+      });
+  }
+  ~ProgressTicker()
+  {
+    {
+      std::lock_guard<std::mutex> lock(this->Mutex);
+      this->Done = true;
+    }
+    this->Wake.notify_all();
+    if (this->Thread.joinable())
+    {
+      this->Thread.join();
+    }
+  }
+
+private:
+  std::thread Thread;
+  std::mutex Mutex;
+  std::condition_variable Wake;
+  bool Done = false;
+  bool Printed = false;
+};
+
+int Fail(int code, const std::string& message)
+{
+  std::fprintf(stderr, "vg render: error: %s\n", message.c_str());
+  return code;
+}
+
+int Run(const Options& options)
+{
+  if (!EndsWith(Lowercase(options.Output), ".png"))
+  {
+    return Fail(vgrender::ExitUsage, "-o must name a .png file, not '" + options.Output + "'");
+  }
+  Technique technique;
+  std::string error;
+  if (!CreateTechnique(options, technique, error))
+  {
+    return Fail(vgrender::ExitUsage, error);
+  }
+
+  // The transfer function first: a bad preset should not wait for a large volume to load.
+  std::vector<vgrender::Preset> filePresets;
+  const std::vector<vgrender::Preset>* presets = &vgrender::BuiltInPresets();
+  if (!options.TransferFunctionFile.empty())
+  {
+    if (!vgrender::ReadPresets(options.TransferFunctionFile, filePresets, error))
+    {
+      return Fail(vgrender::ExitBadInput, error);
+    }
+    presets = &filePresets;
+  }
+  const std::string presetName = !options.Preset.empty() ? options.Preset
+    : options.TransferFunctionFile.empty()               ? "mri"
+                                                         : presets->front().Name;
+  const vgrender::Preset* preset = vgrender::FindPreset(*presets, presetName, error);
+  if (!preset)
+  {
+    return Fail(
+      options.TransferFunctionFile.empty() ? vgrender::ExitUsage : vgrender::ExitBadInput, error);
+  }
+
+  vtkNew<vtkTimerLog> timer;
+  timer->StartTimer();
+  vtkSmartPointer<vtkImageData> image;
+  if (!ReadVolume(options.Input, image, error))
+  {
+    return Fail(vgrender::ExitBadInput, error);
+  }
+  timer->StopTimer();
+  int dims[3];
+  image->GetDimensions(dims);
+  double range[2];
+  image->GetPointData()->GetScalars()->GetRange(range, 0);
+  const double* spacing = image->GetSpacing();
+  std::printf("volume    %s: %d x %d x %d %s, spacing %g x %g x %g, range [%g, %g] (%.2f s)\n",
+    options.Input.c_str(), dims[0], dims[1], dims[2], image->GetScalarTypeAsString(), spacing[0],
+    spacing[1], spacing[2], range[0], range[1], timer->GetElapsedTime());
+
+  const vgrender::Preset::RangeType presetRange = options.TransferFunctionRange == "data"
+    ? vgrender::Preset::DataRange
+    : options.TransferFunctionRange == "preset" ? vgrender::Preset::PresetRange
+                                                : preset->DefaultRange;
+  vtkNew<vtkColorTransferFunction> color;
+  vtkNew<vtkPiecewiseFunction> opacity;
+  vgrender::ApplyPreset(*preset, presetRange, range, color, opacity);
+  std::printf("transfer  %s (%s), %s\n", preset->Name.c_str(),
+    options.TransferFunctionFile.empty() ? "built-in" : options.TransferFunctionFile.c_str(),
+    presetRange == vgrender::Preset::DataRange ? "positions rescaled onto the data range"
+                                               : "positions used as scalar values");
+
+  vtkNew<vtkVolumeProperty> property;
+  property->SetColor(color);
+  property->SetScalarOpacity(opacity);
+  // Opacities are per voxel: the unit distance is the smallest spacing.
+  property->SetScalarOpacityUnitDistance(std::min({ spacing[0], spacing[1], spacing[2] }));
+  property->SetInterpolationTypeToLinear();
+  property->SetShade(options.Shade || options.Mode == "iso");
+  if (options.Mode == "iso")
+  {
+    property->GetIsoSurfaceValues()->SetValue(0, options.IsoValue);
+    if (!(opacity->GetValue(options.IsoValue) > 0.0))
+    {
+      std::fprintf(stderr,
+        "vg render: warning: the transfer function's opacity at the iso value %g is 0: the "
+        "surface is invisible\n",
+        options.IsoValue);
+    }
+  }
+  technique.Mapper->SetInputData(image);
+  technique.Mapper->SetBlendMode(BlendMode(options.Mode));
+  vtkNew<vtkVolume> volume;
+  volume->SetMapper(technique.Mapper);
+  volume->SetProperty(property);
+  vtkNew<vtkRenderer> renderer;
+  renderer->AddVolume(volume);
+  PlaceCamera(renderer, volume->GetBounds(), options);
+
+  std::printf("render    %d x %d, %s, %s%s, %s\n", options.Width, options.Height,
+    options.Technique.c_str(), options.Mode.c_str(), property->GetShade() ? " shaded" : "",
+    options.Parallel ? "parallel projection" : "perspective");
+  std::fflush(stdout);
+  vtkNew<vtkImageData> rgba;
+  const size_t errorsBefore = Captured()->Errors.size();
+  timer->StartTimer();
+  int rendered = 0;
+  {
+    ProgressTicker ticker;
+    rendered = technique.RenderToImage(renderer, volume, options.Width, options.Height, rgba);
+  }
+  timer->StopTimer();
+  if (!rendered)
+  {
+    return Fail(vgrender::ExitBadInput,
+      "rendering failed: " + FirstErrorSince(errorsBefore, "the mapper gave no reason"));
+  }
+  const vtkIdType samples = technique.SampleCount();
+  const double seconds = technique.RenderSeconds();
+  std::printf("done      %.3f s (ray casting %.3f s), %lld samples, %.1f M samples/s\n",
+    timer->GetElapsedTime(), seconds, static_cast<long long>(samples),
+    seconds > 0 ? 1e-6 * samples / seconds : 0.0);
+
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetInputData(OverBackground(rgba, options.Background));
+  writer->SetFileName(options.Output.c_str());
+  const size_t writeErrorsBefore = Captured()->Errors.size();
+  writer->Write();
+  if (writer->GetErrorCode() != 0 || Captured()->Errors.size() > writeErrorsBefore)
+  {
+    return Fail(vgrender::ExitBadInput,
+      "cannot write '" + options.Output +
+        "': " + FirstErrorSince(writeErrorsBefore, "the PNG writer failed"));
+  }
+  std::printf("wrote     %s\n", options.Output.c_str());
+  for (const std::string& warning : Captured()->Warnings)
+  {
+    std::fprintf(stderr, "vg render: warning: %s\n", warning.c_str());
+  }
+  return vgrender::ExitSuccess;
+}
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
+  vtkNew<vgCapturedOutputWindow> output;
+  vtkOutputWindow::SetInstance(output);
+
+  Options options;
+  std::string error;
+  if (!vgrender::ParseOptions(argc, argv, options, error))
+  {
+    return Fail(vgrender::ExitUsage, error);
+  }
+  if (options.Help)
+  {
+    std::fputs(vgrender::Usage(), stdout);
+    return vgrender::ExitSuccess;
+  }
+  return Run(options);
+}

@@ -1,0 +1,323 @@
+#include "vgRenderOptions.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <functional>
+#include <map>
+#include <sstream>
+#include <vector>
+
+namespace vgrender
+{
+
+const char* Usage()
+{
+  return R"(usage: vg render VOLUME -o OUT.png [options]
+
+Renders VOLUME (NIfTI .nii/.nii.gz, MetaImage .mha/.mhd, VTK XML image .vti, NRRD .nrrd/.nhdr)
+with VolumeGraphics' CPU volume renderer into a PNG, without a window.
+
+  -o, --output FILE.png      the image to write (required)
+  --technique raycast|splat  renderer (default raycast; splat needs vtkVGSplatMapper)
+  --mode MODE                composite (default), mip, minip, average, additive, iso
+  --iso VALUE                the iso value of --mode iso (required there)
+  --preset NAME              built-in transfer function: mri (default), ct-bone, ct-skin;
+                             with --tf, the preset of that name in the file
+  --tf FILE.json             ParaView colour-map preset JSON (RGBPoints, optional Points)
+  --tf-range auto|data|preset  where the transfer function's positions lie: data = rescale
+                             them linearly onto the volume's scalar range (ParaView's way of
+                             applying a preset), preset = use them as they are; auto (default):
+                             data for --tf files and mri, preset for ct-bone and ct-skin (HU)
+  --shade                    Blinn-Phong shading with a headlight (composite; iso always shades)
+  --size WxH                 image size in pixels (default 512x512)
+  --azimuth DEG              rotate the camera about the view-up axis (default 0)
+  --elevation DEG            rotate the camera up or down (default 0)
+  --zoom FACTOR              > 1 magnifies (default 1: the whole volume fits)
+  --parallel                 orthographic projection (default perspective, 30 degree view)
+  --sample-distance D        ray sample spacing in world units (default half the voxel spacing)
+  --threads N                worker threads (default 0: all cores)
+  --background R,G,B         background colour, each in [0,1] (default 0,0,0)
+  -h, --help                 this text
+
+The default view looks at the volume's centre along -y with +z up: the front of the head for
+RAS-oriented medical images. Exit status: 0 written, 1 bad input data, 2 bad command line.
+)";
+}
+
+namespace
+{
+bool ParseDouble(const std::string& text, double& value)
+{
+  if (text.empty())
+  {
+    return false;
+  }
+  char* end = nullptr;
+  errno = 0;
+  value = std::strtod(text.c_str(), &end);
+  return errno == 0 && end == text.c_str() + text.size() && std::isfinite(value);
+}
+
+bool ParseInt(const std::string& text, int& value)
+{
+  if (text.empty() || text[0] == '+' || std::isspace(static_cast<unsigned char>(text[0])))
+  {
+    return false;
+  }
+  char* end = nullptr;
+  errno = 0;
+  const long v = std::strtol(text.c_str(), &end, 10);
+  if (errno != 0 || end != text.c_str() + text.size() || v < -1000000 || v > 1000000)
+  {
+    return false;
+  }
+  value = static_cast<int>(v);
+  return true;
+}
+
+bool ParseSize(const std::string& text, int& width, int& height)
+{
+  const auto x = text.find('x');
+  if (x == std::string::npos)
+  {
+    return false;
+  }
+  return ParseInt(text.substr(0, x), width) && ParseInt(text.substr(x + 1), height) && width >= 1 &&
+    height >= 1 && width <= 16384 && height <= 16384;
+}
+
+bool ParseColour(const std::string& text, double rgb[3])
+{
+  std::vector<std::string> parts;
+  std::stringstream stream(text);
+  for (std::string part; std::getline(stream, part, ',');)
+  {
+    parts.push_back(part);
+  }
+  if (parts.size() != 3 || text.back() == ',')
+  {
+    return false;
+  }
+  for (int c = 0; c < 3; ++c)
+  {
+    if (!ParseDouble(parts[c], rgb[c]) || rgb[c] < 0.0 || rgb[c] > 1.0)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+bool OneOf(const std::string& value, const std::vector<std::string>& allowed)
+{
+  for (const std::string& a : allowed)
+  {
+    if (value == a)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+} // namespace
+
+bool ParseOptions(int argc, char* argv[], Options& o, std::string& error)
+{
+  // Each option with a value: its parser, which returns false with `error` set.
+  using Parser = std::function<bool(const std::string&)>;
+  // A finite number; positive ones must be > 0.
+  auto number = [&](const char* name, double& target, bool positive)
+  {
+    return [&, name, positive](const std::string& v)
+    {
+      if (!ParseDouble(v, target) || (positive && !(target > 0.0)))
+      {
+        error = std::string("--") + name + " needs a " +
+          (positive ? "number > 0" : "finite number") + ", not '" + v + "'";
+        return false;
+      }
+      return true;
+    };
+  };
+  auto choice = [&](const char* name, std::string& target, std::vector<std::string> a)
+  {
+    return [&, name, a](const std::string& v)
+    {
+      if (!OneOf(v, a))
+      {
+        std::string list;
+        for (const std::string& s : a)
+        {
+          list += (list.empty() ? "" : "|") + s;
+        }
+        error = std::string("--") + name + " must be one of " + list + ", not '" + v + "'";
+        return false;
+      }
+      target = v;
+      return true;
+    };
+  };
+  auto text = [&](const char* name, std::string& target)
+  {
+    return [&, name](const std::string& v)
+    {
+      if (v.empty())
+      {
+        error = std::string("--") + name + " needs a non-empty value";
+        return false;
+      }
+      target = v;
+      return true;
+    };
+  };
+  const std::map<std::string, Parser> valued = {
+    { "output", text("output", o.Output) },
+    { "technique", choice("technique", o.Technique, { "raycast", "splat" }) },
+    { "mode",
+      choice("mode", o.Mode, { "composite", "mip", "minip", "average", "additive", "iso" }) },
+    { "preset", text("preset", o.Preset) },
+    { "tf", text("tf", o.TransferFunctionFile) },
+    { "tf-range", choice("tf-range", o.TransferFunctionRange, { "auto", "data", "preset" }) },
+    { "size",
+      [&](const std::string& v)
+      {
+        if (!ParseSize(v, o.Width, o.Height))
+        {
+          error = "--size needs WIDTHxHEIGHT with each in 1..16384, not '" + v + "'";
+          return false;
+        }
+        return true;
+      } },
+    { "azimuth", number("azimuth", o.AzimuthDegrees, false) },
+    { "elevation", number("elevation", o.ElevationDegrees, false) },
+    { "zoom", number("zoom", o.Zoom, true) },
+    { "iso",
+      [&](const std::string& v)
+      {
+        o.HaveIsoValue = ParseDouble(v, o.IsoValue);
+        if (!o.HaveIsoValue)
+        {
+          error = "--iso needs a finite number, not '" + v + "'";
+        }
+        return o.HaveIsoValue;
+      } },
+    { "sample-distance", number("sample-distance", o.SampleDistanceWorld, true) },
+    { "threads",
+      [&](const std::string& v)
+      {
+        if (!ParseInt(v, o.Threads) || o.Threads < 0 || o.Threads > 256)
+        {
+          error = "--threads needs an integer in 0..256, not '" + v + "'";
+          return false;
+        }
+        return true;
+      } },
+    { "background",
+      [&](const std::string& v)
+      {
+        if (!ParseColour(v, o.Background))
+        {
+          error = "--background needs R,G,B with each in [0,1], not '" + v + "'";
+          return false;
+        }
+        return true;
+      } },
+  };
+  const std::map<std::string, bool*> flags = {
+    { "parallel", &o.Parallel },
+    { "shade", &o.Shade },
+    { "help", &o.Help },
+  };
+
+  std::vector<std::string> positional;
+  for (int i = 1; i < argc; ++i)
+  {
+    std::string arg = argv[i];
+    if (arg == "-o")
+    {
+      arg = "--output";
+    }
+    else if (arg == "-h")
+    {
+      arg = "--help";
+    }
+    if (arg.size() < 2 || arg[0] != '-' || arg == "-")
+    {
+      positional.push_back(arg);
+      continue;
+    }
+    if (arg.compare(0, 2, "--") != 0)
+    {
+      error = "unknown option '" + arg + "' (see --help)";
+      return false;
+    }
+    std::string name = arg.substr(2), value;
+    const auto equals = name.find('=');
+    const bool inlineValue = equals != std::string::npos;
+    if (inlineValue)
+    {
+      value = name.substr(equals + 1);
+      name = name.substr(0, equals);
+    }
+    if (const auto flag = flags.find(name); flag != flags.end())
+    {
+      if (inlineValue)
+      {
+        error = "--" + name + " takes no value";
+        return false;
+      }
+      *flag->second = true;
+      continue;
+    }
+    const auto parser = valued.find(name);
+    if (parser == valued.end())
+    {
+      error = "unknown option '--" + name + "' (see --help)";
+      return false;
+    }
+    if (!inlineValue)
+    {
+      if (i + 1 >= argc)
+      {
+        error = "--" + name + " needs a value";
+        return false;
+      }
+      value = argv[++i];
+    }
+    if (!parser->second(value))
+    {
+      return false;
+    }
+  }
+  if (o.Help)
+  {
+    return true;
+  }
+  if (positional.size() != 1)
+  {
+    error = positional.empty()
+      ? "no volume given (see --help)"
+      : "more than one volume given: '" + positional[0] + "' and '" + positional[1] + "'";
+    return false;
+  }
+  o.Input = positional[0];
+  if (o.Output.empty())
+  {
+    error = "no output image given: use -o OUT.png";
+    return false;
+  }
+  if (o.Mode == "iso" && !o.HaveIsoValue)
+  {
+    error = "--mode iso needs --iso VALUE";
+    return false;
+  }
+  if (o.Mode != "iso" && o.HaveIsoValue)
+  {
+    error = "--iso applies to --mode iso only";
+    return false;
+  }
+  return true;
+}
+
+} // namespace vgrender

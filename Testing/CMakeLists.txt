@@ -13,6 +13,11 @@ endif ()
 
 add_subdirectory(Cxx)
 
+# The command-line renderer (`./vg render`).
+if (TARGET vgRender)
+  add_subdirectory(CLI)
+endif ()
+
 # Benchmarks: programs that print figures, not tests.
 add_subdirectory(Benchmark)
 

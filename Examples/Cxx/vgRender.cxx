@@ -172,6 +172,7 @@ bool ReadVolume(
   const std::string name = Lowercase(fileName);
   vtkSmartPointer<vtkAlgorithm> reader;
   std::string format;
+  const std::string vtiFormat = "VTK XML image (.vti)";
   bool canRead = false;
   if (EndsWith(name, ".nii") || EndsWith(name, ".nii.gz"))
   {
@@ -203,7 +204,7 @@ bool ReadVolume(
     canRead = r->CanReadFile(fileName.c_str()) != 0;
     r->SetFileName(fileName.c_str());
     reader = r;
-    format = "VTK XML image (.vti)";
+    format = vtiFormat;
   }
   else
   {
@@ -216,12 +217,28 @@ bool ReadVolume(
     error = "'" + fileName + "' is not a readable " + format + " file";
     return false;
   }
+  // vtkImageReader2's readers (NRRD, MetaImage) report a short read of the voxels only as a
+  // warning and hand out a volume with unread slices; so any warning while reading is a failed
+  // read here, never a silently wrong picture.
   const size_t errorsBefore = Captured()->Errors.size();
+  const size_t warningsBefore = Captured()->Warnings.size();
   reader->Update();
   volume = vtkImageData::SafeDownCast(reader->GetOutputDataObject(0));
   if (Captured()->Errors.size() > errorsBefore || reader->GetErrorCode() != 0 || !volume)
   {
     error = "'" + fileName + "': " + FirstErrorSince(errorsBefore, "the reader failed");
+    if (format == vtiFormat && error.find("vtkXMLDataParser") != std::string::npos)
+    {
+      // Debian 12's expat (reparse-deferral backport) stops VTK 9.2's parser at an appended
+      // data block; VTK 9.3.1 fixed it.
+      error += " (an appended-data .vti trips a VTK 9.2 / expat bug: save it with inline "
+               "binary data, vtkXMLImageDataWriter::SetDataModeToBinary)";
+    }
+    return false;
+  }
+  if (Captured()->Warnings.size() > warningsBefore)
+  {
+    error = "'" + fileName + "': " + Captured()->Warnings[warningsBefore];
     return false;
   }
   int dims[3];

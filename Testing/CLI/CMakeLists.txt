@@ -18,12 +18,21 @@ foreach (exe IN ITEMS TestVGRenderCompare TestVGRenderWriteFormats)
 endforeach ()
 
 # vg_add_cli_test(<name> ARGS <vgRender args>... [EXPECT_EXIT n EXPECT_ERROR regex]
-#                 [BASELINE png | SAME_AS png] [FIXTURES_SETUP f] [FIXTURES_REQUIRED f...])
-# A render test writes ${cli_work}/<name>.png (give -o yourself only through OUTPUT_NAME).
+#                 [BASELINE png | SAME_AS png] [FIXTURES_SETUP f] [FIXTURES_REQUIRED f...]
+#                 [TEST_NAME ctest-name] [RENDER program] [ENVIRONMENT var=value...])
+# A render test adds "-o ${cli_work}/<name>.png --size 256x256" to ARGS. RENDER (default
+# vgRender) may be another program that prints vgRender's "done" line, such as pvpython.
 function (vg_add_cli_test name)
-  cmake_parse_arguments(arg "" "EXPECT_EXIT;EXPECT_ERROR;BASELINE;SAME_AS;FIXTURES_SETUP"
-    "ARGS;FIXTURES_REQUIRED" ${ARGN})
-  set(defs -DRENDER=$<TARGET_FILE:vgRender>)
+  cmake_parse_arguments(arg ""
+    "EXPECT_EXIT;EXPECT_ERROR;BASELINE;SAME_AS;FIXTURES_SETUP;TEST_NAME;RENDER"
+    "ARGS;FIXTURES_REQUIRED;ENVIRONMENT" ${ARGN})
+  if (NOT arg_RENDER)
+    set(arg_RENDER $<TARGET_FILE:vgRender>)
+  endif ()
+  if (NOT arg_TEST_NAME)
+    set(arg_TEST_NAME VG.CLI.${name})
+  endif ()
+  set(defs "-DRENDER=${arg_RENDER}")
   set(args ${arg_ARGS})
   if (arg_EXPECT_EXIT)
     list(APPEND defs -DEXPECT_EXIT=${arg_EXPECT_EXIT} "-DEXPECT_ERROR=${arg_EXPECT_ERROR}")
@@ -41,16 +50,16 @@ function (vg_add_cli_test name)
     endif ()
   endif ()
   string(REPLACE ";" "|" joined "${args}")
-  add_test(NAME VG.CLI.${name}
+  set(test ${arg_TEST_NAME})
+  add_test(NAME ${test}
     COMMAND "${CMAKE_COMMAND}" ${defs} "-DARGS=${joined}"
       -P "${CMAKE_CURRENT_SOURCE_DIR}/RunRender.cmake")
-  set_tests_properties(VG.CLI.${name} PROPERTIES LABELS "cli;sanitize" TIMEOUT 300)
-  if (arg_FIXTURES_SETUP)
-    set_tests_properties(VG.CLI.${name} PROPERTIES FIXTURES_SETUP "${arg_FIXTURES_SETUP}")
-  endif ()
-  if (arg_FIXTURES_REQUIRED)
-    set_tests_properties(VG.CLI.${name} PROPERTIES FIXTURES_REQUIRED "${arg_FIXTURES_REQUIRED}")
-  endif ()
+  set_tests_properties(${test} PROPERTIES LABELS "cli;sanitize" TIMEOUT 300)
+  foreach (property IN ITEMS FIXTURES_SETUP FIXTURES_REQUIRED ENVIRONMENT)
+    if (arg_${property})
+      set_tests_properties(${test} PROPERTIES ${property} "${arg_${property}}")
+    endif ()
+  endforeach ()
 endfunction ()
 
 # --- Renders of ch2 against baselines (CT presets rescaled onto the MRI's range: ch2 is no CT).
@@ -146,4 +155,15 @@ vg_add_cli_test(bad-output-dir ARGS "${VG_CH2}" -o "${cli_work}/no-such-dir/out.
 if (NOT EXISTS "${CMAKE_SOURCE_DIR}/Rendering/vtkVGSplatMapper.h")
   vg_add_cli_test(bad-no-splat ARGS "${VG_CH2}" ${out} --technique splat
     EXPECT_EXIT 2 EXPECT_ERROR "splatting is not available in this build")
+endif ()
+
+# --- The plain VTK Python example (Examples/Python/vtk_render_head.py) builds the tf-values
+# scene by hand in pvpython; its PNG must equal vgRender's pixel for pixel.
+find_program(VG_PVPYTHON_FOR_CLI NAMES pvpython)
+if (VG_ENABLE_PYTHON AND TARGET VolumeGraphics::Python AND VG_PVPYTHON_FOR_CLI)
+  vg_add_cli_test(python-head TEST_NAME VG.Python.RenderHead RENDER "${VG_PVPYTHON_FOR_CLI}"
+    ARGS "${CMAKE_SOURCE_DIR}/Examples/Python/vtk_render_head.py" "${VG_CH2}"
+    SAME_AS tf-values.png FIXTURES_REQUIRED cli_tf
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${VG_PYTHON_DESTINATION}")
+  set_tests_properties(VG.Python.RenderHead PROPERTIES LABELS "python")
 endif ()

@@ -261,11 +261,12 @@ bool ReadVolume(
       " components per voxel; vg render renders single-component scalars";
     return false;
   }
+  // The transfer functions are placed on the finite range: NaN and ±Inf voxels render empty.
   double range[2];
-  scalars->GetRange(range, 0);
-  if (!std::isfinite(range[0]) || !std::isfinite(range[1]))
+  scalars->GetFiniteRange(range, 0);
+  if (!(range[0] <= range[1]) || !std::isfinite(range[0]) || !std::isfinite(range[1]))
   {
-    error = "'" + fileName + "' has no finite scalar range";
+    error = "'" + fileName + "' has no finite scalar values";
     return false;
   }
   const double* spacing = volume->GetSpacing();
@@ -509,7 +510,7 @@ int Run(const Options& options)
   int dims[3];
   image->GetDimensions(dims);
   double range[2];
-  image->GetPointData()->GetScalars()->GetRange(range, 0);
+  image->GetPointData()->GetScalars()->GetFiniteRange(range, 0);
   const double* spacing = image->GetSpacing();
   std::printf("volume    %s: %d x %d x %d %s, spacing %g x %g x %g, range [%g, %g] (%.2f s)\n",
     options.Input.c_str(), dims[0], dims[1], dims[2], image->GetScalarTypeAsString(), spacing[0],

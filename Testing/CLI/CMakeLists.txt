@@ -114,6 +114,8 @@ vg_add_cli_test(bad-slice ARGS "${cli_work}/slice.vti" ${out}
   EXPECT_EXIT 1 EXPECT_ERROR "at least 2 samples along each axis" FIXTURES_REQUIRED cli_volumes)
 vg_add_cli_test(bad-components ARGS "${cli_work}/rgb.vti" ${out}
   EXPECT_EXIT 1 EXPECT_ERROR "has 3 components per voxel" FIXTURES_REQUIRED cli_volumes)
+vg_add_cli_test(bad-all-nan ARGS "${cli_work}/nan.vti" ${out}
+  EXPECT_EXIT 1 EXPECT_ERROR "has no finite scalar values" FIXTURES_REQUIRED cli_volumes)
 vg_add_cli_test(bad-format ARGS "${cli_data}/presets.json" ${out}
   EXPECT_EXIT 1 EXPECT_ERROR "unknown volume format")
 vg_add_cli_test(bad-json-syntax ARGS "${VG_CH2}" ${out} --tf "${cli_data}/malformed.json"

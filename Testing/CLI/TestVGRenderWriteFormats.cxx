@@ -3,7 +3,8 @@
 // VTK has no NRRD writer, so a NRRD0004 header and the raw little-endian voxels are written
 // here), for the round-trip test (each must render exactly like the NIfTI file); and volumes
 // that are images but not renderable ones, for the bad-input tests: a 2-D slice, a
-// 3-component volume, an empty file, and a NRRD whose header promises more voxels than it holds.
+// 3-component volume, an all-NaN float volume, an empty file, and a NRRD whose header
+// promises more voxels than it holds.
 //
 // usage: TestVGRenderWriteFormats input.nii.gz outdir
 #include "vtkDataArray.h"
@@ -17,6 +18,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <string>
 
 namespace
@@ -101,6 +103,12 @@ int main(int argc, char* argv[])
   rgb->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
   rgb->GetPointData()->GetScalars()->Fill(0);
   ok = ok && WriteXML(rgb, dir + "/rgb.vti");
+  // Float voxels that are all NaN: no finite value to place a transfer function on.
+  vtkNew<vtkImageData> nan;
+  nan->SetDimensions(4, 4, 4);
+  nan->AllocateScalars(VTK_FLOAT, 1);
+  nan->GetPointData()->GetScalars()->Fill(std::numeric_limits<double>::quiet_NaN());
+  ok = ok && WriteXML(nan, dir + "/nan.vti");
   ok = ok && static_cast<bool>(std::ofstream(dir + "/empty.nii"));
   if (!ok)
   {

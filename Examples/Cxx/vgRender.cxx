@@ -109,20 +109,7 @@ private:
     {
       message = message.substr(0, open) + message.substr(close + 1);
     }
-    std::string line;
-    for (char c : message)
-    {
-      const char d = (c == '\n' || c == '\r' || c == '\t') ? ' ' : c;
-      if (!(d == ' ' && (line.empty() || line.back() == ' ')))
-      {
-        line += d;
-      }
-    }
-    while (!line.empty() && line.back() == ' ')
-    {
-      line.pop_back();
-    }
-    into.push_back(line);
+    into.push_back(vgrender::OneLine(message));
   }
 };
 vtkStandardNewMacro(vgCapturedOutputWindow);

@@ -45,6 +45,27 @@ RAS-oriented medical images. Exit status: 0 written, 1 bad input data, 2 bad com
 )";
 }
 
+std::string OneLine(std::string text)
+{
+  for (char& c : text)
+  {
+    c = (c == '\n' || c == '\r' || c == '\t') ? ' ' : c;
+  }
+  std::string out;
+  for (char c : text)
+  {
+    if (!(c == ' ' && (out.empty() || out.back() == ' ')))
+    {
+      out += c;
+    }
+  }
+  while (!out.empty() && out.back() == ' ')
+  {
+    out.pop_back();
+  }
+  return out;
+}
+
 namespace
 {
 bool ParseDouble(const std::string& text, double& value)

@@ -44,6 +44,9 @@ struct Options
   bool Help = false;
 };
 
+/// `text` on one line: line breaks and tabs become spaces, runs of spaces one, none at the end.
+std::string OneLine(std::string text);
+
 /// The usage text printed by --help.
 const char* Usage();
 

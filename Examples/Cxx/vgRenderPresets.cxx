@@ -1,4 +1,5 @@
 #include "vgRenderPresets.h"
+#include "vgRenderOptions.h"
 
 #include "vtkColorTransferFunction.h"
 #include "vtkPiecewiseFunction.h"
@@ -46,27 +47,6 @@ std::string Format(double value)
   std::ostringstream out;
   out << value;
   return out.str();
-}
-
-std::string OneLine(std::string text)
-{
-  for (char& c : text)
-  {
-    c = (c == '\n' || c == '\r' || c == '\t') ? ' ' : c;
-  }
-  std::string out;
-  for (char c : text)
-  {
-    if (!(c == ' ' && (out.empty() || out.back() == ' ')))
-    {
-      out += c;
-    }
-  }
-  while (!out.empty() && out.back() == ' ')
-  {
-    out.pop_back();
-  }
-  return out;
 }
 
 // Reads `member` of `object`: an array of finite numbers, 4 per node, at least `minNodes`

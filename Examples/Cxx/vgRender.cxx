@@ -41,10 +41,12 @@
 #include "vtkXMLImageDataReader.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
 #include <cstdio>
+#include <cstring>
 #include <functional>
 #include <mutex>
 #include <string>
@@ -566,6 +568,17 @@ int Run(const Options& options)
     timer->GetElapsedTime(), seconds, static_cast<long long>(samples),
     seconds > 0 ? 1e-6 * samples / seconds : 0.0);
 
+  // Opened here first: vtkPNGWriter leaks its libpng structures when it cannot open the file,
+  // and the system's reason is clearer than its message.
+  if (FILE* probe = std::fopen(options.Output.c_str(), "wb"))
+  {
+    std::fclose(probe);
+  }
+  else
+  {
+    return Fail(
+      vgrender::ExitBadInput, "cannot write '" + options.Output + "': " + std::strerror(errno));
+  }
   vtkNew<vtkPNGWriter> writer;
   writer->SetInputData(OverBackground(rgba, options.Background));
   writer->SetFileName(options.Output.c_str());

@@ -153,7 +153,7 @@ vg_add_cli_test(bad-no-volume ARGS ${out}
 vg_add_cli_test(bad-output-type ARGS "${VG_CH2}" -o "${cli_work}/out.txt"
   EXPECT_EXIT 2 EXPECT_ERROR "-o must name a .png file")
 vg_add_cli_test(bad-output-dir ARGS "${VG_CH2}" -o "${cli_work}/no-such-dir/out.png" --size 8x8
-  EXPECT_EXIT 1 EXPECT_ERROR "cannot write .*vtkPNGWriter: Unable to open file")
+  EXPECT_EXIT 1 EXPECT_ERROR "cannot write .*no-such-dir/out.png': No such file or directory")
 if (NOT EXISTS "${CMAKE_SOURCE_DIR}/Rendering/vtkVGSplatMapper.h")
   vg_add_cli_test(bad-no-splat ARGS "${VG_CH2}" ${out} --technique splat
     EXPECT_EXIT 2 EXPECT_ERROR "splatting is not available in this build")

@@ -11,10 +11,7 @@
 #include "vgRenderPresets.h"
 
 #include "vtkVGRayCastMapper.h"
-#if __has_include("vtkVGSplatMapper.h")
 #include "vtkVGSplatMapper.h"
-#define VG_RENDER_HAVE_SPLAT 1
-#endif
 
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
@@ -298,23 +295,16 @@ Technique Wrap(const Options& options)
   return t;
 }
 
-/// The one place a technique name becomes a mapper.
-bool CreateTechnique(const Options& options, Technique& technique, std::string& error)
+/// The one place a technique name (validated by the option parser) becomes a mapper.
+Technique CreateTechnique(const Options& options)
 {
   if (options.Technique == "splat")
   {
-#ifdef VG_RENDER_HAVE_SPLAT
-    (void)error;
-    technique = Wrap<vtkVGSplatMapper>(options); // splats take no sample distance
-    return true;
-#else
-    error = "splatting is not available in this build";
-    return false;
-#endif
+    return Wrap<vtkVGSplatMapper>(options); // splats take no sample distance
   }
-  technique = Wrap<vtkVGRayCastMapper>(options);
+  Technique technique = Wrap<vtkVGRayCastMapper>(options);
   vtkVGRayCastMapper::SafeDownCast(technique.Mapper)->SetSampleDistance(options.SampleDistanceWorld);
-  return true;
+  return technique;
 }
 
 int BlendMode(const std::string& mode)
@@ -461,12 +451,8 @@ int Run(const Options& options)
   {
     return Fail(vgrender::ExitUsage, "-o must name a .png file, not '" + options.Output + "'");
   }
-  Technique technique;
+  Technique technique = CreateTechnique(options);
   std::string error;
-  if (!CreateTechnique(options, technique, error))
-  {
-    return Fail(vgrender::ExitUsage, error);
-  }
 
   // The transfer function first: a bad preset should not wait for a large volume to load.
   std::vector<vgrender::Preset> filePresets;
@@ -565,9 +551,11 @@ int Run(const Options& options)
   }
   const vtkIdType samples = technique.SampleCount();
   const double seconds = technique.RenderSeconds();
-  std::printf("done      %.3f s (ray casting %.3f s), %lld samples, %.1f M samples/s\n",
-    timer->GetElapsedTime(), seconds, static_cast<long long>(samples),
-    seconds > 0 ? 1e-6 * samples / seconds : 0.0);
+  const bool splat = options.Technique == "splat";
+  const char* unit = splat ? "splats" : "samples";
+  std::printf("done      %.3f s (%s %.3f s), %lld %s, %.1f M %s/s\n", timer->GetElapsedTime(),
+    splat ? "splatting" : "ray casting", seconds, static_cast<long long>(samples), unit,
+    seconds > 0 ? 1e-6 * samples / seconds : 0.0, unit);
 
   // Opened here first: vtkPNGWriter leaks its libpng structures when it cannot open the file,
   // and the system's reason is clearer than its message.

@@ -5,9 +5,7 @@
 #include "vtkVGRayCastMapper.h"
 #include "vtkVolumeMapper.h"
 
-#if defined(VG_HAVE_SPLAT_MAPPER)
 #include "vtkVGSplatMapper.h"
-#endif
 
 vtkStandardNewMacro(vtkVGVolumeRepresentation);
 
@@ -22,37 +20,13 @@ vtkVGVolumeRepresentation::vtkVGVolumeRepresentation()
 vtkVGVolumeRepresentation::~vtkVGVolumeRepresentation() = default;
 
 //------------------------------------------------------------------------------
-bool vtkVGVolumeRepresentation::HasSplatMapper()
-{
-#if defined(VG_HAVE_SPLAT_MAPPER)
-  return true;
-#else
-  return false;
-#endif
-}
-
-//------------------------------------------------------------------------------
 vtkVolumeMapper* vtkVGVolumeRepresentation::ActiveMapper()
 {
   if (this->Technique != SPLAT)
   {
     return this->RayCaster;
   }
-#if defined(VG_HAVE_SPLAT_MAPPER)
-  if (!this->Splatter)
-  {
-    this->Splatter = vtkSmartPointer<vtkVGSplatMapper>::New();
-  }
   return this->Splatter;
-#else
-  if (!this->WarnedNoSplatter)
-  {
-    vtkWarningMacro("This build has no vtkVGSplatMapper: Technique Splat renders with the ray "
-                    "caster.");
-    this->WarnedNoSplatter = true;
-  }
-  return this->RayCaster;
-#endif
 }
 
 //------------------------------------------------------------------------------
@@ -78,22 +52,18 @@ void vtkVGVolumeRepresentation::UpdateMapperParameters()
     rayCaster->SetOpacityModel(this->OpacityModel);
     rayCaster->SetCompositeOrder(this->CompositeOrder);
   }
-#if defined(VG_HAVE_SPLAT_MAPPER)
   else if (auto* splatter = vtkVGSplatMapper::SafeDownCast(mapper))
   {
     splatter->SetKernelRadius(this->KernelRadius);
     splatter->SetSplatMode(this->SplatMode);
   }
-#endif
 }
 
 //------------------------------------------------------------------------------
 void vtkVGVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Technique: " << (this->Technique == SPLAT ? "Splat" : "Ray Cast")
-     << (this->Technique == SPLAT && !HasSplatMapper() ? " (no splatter in this build)" : "")
-     << "\n";
+  os << indent << "Technique: " << (this->Technique == SPLAT ? "Splat" : "Ray Cast") << "\n";
   os << indent << "VGBlendMode: " << this->VGBlendMode << "\n";
   os << indent << "SampleDistance: " << this->SampleDistance
      << (this->SampleDistance == 0.0 ? " (half the smallest spacing)" : "") << "\n";

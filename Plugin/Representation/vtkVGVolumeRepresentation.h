@@ -29,9 +29,10 @@
 
 #include "VolumeGraphicsRepresentationModule.h" // For export macro
 #include "vtkImageVolumeRepresentation.h"
-#include "vtkNew.h" // For vtkNew
+#include "vtkNew.h"            // For vtkNew
+#include "vtkVGRayCastMapper.h" // For vtkNew
+#include "vtkVGSplatMapper.h"   // For vtkNew
 
-class vtkVGRayCastMapper;
 class vtkVolumeMapper;
 
 class VOLUMEGRAPHICSREPRESENTATION_EXPORT vtkVGVolumeRepresentation
@@ -52,9 +53,6 @@ public:
   vtkSetClampMacro(Technique, int, RAY_CAST, SPLAT);
   vtkGetMacro(Technique, int);
   ///@}
-
-  /** Whether this build has the splatter (otherwise SPLAT renders with the ray caster). */
-  static bool HasSplatMapper();
 
   ///@{
   /** vtkVolumeMapper::BlendModes value for the active mapper (default COMPOSITE_BLEND). */
@@ -87,13 +85,13 @@ public:
   ///@}
 
   ///@{
-  /** Splatter: 0 axis-aligned sheets, 1 image-aligned sheets (default), 2 EWA. */
+  /** Splatter: 0 axis-aligned sheets, 1 image-aligned sheets, 2 EWA (default). */
   vtkSetClampMacro(SplatMode, int, 0, 2);
   vtkGetMacro(SplatMode, int);
   ///@}
 
   ///@{
-  /** Splatter: reconstruction kernel radius in voxels (default 2). */
+  /** Splatter: reconstruction kernel radius in voxels (default 3). */
   vtkSetClampMacro(KernelRadius, double, 0.5, 16.0);
   vtkGetMacro(KernelRadius, double);
   ///@}
@@ -115,16 +113,15 @@ protected:
   double EarlyRayTerminationOpacity = 0.99;
   int OpacityModel = 0;
   int CompositeOrder = 0;
-  int SplatMode = 1;
-  double KernelRadius = 2.0;
+  int SplatMode = 2;        // EWA, the splatter's default
+  double KernelRadius = 3.0; // the splatter's default (ripple < 0.1 %)
 
 private:
   vtkVGVolumeRepresentation(const vtkVGVolumeRepresentation&) = delete;
   void operator=(const vtkVGVolumeRepresentation&) = delete;
 
   vtkNew<vtkVGRayCastMapper> RayCaster;
-  vtkSmartPointer<vtkVolumeMapper> Splatter; // created on first use, when the build has one
-  bool WarnedNoSplatter = false;
+  vtkNew<vtkVGSplatMapper> Splatter;
 };
 
 #endif

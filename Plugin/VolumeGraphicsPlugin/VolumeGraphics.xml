@@ -359,7 +359,7 @@
       <IntVectorProperty name="SplatMode"
                          command="SetSplatMode"
                          number_of_elements="1"
-                         default_values="1">
+                         default_values="2">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Axis Aligned Sheets" />
           <Entry value="1" text="Image Aligned Sheets" />
@@ -375,7 +375,7 @@
       <DoubleVectorProperty name="KernelRadius"
                             command="SetKernelRadius"
                             number_of_elements="1"
-                            default_values="2">
+                            default_values="3">
         <DoubleRangeDomain name="range" min="0.5" max="16" />
         <Documentation>Splat: radius of the reconstruction kernel, in voxels.</Documentation>
       </DoubleVectorProperty>

@@ -69,6 +69,7 @@ vg_add_cli_test(ct-bone ARGS "${VG_CH2}" --preset ct-bone --tf-range data --shad
 vg_add_cli_test(ct-skin ARGS "${VG_CH2}" --preset ct-skin --tf-range data --shade --azimuth -30
   --elevation 15 BASELINE CLI_ct-skin.png)
 vg_add_cli_test(mip ARGS "${VG_CH2}" --mode mip --azimuth 90 BASELINE CLI_mip.png)
+vg_add_cli_test(splat ARGS "${VG_CH2}" --technique splat --preset mri BASELINE CLI_splat.png)
 vg_add_cli_test(iso ARGS "${VG_CH2}" --mode iso --iso 100 --azimuth 30 --elevation 20
   BASELINE CLI_iso.png)
 vg_add_cli_test(average ARGS "${VG_CH2}" --mode average BASELINE CLI_average.png)
@@ -154,10 +155,6 @@ vg_add_cli_test(bad-output-type ARGS "${VG_CH2}" -o "${cli_work}/out.txt"
   EXPECT_EXIT 2 EXPECT_ERROR "-o must name a .png file")
 vg_add_cli_test(bad-output-dir ARGS "${VG_CH2}" -o "${cli_work}/no-such-dir/out.png" --size 8x8
   EXPECT_EXIT 1 EXPECT_ERROR "cannot write .*no-such-dir/out.png': No such file or directory")
-if (NOT EXISTS "${CMAKE_SOURCE_DIR}/Rendering/vtkVGSplatMapper.h")
-  vg_add_cli_test(bad-no-splat ARGS "${VG_CH2}" ${out} --technique splat
-    EXPECT_EXIT 2 EXPECT_ERROR "splatting is not available in this build")
-endif ()
 
 # --- The plain VTK Python example (Examples/Python/vtk_render_head.py) builds the tf-values
 # scene by hand in pvpython; its PNG must equal vgRender's pixel for pixel.

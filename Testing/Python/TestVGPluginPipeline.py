@@ -196,12 +196,16 @@ expect(mapper.GetLastSampleCount() != before,
        "a new sample distance changes the number of samples (%d -> %d)"
        % (before, mapper.GetLastSampleCount()))
 
-# Technique: Splat uses the splatter when the build has it, else the ray caster (with a warning).
+# Technique: Splat renders with the splatter, with the splat properties.
 display.Technique = "Splat"
+display.SplatMode = "Axis Aligned Sheets"
+display.KernelRadius = 2.5
 Render(view)
 active = rep.GetActor().GetMapper()
-expect(active.IsA("vtkVGSplatMapper") if hasattr(vg, "vtkVGSplatMapper") else active is mapper,
-       "Technique Splat renders with %s" % active.GetClassName())
+expect(active.IsA("vtkVGSplatMapper"), "Technique Splat renders with %s" % active.GetClassName())
+expect(active.GetSplatMode() == 0 and abs(active.GetKernelRadius() - 2.5) < 1e-12,
+       "SplatMode and KernelRadius reach the splatter")
+expect(active.GetLastSampleCount() > 0, "the splatter drew splats (%d)" % active.GetLastSampleCount())
 display.Technique = "Ray Cast"
 Render(view)
 expect(rep.GetActor().GetMapper() is mapper and mapper.GetBlendMode() == 1,

@@ -22,6 +22,7 @@
 #include "vtkVGMarschnerLobbSource.h"
 #include "vtkVGRayCastMapper.h"
 #include "vtkVGReferenceMapper.h"
+#include "vtkVGSplatMapper.h"
 
 #include "vgExampleUtilities.h"
 #include "vgTestCompare.h"
@@ -117,6 +118,7 @@ struct Scene
   int Blend = vtkVolumeMapper::COMPOSITE_BLEND;
   double Iso = 0;
   bool NearestSweep = false; // also sweep nearest reconstruction (against a nearest reference)
+  bool Splat = false;        // also measure the splatter's modes
 };
 
 struct Row
@@ -131,6 +133,7 @@ struct Row
   double IsoMismatch = -1, IsoDepthRMS = -1;
   double PeakMB = 0;
   long long Samples = 0;
+  long long Skipped = 0; // splats skipped on already-opaque pixels
 };
 
 vtkSmartPointer<vtkVolumeProperty> MakeProperty(const Scene& scene, bool linear)
@@ -270,7 +273,7 @@ public:
     std::vector<CasterConfig> configs;
     const std::vector<double> distances = this->Opt.Smoke
       ? std::vector<double>{ 1.0, 0.5 }
-      : std::vector<double>{ 2.0, 1.0, 0.5, 0.25 };
+      : std::vector<double>{ 2.0, 1.0, 0.5, 0.25, 0.125 };
     for (double d : distances)
     {
       configs.push_back(CasterConfig{ "sd " + Format("%g", d), d });
@@ -279,7 +282,9 @@ public:
     {
       configs.push_back(CasterConfig{ "sd 1 taylor", 1.0, 0.99, true });
       configs.push_back(CasterConfig{ "sd 0.5 taylor", 0.5, 0.99, true });
+      configs.push_back(CasterConfig{ "sd 1 ert 1", 1.0, 1.0 });
       configs.push_back(CasterConfig{ "sd 0.5 ert 1", 0.5, 1.0 });
+      configs.push_back(CasterConfig{ "sd 0.25 ert 1", 0.25, 1.0 });
       configs.push_back(CasterConfig{ "sd 0.5 ert 0.95", 0.5, 0.95 });
       configs.push_back(CasterConfig{ "sd 0.5 pre", 0.5, 0.99, false, true });
     }
@@ -335,6 +340,44 @@ public:
       std::printf("WARNING: space leaping changed the error (%.9g vs %.9g)\n", leapingRMSE,
         noLeapingRMSE);
       this->LossyLeaping = true;
+    }
+
+    if (scene.Splat && scene.Blend == vtkVolumeMapper::COMPOSITE_BLEND)
+    {
+      // The splatter reconstructs with Gaussians, not trilinearly: part of its error against
+      // the (trilinear) reference is that difference of reconstruction.
+      struct SplatConfig
+      {
+        const char* Label;
+        int Mode;
+        double Radius;
+      };
+      const SplatConfig splats[] = { { "EWA R3", vtkVGSplatMapper::EWA, 3.0 },
+        { "axis sheets R3", vtkVGSplatMapper::AXIS_ALIGNED_SHEETS, 3.0 },
+        { "image sheets R3", vtkVGSplatMapper::IMAGE_ALIGNED_SHEETS, 3.0 },
+        { "EWA R2", vtkVGSplatMapper::EWA, 2.0 } };
+      vtkNew<vtkVGSplatMapper> splatter;
+      splatter->SetInputData(scene.Data);
+      splatter->SetBlendMode(scene.Blend);
+      for (const SplatConfig& c : splats)
+      {
+        if (this->Opt.Smoke && c.Mode != vtkVGSplatMapper::EWA)
+        {
+          continue;
+        }
+        Row row = this->NewRow(scene, projection, "vtkVGSplatMapper", c.Label);
+        row.Interpolation = "gaussian";
+        splatter->SetSplatMode(c.Mode);
+        splatter->SetKernelRadius(c.Radius);
+        volume->SetMapper(splatter);
+        this->Time(row);
+        vtkNew<vtkImageData> image;
+        splatter->RenderToImage(this->Renderer, volume, size, size, image);
+        row.Samples = splatter->GetLastSampleCount();
+        row.Skipped = splatter->GetLastSkippedSplatCount();
+        Measure(row, this->Metrics, linearReference, image);
+        this->Print(row);
+      }
     }
 
     // VTK's mappers, same property and camera, sample distances matching ours.
@@ -426,7 +469,7 @@ public:
     csv << "scene,projection,technique,config,sample_distance_voxels,early_termination,"
            "opacity_model,classification,interpolation,space_leaping,median_ms,min_ms,frames,"
            "rmse,psnr_db,max_abs,frac_over_1,frac_over_4,ssim,iso_mask_mismatch,"
-           "iso_depth_rms_voxels,peak_mb,samples\n";
+           "iso_depth_rms_voxels,peak_mb,samples,skipped_splats\n";
     for (const Row& r : this->Rows)
     {
       csv << r.Scene << "," << r.Projection << "," << r.Technique << "," << r.Config << ","
@@ -434,7 +477,7 @@ public:
           << r.Interpolation << "," << (r.SpaceLeaping ? 1 : 0) << "," << r.MedianMs << ","
           << r.MinMs << "," << r.Frames << "," << r.RMSE << "," << r.PSNR << "," << r.MaxAbs
           << "," << r.Over1 << "," << r.Over4 << "," << r.SSIM << "," << r.IsoMismatch << ","
-          << r.IsoDepthRMS << "," << r.PeakMB << "," << r.Samples << "\n";
+          << r.IsoDepthRMS << "," << r.PeakMB << "," << r.Samples << "," << r.Skipped << "\n";
     }
     std::ofstream conv(dir + "convergence.csv");
     conv << "scene,opacity_model,sample_distance_voxels,rmse,max_abs,order\n";
@@ -504,9 +547,14 @@ private:
   void Print(const Row& r)
   {
     std::printf("%-34s %-20s %9.1f ms (min %7.1f)  RMSE %7.3f/255  max %7.2f/255  >1: %5.3f  "
-                "SSIM %.4f  peak +%.0f MB\n",
+                "SSIM %.4f  peak +%.0f MB",
       r.Technique.c_str(), r.Config.c_str(), r.MedianMs, r.MinMs, 255 * r.RMSE, 255 * r.MaxAbs,
       r.Over1, r.SSIM, r.PeakMB);
+    if (r.Technique == "vtkVGSplatMapper")
+    {
+      std::printf("  splats %lld drawn, %lld skipped on opaque pixels", r.Samples, r.Skipped);
+    }
+    std::printf("\n");
     std::fflush(stdout);
     this->Rows.push_back(r);
   }
@@ -541,15 +589,17 @@ private:
     std::ofstream md(path);
     md << "# vgBench results\n\n" << this->Machine << "\n\n";
     md << "## Headline: fastest configuration with RMSE <= 1/255 and max error <= 4/255\n\n";
-    md << "| scene | projection | vtkVGRayCastMapper | FixedPoint | GPU (llvmpipe) | ours/FixedPoint "
-          "| ours/GPU |\n|---|---|---|---|---|---|---|\n";
-    const char* techniques[3] = { "vtkVGRayCastMapper", "vtkFixedPointVolumeRayCastMapper",
-      "vtkGPUVolumeRayCastMapper" };
+    md << "Ours is the faster of vtkVGRayCastMapper and vtkVGSplatMapper at the headline error; a "
+          "ratio below 1 means ours is faster.\n\n";
+    md << "| scene | projection | vtkVGRayCastMapper | vtkVGSplatMapper | FixedPoint | GPU (llvmpipe) "
+          "| ours/FixedPoint | ours/GPU |\n|---|---|---|---|---|---|---|---|\n";
+    const char* techniques[4] = { "vtkVGRayCastMapper", "vtkVGSplatMapper",
+      "vtkFixedPointVolumeRayCastMapper", "vtkGPUVolumeRayCastMapper" };
     for (const auto& key : this->SceneKeys)
     {
       md << "| " << key.first << " | " << key.second;
-      const Row* best[3];
-      for (int t = 0; t < 3; ++t)
+      const Row* best[4];
+      for (int t = 0; t < 4; ++t)
       {
         best[t] = this->Fastest(key.first, key.second, techniques[t], true);
         const Row* closest = this->Fastest(key.first, key.second, techniques[t], false);
@@ -567,17 +617,23 @@ private:
           md << " | -";
         }
       }
-      for (int t = 1; t < 3; ++t)
+      const Row* ours = best[0];
+      if (best[1] && (!ours || best[1]->MedianMs < ours->MedianMs))
+      {
+        ours = best[1];
+      }
+      for (int t = 2; t < 4; ++t)
       {
         md << " | "
-           << (best[0] && best[t] ? Format("%.2f", best[0]->MedianMs / best[t]->MedianMs)
-                                  : std::string("-"));
+           << (ours && best[t] ? Format("%.2f", ours->MedianMs / best[t]->MedianMs)
+                               : std::string("-"));
       }
       md << " |\n";
     }
     md << "\n## All configurations\n\n| scene | proj | technique | config | median ms | min ms | "
           "RMSE /255 | max /255 | >1/255 | >4/255 | SSIM | PSNR dB | iso mask / depth RMS vox | "
-          "peak MB |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+          "peak MB | samples (splats) | splats skipped |\n"
+          "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const Row& r : this->Rows)
     {
       md << "| " << r.Scene << " | " << r.Projection << " | " << r.Technique << " | " << r.Config
@@ -588,7 +644,9 @@ private:
          << (r.IsoMismatch >= 0
                 ? Format("%.4f", r.IsoMismatch) + " / " + Format("%.2e", r.IsoDepthRMS)
                 : std::string("-"))
-         << " | " << Format("%.0f", r.PeakMB) << " |\n";
+         << " | " << Format("%.0f", r.PeakMB) << " | " << r.Samples << " | "
+         << (r.Technique == "vtkVGSplatMapper" ? std::to_string(r.Skipped) : std::string("-"))
+         << " |\n";
     }
     md << "\n## Convergence (" << this->ConvergenceScene
        << ", perspective, no early termination)\n\n| model | sample distance (voxels) | RMSE /255 "
@@ -621,11 +679,12 @@ private:
     chart->GetAxis(vtkAxis::LEFT)->SetTitle("RMSE vs reference (/255)");
     chart->GetAxis(vtkAxis::BOTTOM)->SetLogScale(true);
     chart->GetAxis(vtkAxis::LEFT)->SetLogScale(true);
-    const char* techniques[3] = { "vtkVGRayCastMapper", "vtkFixedPointVolumeRayCastMapper",
-      "vtkGPUVolumeRayCastMapper" };
-    const unsigned char colours[3][3] = { { 200, 30, 30 }, { 30, 90, 200 }, { 30, 150, 60 } };
+    const char* techniques[4] = { "vtkVGRayCastMapper", "vtkVGSplatMapper",
+      "vtkFixedPointVolumeRayCastMapper", "vtkGPUVolumeRayCastMapper" };
+    const unsigned char colours[4][3] = { { 200, 30, 30 }, { 230, 140, 0 }, { 30, 90, 200 },
+      { 30, 150, 60 } };
     std::vector<std::pair<double, double>> all;
-    for (int t = 0; t < 3; ++t)
+    for (int t = 0; t < 4; ++t)
     {
       vtkNew<vtkTable> table;
       vtkNew<vtkFloatArray> x, y;
@@ -792,6 +851,7 @@ int main(int argc, char* argv[])
   ml->Update();
   Scene mlComposite{ "ML41 composite", ml->GetOutput(), MarschnerLobbNodes(), 0.1 };
   mlComposite.NearestSweep = true;
+  mlComposite.Splat = true;
   Scene mlIso{ "ML41 iso 0.5", ml->GetOutput(), MarschnerLobbNodes(), 0.1 };
   mlIso.Blend = vtkVolumeMapper::ISOSURFACE_BLEND;
   mlIso.Iso = 0.5;
@@ -813,7 +873,9 @@ int main(int argc, char* argv[])
     big->Update();
     Scene skin{ "ch2 skin", ch2->GetOutput(), SkinNodes(), 1.0 };
     skin.NearestSweep = true;
+    skin.Splat = true;
     Scene bone{ "ch2 bone", ch2->GetOutput(), BoneNodes(), 1.0 };
+    bone.Splat = true;
     Scene shaded{ "ch2 skin shaded", ch2->GetOutput(), SkinNodes(), 1.0 };
     shaded.Shade = true;
     Scene mip{ "ch2 MIP", ch2->GetOutput(), BoneNodes(), 1.0 };
@@ -821,6 +883,7 @@ int main(int argc, char* argv[])
     mip.Nodes = { { 0, 0, 0, 0, 0 }, { 255, 1, 1, 1, 1 } };
     Scene labels{ "aal sparse", aal->GetOutput(), SparseLabelNodes(), 1.0 };
     labels.Linear = false; // labels are not interpolated
+    labels.Splat = true;
     Scene large{ "ML" + std::to_string(n) + " composite", big->GetOutput(), MarschnerLobbNodes(),
       2.0 / n * 4 };
     scenes = { skin, bone, shaded, mip, mlComposite, mlIso, labels, large };

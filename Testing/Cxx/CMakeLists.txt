@@ -131,3 +131,7 @@ endforeach ()
 
 vg_add_test_executable(TestVGSplatMapperBadInput)
 vg_add_test(VG.SplatBadInput TestVGSplatMapperBadInput LABELS "rendering;sanitize")
+
+# Popping across the major-axis switch: axis-aligned sheets jump, image-aligned sheets do not.
+vg_add_test_executable(TestVGSplatMapperPopping)
+vg_add_test(VG.SplatPopping TestVGSplatMapperPopping LABELS "rendering;sanitize")

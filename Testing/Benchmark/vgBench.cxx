@@ -18,6 +18,7 @@
 //
 // usage: vgBench [--quick | --smoke] [--out DIR] [--frames N] [--size N] [--no-gpu]
 //                [--no-fixed] [--only SUBSTRING] [--ch2 FILE] [--aal FILE]
+//        vgBench --report RUN_DIR [--out DIR]   (Markdown and plots again from RUN_DIR's CSVs)
 #include "vtkVGImageMetrics.h"
 #include "vtkVGMarschnerLobbSource.h"
 #include "vtkVGRayCastMapper.h"
@@ -98,7 +99,7 @@ struct Options
 {
   bool Quick = false, Smoke = false, GPU = true, Fixed = true;
   int Frames = 7, Size = 512;
-  std::string Out = "out/bench", Only, Ch2 = "/usr/share/mricron/templates/ch2.nii.gz",
+  std::string Out = "out/bench", Only, Report, Ch2 = "/usr/share/mricron/templates/ch2.nii.gz",
               AAL = "/usr/share/mricron/templates/aal.nii.gz";
 };
 
@@ -461,10 +462,101 @@ public:
     this->Renderer->RemoveAllViewProps();
   }
 
-  void Write()
+  /// Reads the rows of an earlier run (results.csv and convergence.csv in `dir`), to write its
+  /// Markdown and plots again without rendering. Returns false if results.csv is unreadable.
+  bool Load(const std::string& dir)
+  {
+    std::ifstream csv(dir + "/results.csv");
+    std::string line;
+    if (!std::getline(csv, line))
+    {
+      return false;
+    }
+    auto split = [](const std::string& text)
+    {
+      std::vector<std::string> fields;
+      std::stringstream stream(text);
+      std::string field;
+      while (std::getline(stream, field, ','))
+      {
+        fields.push_back(field);
+      }
+      return fields;
+    };
+    while (std::getline(csv, line))
+    {
+      const std::vector<std::string> f = split(line);
+      if (f.size() < 23)
+      {
+        continue;
+      }
+      Row r;
+      r.Scene = f[0];
+      r.Projection = f[1];
+      r.Technique = f[2];
+      r.Config = f[3];
+      r.SampleVoxels = std::atof(f[4].c_str());
+      r.ERT = std::atof(f[5].c_str());
+      r.Opacity = f[6];
+      r.Classification = f[7];
+      r.Interpolation = f[8];
+      r.SpaceLeaping = f[9] == "1";
+      r.MedianMs = std::atof(f[10].c_str());
+      r.MinMs = std::atof(f[11].c_str());
+      r.Frames = std::atoi(f[12].c_str());
+      r.RMSE = std::atof(f[13].c_str());
+      r.PSNR = std::atof(f[14].c_str());
+      r.MaxAbs = std::atof(f[15].c_str());
+      r.Over1 = std::atof(f[16].c_str());
+      r.Over4 = std::atof(f[17].c_str());
+      r.SSIM = std::atof(f[18].c_str());
+      r.IsoMismatch = std::atof(f[19].c_str());
+      r.IsoDepthRMS = std::atof(f[20].c_str());
+      r.PeakMB = std::atof(f[21].c_str());
+      r.Samples = std::atoll(f[22].c_str());
+      r.Skipped = f.size() > 23 ? std::atoll(f[23].c_str()) : 0;
+      const std::pair<std::string, std::string> key(r.Scene, r.Projection);
+      if (std::find(this->SceneKeys.begin(), this->SceneKeys.end(), key) == this->SceneKeys.end())
+      {
+        this->SceneKeys.push_back(key);
+      }
+      this->Rows.push_back(r);
+    }
+    std::ifstream conv(dir + "/convergence.csv");
+    std::getline(conv, line);
+    while (std::getline(conv, line))
+    {
+      const std::vector<std::string> f = split(line);
+      if (f.size() >= 6)
+      {
+        this->ConvergenceScene = f[0];
+        this->ConvergenceRows.push_back({ f[1], std::atof(f[2].c_str()), std::atof(f[3].c_str()),
+          std::atof(f[4].c_str()), f[5] == "nan" || f[5] == "-nan" ? NAN : std::atof(f[5].c_str()) });
+      }
+    }
+    return true;
+  }
+
+  void Write(bool rows = true)
   {
     mkdir(this->Opt.Out.c_str(), 0755);
     const std::string dir = this->Opt.Out + "/";
+    if (rows)
+    {
+      this->WriteCSV(dir);
+    }
+    this->WriteMarkdown(dir + "results.md");
+    for (const auto& key : this->SceneKeys)
+    {
+      this->Plot(key.first, key.second, dir);
+    }
+  }
+
+  bool LossyLeaping = false;
+
+private:
+  void WriteCSV(const std::string& dir)
+  {
     std::ofstream csv(dir + "results.csv");
     csv << "scene,projection,technique,config,sample_distance_voxels,early_termination,"
            "opacity_model,classification,interpolation,space_leaping,median_ms,min_ms,frames,"
@@ -486,16 +578,8 @@ public:
       conv << this->ConvergenceScene << "," << c.Model << "," << c.SampleVoxels << "," << c.RMSE
            << "," << c.MaxAbs << "," << c.Order << "\n";
     }
-    this->WriteMarkdown(dir + "results.md");
-    for (const auto& key : this->SceneKeys)
-    {
-      this->Plot(key.first, key.second, dir);
-    }
   }
 
-  bool LossyLeaping = false;
-
-private:
   struct ConvergenceRow
   {
     std::string Model;
@@ -629,6 +713,43 @@ private:
                                : std::string("-"));
       }
       md << " |\n";
+    }
+    md << "\n## Against each VTK configuration at equal or lower error\n\n"
+          "For every configuration of a VTK mapper: the fastest configuration of ours (ray caster or "
+          "splatter) whose RMSE and maximum error are both at most that configuration's, and the "
+          "time ratio (below 1: ours is faster).\n\n"
+          "| scene | proj | VTK mapper | config | VTK ms | RMSE /255 | max /255 | ours | ours ms | "
+          "ours/VTK |\n|---|---|---|---|---|---|---|---|---|---|\n";
+    for (const Row& v : this->Rows)
+    {
+      if (v.Technique.rfind("vtkVG", 0) == 0)
+      {
+        continue;
+      }
+      const Row* best = nullptr;
+      for (const Row& r : this->Rows)
+      {
+        if (r.Scene == v.Scene && r.Projection == v.Projection &&
+          r.Technique.rfind("vtkVG", 0) == 0 && r.RMSE <= v.RMSE && r.MaxAbs <= v.MaxAbs &&
+          (!best || r.MedianMs < best->MedianMs))
+        {
+          best = &r;
+        }
+      }
+      md << "| " << v.Scene << " | " << v.Projection << " | "
+         << (v.Technique == "vtkGPUVolumeRayCastMapper" ? "GPU" : "FixedPoint") << " | "
+         << v.Config << " | " << Format("%.1f", v.MedianMs) << " | "
+         << Format("%.2f", 255 * v.RMSE) << " | " << Format("%.1f", 255 * v.MaxAbs) << " | ";
+      if (best)
+      {
+        md << (best->Technique == "vtkVGSplatMapper" ? "splat " : "raycast ") << best->Config
+           << " | " << Format("%.1f", best->MedianMs) << " | "
+           << Format("%.2f", best->MedianMs / v.MedianMs) << " |\n";
+      }
+      else
+      {
+        md << "none as accurate | - | - |\n";
+      }
     }
     md << "\n## All configurations\n\n| scene | proj | technique | config | median ms | min ms | "
           "RMSE /255 | max /255 | >1/255 | >4/255 | SSIM | PSNR dB | iso mask / depth RMS vox | "
@@ -824,6 +945,8 @@ int main(int argc, char* argv[])
       opt.Size = std::max(8, std::atoi(next().c_str()));
     else if (a == "--only")
       opt.Only = next();
+    else if (a == "--report")
+      opt.Report = next();
     else if (a == "--ch2")
       opt.Ch2 = next();
     else if (a == "--aal")
@@ -842,6 +965,26 @@ int main(int argc, char* argv[])
   else if (opt.Quick)
   {
     opt.Size = std::min(opt.Size, 256);
+  }
+
+  if (!opt.Report.empty())
+  {
+    // Re-writes results.md and the plots of an earlier run from its CSV files, into --out.
+    Bench report(opt);
+    if (!report.Load(opt.Report))
+    {
+      std::fprintf(stderr, "vgBench: cannot read %s/results.csv\n", opt.Report.c_str());
+      return 1;
+    }
+    std::ifstream md(opt.Report + "/results.md");
+    std::string header, machine;
+    std::getline(md, header);
+    std::getline(md, machine);
+    std::getline(md, machine);
+    report.Machine = machine;
+    report.Write(opt.Out != opt.Report);
+    std::printf("wrote %s/results.md and plots from %s\n", opt.Out.c_str(), opt.Report.c_str());
+    return 0;
   }
 
   std::vector<Scene> scenes;

@@ -1,4 +1,8 @@
 #include "vgMapperSupport.h"
+#include "vgDispatchArrays.h"
+
+#include "vtkArrayDispatch.h"
+#include "vtkSMPTools.h"
 
 #include "vtkCamera.h"
 #include "vtkContourValues.h"
@@ -18,6 +22,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <type_traits>
 #include <sstream>
 
 namespace vgmapper
@@ -243,6 +249,79 @@ std::vector<double> IsoValues(vtkVolumeProperty* property)
   std::sort(iso.begin(), iso.end());
   iso.erase(std::unique(iso.begin(), iso.end()), iso.end());
   return iso;
+}
+
+namespace
+{
+/// Finite min and max of one component: fixed chunks of tuples, one result slot per chunk (so
+/// the work needs no thread-local state), reduced at the end.
+struct FiniteRangeWorker
+{
+  template <typename ArrayT>
+  void operator()(ArrayT* array, int component, int threads, double range[2])
+  {
+    using T = typename ArrayT::ValueType;
+    const T* data = array->GetPointer(0);
+    const vtkIdType stride = array->GetNumberOfComponents();
+    const vtkIdType tuples = array->GetNumberOfTuples();
+    const vtkIdType chunk = 1 << 20;
+    const vtkIdType chunks = (tuples + chunk - 1) / chunk;
+    std::vector<double> lo(chunks, std::numeric_limits<double>::infinity());
+    std::vector<double> hi(chunks, -std::numeric_limits<double>::infinity());
+    auto body = [&](vtkIdType c0, vtkIdType c1)
+    {
+      for (vtkIdType c = c0; c < c1; ++c)
+      {
+        T mn = std::numeric_limits<T>::max(), mx = std::numeric_limits<T>::lowest();
+        bool any = false;
+        const vtkIdType end = std::min(tuples, (c + 1) * chunk);
+        for (vtkIdType t = c * chunk; t < end; ++t)
+        {
+          const T v = data[t * stride + component];
+          if (std::is_floating_point<T>::value && !std::isfinite(static_cast<double>(v)))
+          {
+            continue; // NaN and ±Inf are not part of the finite range
+          }
+          mn = v < mn ? v : mn;
+          mx = v > mx ? v : mx;
+          any = true;
+        }
+        if (any)
+        {
+          lo[c] = static_cast<double>(mn);
+          hi[c] = static_cast<double>(mx);
+        }
+      }
+    };
+    vtkSMPTools::LocalScope(vtkSMPTools::Config{ threads, "STDThread", false },
+      [&]() { vtkSMPTools::For(0, chunks, 1, body); });
+    range[0] = std::numeric_limits<double>::infinity();
+    range[1] = -std::numeric_limits<double>::infinity();
+    for (vtkIdType c = 0; c < chunks; ++c)
+    {
+      range[0] = std::min(range[0], lo[c]);
+      range[1] = std::max(range[1], hi[c]);
+    }
+  }
+};
+} // namespace
+
+void RangeCache::Get(vtkDataArray* array, int component, int threads, double range[2])
+{
+  if (array != this->Array || array->GetMTime() != this->Time || component != this->Component)
+  {
+    FiniteRangeWorker worker;
+    if (!vtkArrayDispatch::DispatchByArray<vg::AOSNumericArrays>::Execute(
+          array, worker, component, threads, this->Range))
+    {
+      array->GetFiniteRange(this->Range, component);
+    }
+    this->Array = array;
+    this->Time = array->GetMTime();
+    this->Component = component;
+  }
+  range[0] = this->Range[0];
+  range[1] = this->Range[1];
 }
 
 } // namespace vgmapper

@@ -68,6 +68,24 @@ std::vector<vg::ShadingLight> CollectLights(vtkRenderer* ren, vtkCamera* camera)
 /// VTK's blend mode as the core's (unknown modes map to Composite: callers validate first).
 vg::BlendMode ToBlendMode(int vtkBlendMode);
 
+/**
+ * The finite range of one component of an array, cached until the array (or its MTime)
+ * changes. Computed with vtkSMPTools on `threads` threads for contiguous numeric arrays (VTK's
+ * own GetFiniteRange runs sequentially in ParaView's build: minutes for a 2³¹-voxel volume),
+ * VTK's GetFiniteRange otherwise. Min and max are exact, so the result does not depend on the
+ * thread count. Leaves range = {+inf, -inf} (empty) when no value is finite.
+ */
+struct RangeCache
+{
+  void Get(vtkDataArray* array, int component, int threads, double range[2]);
+
+private:
+  vtkDataArray* Array = nullptr;
+  unsigned long Time = 0;
+  int Component = -1;
+  double Range[2] = { 0, 0 };
+};
+
 /// The property's finite iso-surface values, ascending, without repeats.
 std::vector<double> IsoValues(vtkVolumeProperty* property);
 

@@ -206,6 +206,7 @@ struct BlockWorker
 struct vtkVGRayCastMapper::Internals
 {
   vtkNew<vtkVGTransferTable> Transfer;
+  vgmapper::RangeCache Range; // the scalars' finite range, until they change
   // RGBA input: the scalar-opacity function of component 3 alone, rebuilt when it changes.
   vg::TransferTable AlphaTable;
   vtkMTimeType AlphaBuildTime = 0;
@@ -306,7 +307,7 @@ bool vtkVGRayCastMapper::CastRays(vtkRenderer* ren, vtkVolume* vol, int width, i
   // vtkVGTransferTable: validation, resolution, MTime cache), so the two cannot disagree.
   Internals& in = *this->Internal;
   double range[2];
-  scalars->GetFiniteRange(range, rgbaInput ? 3 : 0);
+  this->Internal->Range.Get(scalars, rgbaInput ? 3 : 0, this->NumberOfThreads, range);
   if (rgbaInput)
   {
     // RGBA: only the scalar-opacity function is used, on component 3 (the colour function is

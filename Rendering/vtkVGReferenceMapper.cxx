@@ -218,7 +218,7 @@ bool vtkVGReferenceMapper::Cast(
   }
 
   double range[2];
-  scalars->GetFiniteRange(range, 0);
+  vgmapper::RangeCache().Get(scalars, 0, this->NumberOfThreads, range);
   if (!(range[0] <= range[1]))
   {
     range[0] = range[1] = 0; // no finite value: every sample is empty

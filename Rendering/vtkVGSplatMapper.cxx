@@ -65,6 +65,7 @@ vg::SplatBlend ToSplatBlend(int vtkBlendMode)
 struct vtkVGSplatMapper::Internals
 {
   vtkNew<vtkVGTransferTable> Transfer;
+  vgmapper::RangeCache Range; // the scalars' finite range, until they change
   vg::SplatKernel Kernel;
   double KernelBuilt[3] = { 0, 0, 0 }; // σ, R, resolution of the table
   vg::Splatter Splatter;
@@ -151,7 +152,7 @@ bool vtkVGSplatMapper::SplatImage(
   }
   Internals& in = *this->Internal;
   double range[2];
-  scalars->GetFiniteRange(range, 0);
+  this->Internal->Range.Get(scalars, 0, this->NumberOfThreads, range);
   if (!in.Transfer->Update(property, scalars->GetDataType(), range))
   {
     vtkErrorMacro(<< in.Transfer->GetLastError());

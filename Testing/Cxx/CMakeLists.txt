@@ -135,3 +135,7 @@ vg_add_test(VG.SplatBadInput TestVGSplatMapperBadInput LABELS "rendering;sanitiz
 # Popping across the major-axis switch: axis-aligned sheets jump, image-aligned sheets do not.
 vg_add_test_executable(TestVGSplatMapperPopping)
 vg_add_test(VG.SplatPopping TestVGSplatMapperPopping LABELS "rendering;sanitize")
+
+# More than 2^31 voxels (2.2 GB): 64-bit indexing of samples and space-leaping blocks.
+vg_add_test_executable(TestVGRayCastMapperLarge)
+vg_add_test(VG.RayCastLarge TestVGRayCastMapperLarge LABELS "rendering;large")

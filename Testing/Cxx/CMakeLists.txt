@@ -139,3 +139,12 @@ vg_add_test(VG.SplatPopping TestVGSplatMapperPopping LABELS "rendering;sanitize"
 # More than 2^31 voxels (2.2 GB): 64-bit indexing of samples and space-leaping blocks.
 vg_add_test_executable(TestVGRayCastMapperLarge)
 vg_add_test(VG.RayCastLarge TestVGRayCastMapperLarge LABELS "rendering;large")
+
+# The splatter against vtkFixedPointVolumeRayCastMapper on the same scene (a window for VTK's).
+vg_add_test_executable(TestVGSplatCrossCheckFixedPoint)
+foreach (mode IN ITEMS ewa axis image)
+  foreach (projection IN ITEMS ortho persp)
+    vg_add_test(VG.Splat.CrossCheck.FixedPoint.${mode}.${projection} TestVGSplatCrossCheckFixedPoint
+      LABELS "rendering;render;crosscheck" ARGS ${mode} ${projection})
+  endforeach ()
+endforeach ()

@@ -6,15 +6,16 @@
 // the window) shows what RenderToImage computes.
 //
 // The bound. The two mappers differ by design: VTK's samples on its own lattice with 15-bit
-// fixed-point colour and opacity and its own opacity-correction tables; ours samples at
-// t_entry + kΔs in double precision. Both window images pass through the same
+// fixed-point colour and opacity and its own opacity-correction tables; ours samples each step
+// at its midpoint in double precision. Both window images pass through the same
 // vtkRayCastImageDisplayHelper, so they are compared as displayed. Measured on this scene
 // (Marschner–Lobb 41³, trilinear, sample distance 0.02 world = 0.4 voxel for both, VTK's
 // auto-adjust off), per channel over the covered pixels, llvmpipe, 2026-12:
-//   orthographic: mean 1.01/255, RMS 1.45/255, max 11/255, 0.06% of pixels off by > 8/255
-//   perspective:  mean 0.94/255, RMS 1.40/255, max 13/255, 0.28% of pixels off by > 8/255
-// The test asserts mean <= 1.5/255, RMS <= 2/255 and < 1% of pixels off by > 8/255: about a
-// third above the measurement, for rounding differences between machines, while a real
+//   orthographic: mean 0.60/255, RMS 0.97/255, max 11/255, 0.06% of pixels off by > 8/255
+//   perspective:  mean 0.66/255, RMS 1.07/255, max 13/255, 0.26% of pixels off by > 8/255
+// (before the midpoint rule, with each step sampled at its start: RMS 1.45 and 1.40). The test
+// asserts mean <= 0.9/255, RMS <= 1.4/255 and < 1% of pixels off by > 8/255: about a third
+// above the measurement, for rounding differences between machines, while a real
 // disagreement in geometry or opacity (a shift of one voxel, a 20% opacity-unit error) moves
 // thousands of pixels by tens of levels.
 //
@@ -132,8 +133,8 @@ int main(int argc, char* argv[])
   std::cout << "ours vs vtkFixedPointVolumeRayCastMapper: mean " << cross.Mean << " rms "
             << cross.RMS << " max " << cross.Max << " (/255), " << 100 * cross.FractionOver8
             << "% of " << cross.Covered << " pixels off by > 8/255\n";
-  expect(cross.RMS <= 2.0, "RMS difference to VTK's fixed-point mapper <= 2/255");
-  expect(cross.Mean <= 1.5, "mean difference <= 1.5/255");
+  expect(cross.RMS <= 1.4, "RMS difference to VTK's fixed-point mapper <= 1.4/255");
+  expect(cross.Mean <= 0.9, "mean difference <= 0.9/255");
   expect(cross.FractionOver8 < 0.01, "under 1% of pixels off by more than 8/255");
 
   expect(vgtest::MatchesBaseline(argc, argv, oursWindow), "window image matches the baseline");

@@ -67,16 +67,16 @@ const std::map<std::string, Bound> kBounds = {
   { "mip.persp", { 1.0, 3.3, 0.017 } },       // 0.76 / 2.54 / 1.30
   { "minip.ortho", { 1.6, 4.0, 0.036 } },     // 1.17 / 3.06 / 2.74
   { "minip.persp", { 1.8, 5.4, 0.048 } },     // 1.35 / 4.11 / 3.68
-  { "shaded.ortho", { 27, 32, 0.9 } },        // 20.5 / 24.6 / 81.5 (no ambient in VTK's)
-  { "shaded.persp", { 27, 32, 0.9 } },        // 20.2 / 24.3 / 80.4
-  { "shadedgpu.ortho", { 8.0, 10.0, 0.45 } }, // 5.95 / 7.71 / 34.1
-  { "shadedgpu.persp", { 7.0, 9.0, 0.35 } },  // 5.18 / 6.88 / 26.3
+  { "shaded.ortho", { 27, 32, 0.9 } },        // 20.7 / 24.8 / 82.0 (no ambient in VTK's)
+  { "shaded.persp", { 27, 32, 0.9 } },        // 20.4 / 24.4 / 81.0
+  { "shadedgpu.ortho", { 8.0, 10.0, 0.45 } }, // 5.97 / 7.82 / 34.4
+  { "shadedgpu.persp", { 7.0, 9.0, 0.35 } },  // 5.13 / 6.87 / 26.7
   { "iso.ortho", { 32, 47, 0.95 } },          // 24.0 / 35.9 / 72.8
   { "iso.persp", { 30, 44, 0.95 } },          // 22.3 / 33.4 / 71.8
-  { "average.ortho", { 0.6, 1.0, 0.002 } },   // 0.42 / 0.74 / 0
-  { "average.persp", { 0.55, 0.9, 0.002 } },  // 0.39 / 0.67 / 0
-  { "additive.ortho", { 1.9, 2.4, 0.001 } },  // 1.41 / 1.79 / 0 (max 5/255, about 0.7%)
-  { "additive.persp", { 1.9, 2.5, 0.001 } },  // 1.46 / 1.87 / 0 (max 5/255)
+  { "average.ortho", { 0.22, 0.58, 0.002 } }, // 0.16 / 0.43 / 0
+  { "average.persp", { 0.19, 0.52, 0.002 } }, // 0.14 / 0.39 / 0
+  { "additive.ortho", { 1.35, 1.85, 0.001 } }, // 1.01 / 1.39 / 0 (max 5/255, about 0.7%)
+  { "additive.persp", { 1.3, 1.75, 0.001 } },  // 0.96 / 1.31 / 0 (max 5/255)
 };
 
 void WritePNG(vtkImageData* image, const std::string& path)

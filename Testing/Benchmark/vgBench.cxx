@@ -964,7 +964,10 @@ int main(int argc, char* argv[])
   }
   else if (opt.Quick)
   {
-    opt.Size = std::min(opt.Size, 256);
+    // A few minutes: small images, 3 frames, a 96³ large volume, no shaded scene (its reference
+    // is the slowest to converge).
+    opt.Size = std::min(opt.Size, 160);
+    opt.Frames = std::min(opt.Frames, 3);
   }
 
   if (!opt.Report.empty())
@@ -1011,7 +1014,7 @@ int main(int argc, char* argv[])
     ch2->Update();
     aal->SetFileName(opt.AAL.c_str());
     aal->Update();
-    const int n = opt.Quick ? 128 : 320;
+    const int n = opt.Quick ? 96 : 320;
     big->SetDimensions(n, n, n);
     big->Update();
     Scene skin{ "ch2 skin", ch2->GetOutput(), SkinNodes(), 1.0 };
@@ -1030,6 +1033,10 @@ int main(int argc, char* argv[])
     Scene large{ "ML" + std::to_string(n) + " composite", big->GetOutput(), MarschnerLobbNodes(),
       2.0 / n * 4 };
     scenes = { skin, bone, shaded, mip, mlComposite, mlIso, labels, large };
+    if (opt.Quick)
+    {
+      scenes.erase(scenes.begin() + 2);
+    }
   }
 
   Bench bench(opt);

@@ -61,3 +61,15 @@ endif ()
 
 vg_add_python_test(VG.Python.Render TestVGPythonRender.py BASELINE "RayCastSlice_ortho_linear.png")
 vg_add_python_test(VG.Python.Splat TestVGPythonSplat.py BASELINE "Splat_ewa_ortho_composite.png")
+
+# The ParaView GUI finds and loads the plugin from PV_PLUGIN_PATH (what `./vg paraview` sets).
+find_program(VG_PARAVIEW_GUI NAMES paraview)
+if (VG_ENABLE_PLUGIN AND TARGET "${VG_PLUGIN_TARGET}" AND VG_PARAVIEW_GUI)
+  add_test(NAME VG.ParaView.GUI
+    COMMAND "${CMAKE_COMMAND}" -DPARAVIEW=${VG_PARAVIEW_GUI} -DPLUGIN_DIR=${VG_PLUGIN_DIR}
+      -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/TestVGParaViewGUI.py
+      -DRESULT=${CMAKE_BINARY_DIR}/Testing/Temporary/paraview-gui-result.txt
+      -P "${CMAKE_CURRENT_SOURCE_DIR}/RunParaViewGUI.cmake")
+  set_tests_properties(VG.ParaView.GUI PROPERTIES LABELS "python;render;plugin" TIMEOUT 400
+    ENVIRONMENT "PYTHONPATH=${VG_PYTHONPATH}")
+endif ()

@@ -12,6 +12,9 @@
 #include "vtkLight.h"
 #include "vtkLightCollection.h"
 #include "vtkMatrix4x4.h"
+#include "vtkObject.h"
+#include "vtkSetGet.h"
+#include "vtkTimerLog.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkRayCastImageDisplayHelper.h"
@@ -116,6 +119,37 @@ void PrepareOutputImage(
   out->GetPointData()->AddArray(z);
   pixels = rgba;
   depth = z;
+}
+
+int RenderToImage(vtkObject* mapper, vtkImageData* out, int width, int height,
+  const std::function<bool(float* rgba, float* depth)>& render, double& seconds)
+{
+  if (!out)
+  {
+    vtkErrorWithObjectMacro(mapper, "RenderToImage needs an output vtkImageData.");
+    return 0;
+  }
+  if (width < 1 || height < 1)
+  {
+    vtkErrorWithObjectMacro(
+      mapper, "RenderToImage needs a positive size, not " << width << " x " << height << ".");
+    return 0;
+  }
+  vtkFloatArray* pixels = nullptr;
+  vtkFloatArray* depth = nullptr;
+  PrepareOutputImage(out, width, height, pixels, depth);
+  vtkNew<vtkTimerLog> timer;
+  timer->StartTimer();
+  const bool ok = render(pixels->GetPointer(0), depth->GetPointer(0));
+  timer->StopTimer();
+  seconds = timer->GetElapsedTime();
+  if (!ok)
+  {
+    pixels->FillValue(0.0f); // a failed frame is transparent, never partial
+    depth->FillValue(1.0f);
+    return 0;
+  }
+  return 1;
 }
 
 void DisplayImage(vtkRayCastImageDisplayHelper* helper, vtkRenderer* ren, vtkVolume* vol,

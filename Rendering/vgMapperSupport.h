@@ -12,10 +12,12 @@
 
 #include <glm/glm.hpp>
 
+#include <functional>
 #include <string>
 #include <vector>
 
 class vtkCamera;
+class vtkObject;
 class vtkDataArray;
 class vtkFloatArray;
 class vtkImageData;
@@ -48,6 +50,14 @@ std::string IndexToWorld(vtkVolume* volume, vtkImageData* image, glm::dmat4& ind
 /// "Depth" array (all 1). The two arrays are returned for filling.
 void PrepareOutputImage(
   vtkImageData* out, int width, int height, vtkFloatArray*& pixels, vtkFloatArray*& depth);
+
+/**
+ * What every mapper's RenderToImage does around its own renderer: checks `out` and the size
+ * (errors reported on `mapper`), prepares the output image, times render(rgba, depth) into
+ * `seconds`, and leaves a transparent image (depth 1) when it fails. Returns 1 or 0.
+ */
+int RenderToImage(vtkObject* mapper, vtkImageData* out, int width, int height,
+  const std::function<bool(float* rgba, float* depth)>& render, double& seconds);
 
 /**
  * Draws a premultiplied float RGBA image of size[0] x size[1] (rounded to 8 bits into display)

@@ -583,35 +583,14 @@ bool vtkVGRayCastMapper::UpdateAlphaTable(
 int vtkVGRayCastMapper::RenderToImage(
   vtkRenderer* ren, vtkVolume* vol, int width, int height, vtkImageData* out)
 {
-  if (!out)
-  {
-    vtkErrorMacro("RenderToImage needs an output vtkImageData.");
-    return 0;
-  }
-  if (width < 1 || height < 1)
-  {
-    vtkErrorMacro("RenderToImage needs a positive size, not " << width << " x " << height << ".");
-    return 0;
-  }
-  vtkFloatArray* pixels = nullptr;
-  vtkFloatArray* depth = nullptr;
-  vgmapper::PrepareOutputImage(out, width, height, pixels, depth);
-
-  vtkNew<vtkTimerLog> timer;
-  timer->StartTimer();
   this->LastSampleCount = 0;
-  const bool ok = this->CastRays(ren, vol, width, height,
-    static_cast<double>(width) / static_cast<double>(height), pixels->GetPointer(0),
-    depth->GetPointer(0), nullptr);
-  timer->StopTimer();
-  this->LastRenderTimeInSeconds = timer->GetElapsedTime();
-  if (!ok)
-  {
-    pixels->FillValue(0.0f); // a failed frame is transparent, never partial
-    depth->FillValue(1.0f);
-    return 0;
-  }
-  return 1;
+  return vgmapper::RenderToImage(this, out, width, height,
+    [&](float* rgba, float* depth)
+    {
+      return this->CastRays(ren, vol, width, height,
+        static_cast<double>(width) / static_cast<double>(height), rgba, depth, nullptr);
+    },
+    this->LastRenderTimeInSeconds);
 }
 
 //------------------------------------------------------------------------------

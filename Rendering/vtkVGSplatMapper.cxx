@@ -273,35 +273,15 @@ bool vtkVGSplatMapper::SplatImage(
 int vtkVGSplatMapper::RenderToImage(
   vtkRenderer* ren, vtkVolume* vol, int width, int height, vtkImageData* out)
 {
-  if (!out)
-  {
-    vtkErrorMacro("RenderToImage needs an output vtkImageData.");
-    return 0;
-  }
-  if (width < 1 || height < 1)
-  {
-    vtkErrorMacro("RenderToImage needs a positive size, not " << width << " x " << height << ".");
-    return 0;
-  }
-  vtkFloatArray* pixels = nullptr;
-  vtkFloatArray* depth = nullptr;
-  vgmapper::PrepareOutputImage(out, width, height, pixels, depth);
-  vtkNew<vtkTimerLog> timer;
-  timer->StartTimer();
   this->LastSampleCount = this->LastSkippedSplatCount = this->LastVisibleSplatCount = 0;
   this->LastFragmentCount = 0;
-  const bool ok = this->SplatImage(ren, vol, width, height,
-    static_cast<double>(width) / static_cast<double>(height), pixels->GetPointer(0),
-    depth->GetPointer(0));
-  timer->StopTimer();
-  this->LastRenderTimeInSeconds = timer->GetElapsedTime();
-  if (!ok)
-  {
-    pixels->FillValue(0.0f); // a failed frame is transparent, never partial
-    depth->FillValue(1.0f);
-    return 0;
-  }
-  return 1;
+  return vgmapper::RenderToImage(this, out, width, height,
+    [&](float* rgba, float* depth)
+    {
+      return this->SplatImage(ren, vol, width, height,
+        static_cast<double>(width) / static_cast<double>(height), rgba, depth);
+    },
+    this->LastRenderTimeInSeconds);
 }
 
 //------------------------------------------------------------------------------

@@ -94,6 +94,25 @@ else:
     expect(testing.RegressionTest(producer, 0.05) == vtkTesting.PASSED,
            "matches the C++ slice test's baseline")
 
+# The metrics from Python: the image against itself, and against the reference renderer's
+# image of the same scene (the ray caster at 0.4 voxel is within 1/255 RMS of it, see
+# VG.ReferenceMapper), and the 8-bit image's rounding (at most 0.5/255).
+metrics = vg.vtkVGImageMetrics()
+expect(metrics.Compare(out, out) and metrics.GetRMSE() == 0 and metrics.GetSSIM() > 0.999999,
+       "vtkVGImageMetrics: an image against itself has no error")
+reference = vg.vtkVGReferenceMapper()
+reference.SetInputConnection(source.GetOutputPort())
+volume.SetMapper(reference)
+converged = vtkImageData()
+expect(reference.RenderToImage(renderer, volume, 200, 160, converged) == 1
+       and reference.GetLastUnconvergedPixelCount() == 0, "the reference renders and converges")
+volume.SetMapper(mapper)
+expect(metrics.Compare(converged, out) and 0 < metrics.GetRMSE() < 1.0 / 255,
+       "ray caster against the reference from Python: RMSE %.3f/255, max %.2f/255, SSIM %.5f"
+       % (255 * metrics.GetRMSE(), 255 * metrics.GetMaxAbsError(), metrics.GetSSIM()))
+expect(metrics.Compare(out, image) and metrics.GetMaxAbsError() <= 0.5 / 255 + 1e-6,
+       "float against 8-bit: max %.3f/255" % (255 * metrics.GetMaxAbsError()))
+
 # The window path draws something (the display helper comes from vtkRenderingVolumeOpenGL2,
 # which `import volumegraphics` loads).
 window = vtkRenderWindow()

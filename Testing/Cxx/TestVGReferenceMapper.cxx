@@ -2,8 +2,8 @@
 // must itself be right. Guards against: a reference that does not converge (pixels left
 // unconverged, or a tighter tolerance moving the image), a wrong optical model (closed-form
 // answers for a constant box and a linear ramp, composite and X-ray, trilinear and nearest),
-// inexact extremum/iso solvers (the ray caster at fine steps must approach it from its own
-// side), and bad input that would crash or silently render.
+// inexact extremum/iso solvers, the ray caster losing its second-order convergence towards it,
+// and bad input that would crash or silently render.
 #include "vtkVGImageMetrics.h"
 #include "vtkVGMarschnerLobbSource.h"
 #include "vtkVGRayCastMapper.h"
@@ -212,11 +212,14 @@ void MarschnerLobb()
     caster->RenderToImage(ren, volume, size, size, image);
     metrics->Compare(ref, image);
     const double rmse = metrics->GetRMSE();
-    Expect(rmse < previous, "ray caster at " + std::to_string(fraction) + " voxel: RMSE " +
-        std::to_string(rmse * 255) + "/255 (decreasing)");
+    // The midpoint rule is second order: a 4× smaller step cuts the error about 16× (measured
+    // 15 and 17 here); sampling each step at its start (first order) cut it only 4×.
+    Expect(fraction == 1.0 ? rmse < 1.0 / 255 : rmse < previous / 10,
+      "ray caster at " + std::to_string(fraction) + " voxel: RMSE " + std::to_string(rmse * 255) +
+        "/255" + (fraction == 1.0 ? "" : " (at least 10× below the 4× larger step)"));
     previous = rmse;
   }
-  Expect(previous < 0.2 / 255, "ray caster at 1/16 voxel is within 0.2/255 RMS of the reference");
+  Expect(previous < 0.01 / 255, "ray caster at 1/16 voxel is within 0.01/255 RMS of the reference");
 
   // MIP: the exact extremum is never below a sampled one (red rises with the value in this
   // transfer function above 0.5, and the maximum along most rays is above 0.5).

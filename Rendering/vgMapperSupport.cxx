@@ -4,6 +4,7 @@
 #include "vtkArrayDispatch.h"
 #include "vtkSMPTools.h"
 
+#include "vtkAlgorithm.h"
 #include "vtkCamera.h"
 #include "vtkContourValues.h"
 #include "vtkDataArray.h"
@@ -45,8 +46,19 @@ glm::dmat4 ToGlm(const vtkMatrix4x4* m)
   return g;
 }
 
-std::string CheckImageInput(vtkVolumeMapper* mapper, vtkImageData*& image, vtkDataArray*& scalars)
+std::string CheckImageInput(vtkVolumeMapper* mapper, vtkRenderer* ren, vtkVolume* vol,
+  vtkImageData*& image, vtkDataArray*& scalars)
 {
+  image = nullptr;
+  scalars = nullptr;
+  if (!ren || !vol)
+  {
+    return "RenderToImage/Render needs a renderer and a volume.";
+  }
+  if (vtkAlgorithm* producer = mapper->GetInputAlgorithm())
+  {
+    producer->Update(); // RenderToImage may run before any pipeline update
+  }
   std::ostringstream error;
   vtkDataSet* inputData = mapper->GetInput();
   if (!inputData)

@@ -35,10 +35,13 @@ namespace vgmapper
 glm::dmat4 ToGlm(const vtkMatrix4x4* m);
 
 /**
- * The mapper's input as image data with point scalars of as many tuples as points. Returns an
- * empty string and sets image and scalars, or the sentence to report with vtkErrorMacro.
+ * The checks every mapper makes before a frame: a renderer and a volume, and the mapper's input
+ * (its producer updated first, so RenderToImage works before any pipeline update) as non-empty
+ * image data with point scalars of as many tuples as points. Returns an empty string and sets
+ * image and scalars, or the sentence to report with vtkErrorMacro.
  */
-std::string CheckImageInput(vtkVolumeMapper* mapper, vtkImageData*& image, vtkDataArray*& scalars);
+std::string CheckImageInput(vtkVolumeMapper* mapper, vtkRenderer* ren, vtkVolume* vol,
+  vtkImageData*& image, vtkDataArray*& scalars);
 
 /**
  * Index → world: the vtkVolume's matrix after the image's origin, direction and spacing. Returns

@@ -246,14 +246,9 @@ vtkVGRayCastMapper::~vtkVGRayCastMapper()
 bool vtkVGRayCastMapper::CastRays(vtkRenderer* ren, vtkVolume* vol, int width, int height,
   double aspect, float* rgba, float* depth, const float* depthLimit)
 {
-  if (!ren || !vol)
-  {
-    vtkErrorMacro("RenderToImage/Render needs a renderer and a volume.");
-    return false;
-  }
   vtkImageData* input = nullptr;
   vtkDataArray* scalars = nullptr;
-  const std::string inputError = vgmapper::CheckImageInput(this, input, scalars);
+  const std::string inputError = vgmapper::CheckImageInput(this, ren, vol, input, scalars);
   if (!inputError.empty())
   {
     vtkErrorMacro(<< inputError);

@@ -138,14 +138,9 @@ vtkVGReferenceMapper::~vtkVGReferenceMapper() = default;
 bool vtkVGReferenceMapper::Cast(
   vtkRenderer* ren, vtkVolume* vol, int width, int height, float* rgba, float* depth)
 {
-  if (!ren || !vol)
-  {
-    vtkErrorMacro("RenderToImage needs a renderer and a volume.");
-    return false;
-  }
   vtkImageData* input = nullptr;
   vtkDataArray* scalars = nullptr;
-  const std::string inputError = vgmapper::CheckImageInput(this, input, scalars);
+  const std::string inputError = vgmapper::CheckImageInput(this, ren, vol, input, scalars);
   if (!inputError.empty())
   {
     vtkErrorMacro(<< inputError);

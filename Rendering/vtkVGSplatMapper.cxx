@@ -106,18 +106,9 @@ vtkVGSplatMapper::~vtkVGSplatMapper()
 bool vtkVGSplatMapper::SplatImage(
   vtkRenderer* ren, vtkVolume* vol, int width, int height, double aspect, float* rgba, float* depth)
 {
-  if (!ren || !vol)
-  {
-    vtkErrorMacro("RenderToImage/Render needs a renderer and a volume.");
-    return false;
-  }
-  if (vtkAlgorithm* producer = this->GetInputAlgorithm())
-  {
-    producer->Update(); // RenderToImage may run before any pipeline update
-  }
   vtkImageData* input = nullptr;
   vtkDataArray* scalars = nullptr;
-  const std::string inputError = vgmapper::CheckImageInput(this, input, scalars);
+  const std::string inputError = vgmapper::CheckImageInput(this, ren, vol, input, scalars);
   if (!inputError.empty())
   {
     vtkErrorMacro(<< inputError);

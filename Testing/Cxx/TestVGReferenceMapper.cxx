@@ -258,6 +258,32 @@ void MarschnerLobb()
       ", same-surface depth RMS " + std::to_string(metrics->GetSameSurfaceDepthRMS()) + " voxels");
 }
 
+// Every mapper updates its producer before a frame, so RenderToImage works on a pipeline that
+// was never updated (the shared input check does it; it once lived in the splatter only).
+void UnupdatedPipeline()
+{
+  vtkNew<vtkRenderer> ren;
+  vgtest::ObliqueCamera(ren, true);
+  vtkNew<vtkVolume> volume;
+  volume->SetProperty(vgtest::MarschnerLobbProperty(true));
+  vtkNew<vtkVGRayCastMapper> caster;
+  vtkNew<vtkVGReferenceMapper> reference;
+  vtkVolumeMapper* mappers[2] = { caster, reference };
+  for (vtkVolumeMapper* mapper : mappers)
+  {
+    vtkNew<vtkVGMarschnerLobbSource> source; // not updated
+    source->SetDimensions(9, 9, 9);
+    mapper->SetInputConnection(source->GetOutputPort());
+    volume->SetMapper(mapper);
+    vtkNew<vtkImageData> out;
+    const int ok = mapper == caster.Get()
+      ? caster->RenderToImage(ren, volume, 16, 16, out)
+      : reference->RenderToImage(ren, volume, 16, 16, out);
+    Expect(ok == 1 && vgtest::MaxAbs(out) > 0,
+      std::string(mapper->GetClassName()) + " renders a pipeline that was never updated");
+  }
+}
+
 void BadInput()
 {
   vtkNew<vtkRenderer> ren;
@@ -295,6 +321,7 @@ int main()
   ConstantBox();
   Ramp();
   MarschnerLobb();
+  UnupdatedPipeline();
   BadInput();
   std::cout << (failures ? "FAILED" : "PASSED") << " (" << failures << " failures)\n";
   return failures ? 1 : 0;

@@ -13,13 +13,15 @@
 #include "vtkLight.h"
 #include "vtkLightCollection.h"
 #include "vtkMatrix4x4.h"
-#include "vtkObject.h"
-#include "vtkSetGet.h"
-#include "vtkTimerLog.h"
 #include "vtkNew.h"
+#include "vtkObject.h"
+#include "vtkPlane.h"
+#include "vtkPlaneCollection.h"
 #include "vtkPointData.h"
 #include "vtkRayCastImageDisplayHelper.h"
 #include "vtkRenderer.h"
+#include "vtkSetGet.h"
+#include "vtkTimerLog.h"
 #include "vtkVolume.h"
 #include "vtkVolumeMapper.h"
 #include "vtkVolumeProperty.h"
@@ -27,8 +29,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <type_traits>
 #include <sstream>
+#include <type_traits>
 
 namespace vgmapper
 {
@@ -162,6 +164,54 @@ int RenderToImage(vtkObject* mapper, vtkImageData* out, int width, int height,
     return 0;
   }
   return 1;
+}
+
+void RenderInViewport(vtkObject* mapper, vtkRayCastImageDisplayHelper* helper, vtkRenderer* ren,
+  vtkVolume* vol, std::vector<float>& image, std::vector<unsigned char>& display,
+  const std::function<bool(const int size[2], const int origin[2], float* rgba)>& render,
+  double& seconds)
+{
+  if (!helper)
+  {
+    vtkErrorWithObjectMacro(mapper,
+      "No vtkRayCastImageDisplayHelper implementation is available (is "
+      "VTK::RenderingVolumeOpenGL2 loaded?).");
+    return;
+  }
+  int size[2], origin[2];
+  ren->GetTiledSizeAndOrigin(&size[0], &size[1], &origin[0], &origin[1]);
+  if (size[0] < 1 || size[1] < 1)
+  {
+    return;
+  }
+  image.assign(4 * static_cast<std::size_t>(size[0]) * size[1], 0.0f);
+  vtkNew<vtkTimerLog> timer;
+  timer->StartTimer();
+  const bool ok = render(size, origin, image.data());
+  timer->StopTimer();
+  seconds = timer->GetElapsedTime();
+  if (ok)
+  {
+    DisplayImage(helper, ren, vol, size, image, display);
+  }
+}
+
+std::vector<glm::dvec4> ClipPlanes(vtkPlaneCollection* planes)
+{
+  std::vector<glm::dvec4> result;
+  if (!planes)
+  {
+    return result;
+  }
+  vtkCollectionSimpleIterator it;
+  planes->InitTraversal(it);
+  while (vtkPlane* plane = planes->GetNextPlane(it))
+  {
+    const double* n = plane->GetNormal();
+    const double* o = plane->GetOrigin();
+    result.emplace_back(n[0], n[1], n[2], -(n[0] * o[0] + n[1] * o[1] + n[2] * o[2]));
+  }
+  return result;
 }
 
 void DisplayImage(vtkRayCastImageDisplayHelper* helper, vtkRenderer* ren, vtkVolume* vol,

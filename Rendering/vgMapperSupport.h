@@ -18,6 +18,7 @@
 
 class vtkCamera;
 class vtkObject;
+class vtkPlaneCollection;
 class vtkDataArray;
 class vtkFloatArray;
 class vtkImageData;
@@ -61,6 +62,21 @@ void PrepareOutputImage(
  */
 int RenderToImage(vtkObject* mapper, vtkImageData* out, int width, int height,
   const std::function<bool(float* rgba, float* depth)>& render, double& seconds);
+
+/**
+ * What every mapper's Render() does around its own renderer: the display helper must exist
+ * (else an error on `mapper`), the image covers the renderer's tiled viewport, render(size,
+ * origin, rgba) fills it (timed into `seconds`), and a successful frame is drawn with
+ * DisplayImage; a failed one draws nothing rather than a partial volume.
+ */
+void RenderInViewport(vtkObject* mapper, vtkRayCastImageDisplayHelper* helper, vtkRenderer* ren,
+  vtkVolume* vol, std::vector<float>& image, std::vector<unsigned char>& display,
+  const std::function<bool(const int size[2], const int origin[2], float* rgba)>& render,
+  double& seconds);
+
+/// The mapper's clipping planes as (n, d), keeping the half-space n·x + d >= 0, i.e.
+/// normal·(x - origin) >= 0 as for VTK's mappers. Empty for no collection.
+std::vector<glm::dvec4> ClipPlanes(vtkPlaneCollection* planes);
 
 /**
  * Draws a premultiplied float RGBA image of size[0] x size[1] (rounded to 8 bits into display)

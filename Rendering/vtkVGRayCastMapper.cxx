@@ -371,19 +371,8 @@ bool vtkVGRayCastMapper::CastRays(vtkRenderer* ren, vtkVolume* vol, int width, i
       frame.Geometry.CropFlags = this->CroppingRegionFlags;
     }
   }
-  if (this->ClippingPlanes)
-  {
-    // vtkPlane: the half-space normal·(x - origin) >= 0 is kept, as for VTK's mappers.
-    vtkCollectionSimpleIterator it;
-    this->ClippingPlanes->InitTraversal(it);
-    while (vtkPlane* plane = this->ClippingPlanes->GetNextPlane(it))
-    {
-      const double* n = plane->GetNormal();
-      const double* o = plane->GetOrigin();
-      frame.Geometry.ClipPlanes.emplace_back(
-        n[0], n[1], n[2], -(n[0] * o[0] + n[1] * o[1] + n[2] * o[2]));
-    }
-  }
+  // vtkPlane: the half-space normal·(x - origin) >= 0 is kept, as for VTK's mappers.
+  frame.Geometry.ClipPlanes = vgmapper::ClipPlanes(this->ClippingPlanes);
 
   // World-space sample distance; 0 means half the smallest world-space voxel edge.
   double ds = this->SampleDistance;
@@ -579,7 +568,8 @@ int vtkVGRayCastMapper::RenderToImage(
   vtkRenderer* ren, vtkVolume* vol, int width, int height, vtkImageData* out)
 {
   this->LastSampleCount = 0;
-  return vgmapper::RenderToImage(this, out, width, height,
+  return vgmapper::RenderToImage(
+    this, out, width, height,
     [&](float* rgba, float* depth)
     {
       return this->CastRays(ren, vol, width, height,
@@ -591,42 +581,25 @@ int vtkVGRayCastMapper::RenderToImage(
 //------------------------------------------------------------------------------
 void vtkVGRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 {
-  if (!this->ImageDisplayHelper)
-  {
-    vtkErrorMacro("No vtkRayCastImageDisplayHelper implementation is available (is "
-                  "VTK::RenderingVolumeOpenGL2 loaded?).");
-    return;
-  }
-  int size[2], origin[2];
-  ren->GetTiledSizeAndOrigin(&size[0], &size[1], &origin[0], &origin[1]);
-  if (size[0] < 1 || size[1] < 1)
-  {
-    return;
-  }
-  Internals& in = *this->Internal;
-  const std::size_t pixels = static_cast<std::size_t>(size[0]) * size[1];
-  in.Image.assign(4 * pixels, 0.0f);
-  vtkNew<vtkTimerLog> timer;
-  timer->StartTimer();
   this->LastSampleCount = 0;
-  // Opaque geometry is drawn before volumes: its depth buffer stops the rays (intermixing).
-  in.DepthBuffer.resize(pixels);
-  const float* depthLimit = nullptr;
-  if (ren->GetRenderWindow() &&
-    ren->GetRenderWindow()->GetZbufferData(origin[0], origin[1], origin[0] + size[0] - 1,
-      origin[1] + size[1] - 1, in.DepthBuffer.data()) == VTK_OK)
-  {
-    depthLimit = in.DepthBuffer.data();
-  }
-  const bool ok = this->CastRays(
-    ren, vol, size[0], size[1], ren->GetTiledAspectRatio(), in.Image.data(), nullptr, depthLimit);
-  timer->StopTimer();
-  this->LastRenderTimeInSeconds = timer->GetElapsedTime();
-  if (!ok)
-  {
-    return; // nothing drawn: the frame shows no volume rather than a partial one
-  }
-  vgmapper::DisplayImage(this->ImageDisplayHelper, ren, vol, size, in.Image, in.Display);
+  Internals& in = *this->Internal;
+  vgmapper::RenderInViewport(
+    this, this->ImageDisplayHelper, ren, vol, in.Image, in.Display,
+    [&](const int size[2], const int origin[2], float* rgba)
+    {
+      // Opaque geometry is drawn before volumes: its depth buffer stops the rays (intermixing).
+      in.DepthBuffer.resize(static_cast<std::size_t>(size[0]) * size[1]);
+      const float* depthLimit = nullptr;
+      if (ren->GetRenderWindow() &&
+        ren->GetRenderWindow()->GetZbufferData(origin[0], origin[1], origin[0] + size[0] - 1,
+          origin[1] + size[1] - 1, in.DepthBuffer.data()) == VTK_OK)
+      {
+        depthLimit = in.DepthBuffer.data();
+      }
+      return this->CastRays(
+        ren, vol, size[0], size[1], ren->GetTiledAspectRatio(), rgba, nullptr, depthLimit);
+    },
+    this->LastRenderTimeInSeconds);
 }
 
 //------------------------------------------------------------------------------

@@ -199,18 +199,8 @@ bool vtkVGReferenceMapper::Cast(
   {
     smallestSpacing = glm::length(glm::dvec3(indexToWorldG[0]));
   }
-  if (this->ClippingPlanes)
-  {
-    vtkCollectionSimpleIterator it;
-    this->ClippingPlanes->InitTraversal(it);
-    while (vtkPlane* plane = this->ClippingPlanes->GetNextPlane(it))
-    {
-      const double* n = plane->GetNormal();
-      const double* o = plane->GetOrigin();
-      frame.Geometry.ClipPlanes.emplace_back(
-        n[0], n[1], n[2], -(n[0] * o[0] + n[1] * o[1] + n[2] * o[2]));
-    }
-  }
+  // vtkPlane: the half-space normal·(x - origin) >= 0 is kept, as for VTK's mappers.
+  frame.Geometry.ClipPlanes = vgmapper::ClipPlanes(this->ClippingPlanes);
 
   double range[2];
   vgmapper::RangeCache().Get(scalars, 0, this->NumberOfThreads, range);
@@ -295,7 +285,8 @@ int vtkVGReferenceMapper::RenderToImage(
   this->LastSampleCount = 0;
   this->LastUnconvergedPixelCount = 0;
   this->LastMaxRefinementsUsed = 0;
-  return vgmapper::RenderToImage(this, out, width, height,
+  return vgmapper::RenderToImage(
+    this, out, width, height,
     [&](float* rgba, float* depth) { return this->Cast(ren, vol, width, height, rgba, depth); },
     this->LastRenderTimeInSeconds);
 }

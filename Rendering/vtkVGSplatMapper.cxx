@@ -266,7 +266,8 @@ int vtkVGSplatMapper::RenderToImage(
 {
   this->LastSampleCount = this->LastSkippedSplatCount = this->LastVisibleSplatCount = 0;
   this->LastFragmentCount = 0;
-  return vgmapper::RenderToImage(this, out, width, height,
+  return vgmapper::RenderToImage(
+    this, out, width, height,
     [&](float* rgba, float* depth)
     {
       return this->SplatImage(ren, vol, width, height,
@@ -278,32 +279,16 @@ int vtkVGSplatMapper::RenderToImage(
 //------------------------------------------------------------------------------
 void vtkVGSplatMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 {
-  if (!this->ImageDisplayHelper)
-  {
-    vtkErrorMacro("No vtkRayCastImageDisplayHelper implementation is available (is "
-                  "VTK::RenderingVolumeOpenGL2 loaded?).");
-    return;
-  }
-  int size[2], origin[2];
-  ren->GetTiledSizeAndOrigin(&size[0], &size[1], &origin[0], &origin[1]);
-  if (size[0] < 1 || size[1] < 1)
-  {
-    return;
-  }
-  Internals& in = *this->Internal;
-  in.Image.assign(4 * static_cast<std::size_t>(size[0]) * size[1], 0.0f);
-  vtkNew<vtkTimerLog> timer;
-  timer->StartTimer();
   this->LastSampleCount = this->LastSkippedSplatCount = this->LastVisibleSplatCount = 0;
   this->LastFragmentCount = 0;
-  const bool ok = this->SplatImage(
-    ren, vol, size[0], size[1], ren->GetTiledAspectRatio(), in.Image.data(), nullptr);
-  timer->StopTimer();
-  this->LastRenderTimeInSeconds = timer->GetElapsedTime();
-  if (ok)
-  {
-    vgmapper::DisplayImage(this->ImageDisplayHelper, ren, vol, size, in.Image, in.Display);
-  }
+  Internals& in = *this->Internal;
+  vgmapper::RenderInViewport(
+    this, this->ImageDisplayHelper, ren, vol, in.Image, in.Display,
+    [&](const int size[2], const int*, float* rgba) {
+      return this->SplatImage(
+        ren, vol, size[0], size[1], ren->GetTiledAspectRatio(), rgba, nullptr);
+    },
+    this->LastRenderTimeInSeconds);
 }
 
 //------------------------------------------------------------------------------

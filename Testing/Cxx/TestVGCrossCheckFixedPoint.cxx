@@ -77,13 +77,8 @@ int main(int argc, char* argv[])
   vtkNew<vtkVolume> volume;
   volume->SetProperty(property);
   vtkNew<vtkRenderer> renderer;
-  renderer->SetBackground(0, 0, 0);
   renderer->AddVolume(volume);
-  vtkNew<vtkRenderWindow> window;
-  window->SetSize(w, h);
-  window->SetMultiSamples(0);
-  window->OffScreenRenderingOn();
-  window->AddRenderer(renderer);
+  auto window = vgtest::OffscreenWindow(renderer, w, h);
   vgtest::ObliqueCamera(renderer, parallel);
   renderer->ResetCameraClippingRange();
 

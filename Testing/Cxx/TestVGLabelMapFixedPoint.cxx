@@ -195,13 +195,8 @@ int main(int argc, char* argv[])
   volume->SetMapper(mapper);
   volume->SetProperty(property);
   vtkNew<vtkRenderer> renderer;
-  renderer->SetBackground(0, 0, 0);
   renderer->AddVolume(volume);
-  vtkNew<vtkRenderWindow> window;
-  window->SetSize(320, 280);
-  window->SetMultiSamples(0);
-  window->OffScreenRenderingOn();
-  window->AddRenderer(renderer);
+  auto window = vgtest::OffscreenWindow(renderer, 320, 280);
 
   // From the left, in front and above (index i runs left to right, j back to front, k up).
   double bounds[6];

@@ -6,6 +6,8 @@
 // volume in front blending over the polygon's colour.
 #include "vtkVGRayCastMapper.h"
 
+#include "vgTestCompare.h"
+
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
@@ -156,11 +158,7 @@ int main()
   actor->GetProperty()->SetColor(0, 0, 1);
   actor->GetProperty()->LightingOff();
   renderer->AddActor(actor);
-  vtkNew<vtkRenderWindow> window;
-  window->SetSize(21, 21);
-  window->SetMultiSamples(0);
-  window->OffScreenRenderingOn();
-  window->AddRenderer(renderer);
+  auto window = vgtest::OffscreenWindow(renderer, 21, 21);
   window->Render();
   vtkNew<vtkWindowToImageFilter> grab;
   grab->SetInput(window);

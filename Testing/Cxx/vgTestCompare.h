@@ -11,6 +11,7 @@
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkWindowToImageFilter.h"
@@ -102,6 +103,19 @@ inline vtkSmartPointer<vtkImageData> AsDisplayed(vtkImageData* rgb8)
     }
   }
   return out;
+}
+
+/// An offscreen window of w x h pixels without multisampling (so captures compare pixel for
+/// pixel), showing `renderer` with a black background.
+inline vtkSmartPointer<vtkRenderWindow> OffscreenWindow(vtkRenderer* renderer, int w, int h)
+{
+  auto window = vtkSmartPointer<vtkRenderWindow>::New();
+  renderer->SetBackground(0, 0, 0);
+  window->SetSize(w, h);
+  window->SetMultiSamples(0);
+  window->OffScreenRenderingOn();
+  window->AddRenderer(renderer);
+  return window;
 }
 
 inline vtkSmartPointer<vtkImageData> Capture(vtkRenderWindow* window)

@@ -19,6 +19,7 @@
 #include "vtkUnsignedCharArray.h"
 #include "vtkVolumeProperty.h"
 
+#include "vgTestScenes.h"
 #include "vgTestUtilities.h"
 
 #include <cstdlib>
@@ -32,29 +33,6 @@ void Expect(bool ok, const std::string& what)
 {
   std::cout << (ok ? "ok: " : "FAILED: ") << what << "\n";
   failures += ok ? 0 : 1;
-}
-
-vtkSmartPointer<vtkImageData> Cube(int n, double value)
-{
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(n, n, n);
-  image->AllocateScalars(VTK_FLOAT, 1);
-  vtkFloatArray::SafeDownCast(image->GetPointData()->GetScalars())->FillValue(value);
-  return image;
-}
-
-vtkSmartPointer<vtkVolumeProperty> WhiteProperty()
-{
-  vtkNew<vtkColorTransferFunction> color;
-  color->AddRGBPoint(0, 1, 1, 1);
-  color->AddRGBPoint(1, 1, 1, 1);
-  vtkNew<vtkPiecewiseFunction> opacity;
-  opacity->AddPoint(0, 0.5);
-  opacity->AddPoint(1, 0.5);
-  auto property = vtkSmartPointer<vtkVolumeProperty>::New();
-  property->SetColor(color);
-  property->SetScalarOpacity(opacity);
-  return property;
 }
 
 // The refusal contract: an error mentioning `part`, no RGBA output.
@@ -85,10 +63,10 @@ void ExpectRefused(vtkImageData* input, vtkVolumeProperty* property, const std::
 void TestAbort()
 {
   // 128^3 voxels: 8 slabs of 16 slices (2^18 voxels each).
-  auto image = Cube(128, 0.5);
+  auto image = vgtest::FloatCube(128, 0.5);
   vtkNew<vtkVGClassifier> classifier;
   classifier->SetInputData(image);
-  classifier->SetVolumeProperty(WhiteProperty());
+  classifier->SetVolumeProperty(vgtest::WhiteRampProperty(0, 0.5, 1, 0.5, 1.0, false));
   classifier->SetNumberOfThreads(2);
   struct State
   {
@@ -137,67 +115,72 @@ void TestAbort()
 
 int main()
 {
-  ExpectRefused(Cube(4, 0.5), nullptr, "No vtkVolumeProperty", "no property");
-  ExpectRefused(Cube(4, 0.5), vtkSmartPointer<vtkVolumeProperty>::New(), "transfer function",
-    "property without transfer functions (placeholders)");
+  ExpectRefused(vgtest::FloatCube(4, 0.5), nullptr, "No vtkVolumeProperty", "no property");
+  ExpectRefused(vgtest::FloatCube(4, 0.5), vtkSmartPointer<vtkVolumeProperty>::New(),
+    "transfer function", "property without transfer functions (placeholders)");
   {
     auto property = vtkSmartPointer<vtkVolumeProperty>::New();
     vtkNew<vtkColorTransferFunction> color;
     color->AddRGBPoint(0, 1, 1, 1);
     property->SetColor(color);
-    ExpectRefused(Cube(4, 0.5), property, "scalar opacity", "colour but no opacity function");
+    ExpectRefused(
+      vgtest::FloatCube(4, 0.5), property, "scalar opacity", "colour but no opacity function");
   }
   {
-    auto property = WhiteProperty();
+    auto property = vgtest::WhiteRampProperty(0, 0.5, 1, 0.5, 1.0, false);
     vtkNew<vtkPiecewiseFunction> empty;
     property->SetScalarOpacity(empty);
-    ExpectRefused(Cube(4, 0.5), property, "no points", "empty opacity function");
+    ExpectRefused(vgtest::FloatCube(4, 0.5), property, "no points", "empty opacity function");
   }
   {
-    auto property = WhiteProperty();
+    auto property = vgtest::WhiteRampProperty(0, 0.5, 1, 0.5, 1.0, false);
     property->SetScalarOpacityUnitDistance(-1);
-    ExpectRefused(Cube(4, 0.5), property, "ScalarOpacityUnitDistance", "negative unit distance");
+    ExpectRefused(
+      vgtest::FloatCube(4, 0.5), property, "ScalarOpacityUnitDistance", "negative unit distance");
   }
   {
-    auto property = WhiteProperty();
+    auto property = vgtest::WhiteRampProperty(0, 0.5, 1, 0.5, 1.0, false);
     vtkNew<vtkPiecewiseFunction> empty;
     property->SetGradientOpacity(empty);
-    ExpectRefused(Cube(4, 0.5), property, "gradient opacity function has no points",
+    ExpectRefused(vgtest::FloatCube(4, 0.5), property, "gradient opacity function has no points",
       "empty gradient opacity function");
   }
   {
     vtkNew<vtkImageData> empty;
-    ExpectRefused(empty, WhiteProperty(), "empty", "empty image (no points)");
+    ExpectRefused(empty, vgtest::WhiteRampProperty(0, 0.5, 1, 0.5, 1.0, false), "empty",
+      "empty image (no points)");
   }
   {
     vtkNew<vtkImageData> noScalars;
     noScalars->SetDimensions(4, 4, 4);
-    ExpectRefused(noScalars, WhiteProperty(), "no scalars", "image without scalars");
+    ExpectRefused(noScalars, vgtest::WhiteRampProperty(0, 0.5, 1, 0.5, 1.0, false), "no scalars",
+      "image without scalars");
   }
   {
     vtkNew<vtkImageData> rgb;
     rgb->SetDimensions(4, 4, 4);
     rgb->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
-    ExpectRefused(rgb, WhiteProperty(), "3 components", "3-component scalars");
+    ExpectRefused(rgb, vgtest::WhiteRampProperty(0, 0.5, 1, 0.5, 1.0, false), "3 components",
+      "3-component scalars");
   }
   {
-    auto image = Cube(4, 0.5);
+    auto image = vgtest::FloatCube(4, 0.5);
     vtkNew<vtkStringArray> names;
     names->SetName("names");
     names->SetNumberOfValues(image->GetNumberOfPoints());
     image->GetPointData()->AddArray(names);
-    ExpectRefused(image, WhiteProperty(), "vtkStringArray", "a string array to process", "names",
-      vtkDataObject::FIELD_ASSOCIATION_POINTS);
+    ExpectRefused(image, vgtest::WhiteRampProperty(0, 0.5, 1, 0.5, 1.0, false), "vtkStringArray",
+      "a string array to process", "names", vtkDataObject::FIELD_ASSOCIATION_POINTS);
   }
   {
-    auto image = Cube(4, 0.5);
+    auto image = vgtest::FloatCube(4, 0.5);
     vtkNew<vtkFloatArray> cells;
     cells->SetName("cellValues");
     cells->SetNumberOfTuples(image->GetNumberOfCells());
     cells->FillValue(0.5f);
     image->GetCellData()->AddArray(cells);
-    ExpectRefused(image, WhiteProperty(), "not a point array", "a cell array to process",
-      "cellValues", vtkDataObject::FIELD_ASSOCIATION_CELLS);
+    ExpectRefused(image, vgtest::WhiteRampProperty(0, 0.5, 1, 0.5, 1.0, false), "not a point array",
+      "a cell array to process", "cellValues", vtkDataObject::FIELD_ASSOCIATION_CELLS);
   }
   {
     vtkNew<vtkVGClassifier> classifier;
@@ -214,8 +197,8 @@ int main()
     vtkNew<vgtest::MessageObserver> observer;
     classifier->AddObserver(vtkCommand::ErrorEvent, observer);
     classifier->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, observer);
-    auto property = WhiteProperty();
-    classifier->SetInputData(Cube(4, 0.5));
+    auto property = vgtest::WhiteRampProperty(0, 0.5, 1, 0.5, 1.0, false);
+    classifier->SetInputData(vgtest::FloatCube(4, 0.5));
     classifier->SetVolumeProperty(property);
     classifier->Update();
     const bool first =

@@ -18,6 +18,7 @@
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
+#include "vgTestScenes.h"
 #include "vgTestUtilities.h"
 
 #include <cmath>
@@ -34,29 +35,6 @@ void Expect(bool ok, const std::string& what)
   failures += ok ? 0 : 1;
 }
 
-vtkSmartPointer<vtkImageData> Cube(int n, double value)
-{
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(n, n, n);
-  image->AllocateScalars(VTK_FLOAT, 1);
-  vtkFloatArray::SafeDownCast(image->GetPointData()->GetScalars())->FillValue(value);
-  return image;
-}
-
-vtkSmartPointer<vtkVolumeProperty> WhiteProperty()
-{
-  vtkNew<vtkColorTransferFunction> color;
-  color->AddRGBPoint(0, 1, 1, 1);
-  color->AddRGBPoint(1, 1, 1, 1);
-  vtkNew<vtkPiecewiseFunction> opacity;
-  opacity->AddPoint(0, 0.0);
-  opacity->AddPoint(1, 0.5);
-  auto property = vtkSmartPointer<vtkVolumeProperty>::New();
-  property->SetColor(color);
-  property->SetScalarOpacity(opacity);
-  return property;
-}
-
 struct Scene
 {
   vtkNew<vtkVGRayCastMapper> Mapper;
@@ -66,7 +44,7 @@ struct Scene
   Scene()
   {
     this->Volume->SetMapper(this->Mapper);
-    this->Volume->SetProperty(WhiteProperty());
+    this->Volume->SetProperty(vgtest::WhiteRampProperty(0, 0.0, 1, 0.5, 1.0, false));
     this->Renderer->AddVolume(this->Volume);
     this->Mapper->AddObserver(vtkCommand::ErrorEvent, this->Observer);
     this->Mapper->SetSampleDistance(0.25);
@@ -130,13 +108,13 @@ int main()
   }
   {
     Scene scene;
-    scene.Mapper->SetInputData(Cube(5, 0.5));
+    scene.Mapper->SetInputData(vgtest::FloatCube(5, 0.5));
     scene.Volume->SetProperty(vtkSmartPointer<vtkVolumeProperty>::New());
     ExpectRefused(scene, "transfer function", "vtkVolumeProperty without transfer functions");
   }
   {
     Scene scene;
-    scene.Mapper->SetInputData(Cube(5, 0.5));
+    scene.Mapper->SetInputData(vgtest::FloatCube(5, 0.5));
     auto property = vtkSmartPointer<vtkVolumeProperty>::New();
     vtkNew<vtkColorTransferFunction> color;
     color->AddRGBPoint(0, 1, 1, 1);
@@ -146,8 +124,8 @@ int main()
   }
   {
     Scene scene;
-    scene.Mapper->SetInputData(Cube(5, 0.5));
-    auto property = WhiteProperty();
+    scene.Mapper->SetInputData(vgtest::FloatCube(5, 0.5));
+    auto property = vgtest::WhiteRampProperty(0, 0.0, 1, 0.5, 1.0, false);
     vtkNew<vtkPiecewiseFunction> empty;
     property->SetScalarOpacity(empty);
     scene.Volume->SetProperty(property);
@@ -155,14 +133,14 @@ int main()
   }
   {
     Scene scene;
-    auto flat = Cube(5, 0.5);
+    auto flat = vgtest::FloatCube(5, 0.5);
     flat->SetSpacing(1, 0, 1);
     scene.Mapper->SetInputData(flat);
     ExpectRefused(scene, "singular", "zero spacing");
   }
   {
     Scene scene;
-    scene.Mapper->SetInputData(Cube(5, 0.5));
+    scene.Mapper->SetInputData(vgtest::FloatCube(5, 0.5));
     scene.Mapper->SetBlendModeToSlice();
     ExpectRefused(scene, "is not supported", "a blend mode the mapper does not have (SLICE)");
   }
@@ -178,7 +156,7 @@ int main()
   {
     // NaN and ±Inf voxels are empty samples: the ray through them sees only the finite ones.
     Scene scene;
-    auto cube = Cube(5, 0.5);
+    auto cube = vgtest::FloatCube(5, 0.5);
     auto* values = vtkFloatArray::SafeDownCast(cube->GetPointData()->GetScalars());
     values->SetValue(0, std::numeric_limits<float>::quiet_NaN());
     values->SetValue(1, std::numeric_limits<float>::infinity());
@@ -200,7 +178,7 @@ int main()
     // A 1-voxel volume is a point: rays hit it with zero length, so the image is blank, with
     // no error.
     Scene scene;
-    scene.Mapper->SetInputData(Cube(1, 0.5));
+    scene.Mapper->SetInputData(vgtest::FloatCube(1, 0.5));
     vtkNew<vtkImageData> out;
     const int result = scene.Render(out);
     Expect(result == 1 && scene.Observer->Errors == 0 && vgtest::MaxAbs(out) == 0,
@@ -209,7 +187,7 @@ int main()
   {
     // A constant volume (zero scalar range) uses one table entry for every sample.
     Scene scene;
-    scene.Mapper->SetInputData(Cube(5, 1.0));
+    scene.Mapper->SetInputData(vgtest::FloatCube(5, 1.0));
     vtkNew<vtkImageData> out;
     const int result = scene.Render(out);
     Expect(result == 1 && scene.Observer->Errors == 0 && vgtest::MaxAbs(out) > 0.5,
@@ -218,7 +196,7 @@ int main()
   {
     // Camera inside the volume: rays start at the near plane, inside the box.
     Scene scene;
-    scene.Mapper->SetInputData(Cube(9, 1.0));
+    scene.Mapper->SetInputData(vgtest::FloatCube(9, 1.0));
     scene.Renderer->GetActiveCamera()->SetPosition(4, 4, 5);
     scene.Renderer->GetActiveCamera()->SetFocalPoint(4, 4, 0);
     scene.Renderer->GetActiveCamera()->SetClippingRange(0.1, 100);
@@ -235,8 +213,8 @@ int main()
     scene.Mapper->SetInputData(poly);
     vtkNew<vtkImageData> out;
     const int result = scene.Render(out);
-    Expect(result == 0 && scene.Observer->ErrorContains("vtkImageData") &&
-        vgtest::MaxAbs(out) == 0.0,
+    Expect(
+      result == 0 && scene.Observer->ErrorContains("vtkImageData") && vgtest::MaxAbs(out) == 0.0,
       "polydata input: refused with an error, blank image");
   }
 

@@ -13,9 +13,9 @@
 #include "vgTestUtilities.h"
 
 #include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
 #include "vtkCommand.h"
 #include "vtkContourValues.h"
-#include "vtkColorTransferFunction.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
@@ -66,23 +66,6 @@ void Centre(Mapper* mapper, vtkRenderer* ren, vtkVolume* volume, int size, doubl
   }
 }
 
-vtkSmartPointer<vtkVolumeProperty> WhiteProperty(
-  double x0, double a0, double x1, double a1, double unitDistance, bool linear)
-{
-  vtkNew<vtkColorTransferFunction> color;
-  color->AddRGBPoint(x0, 1, 1, 1);
-  color->AddRGBPoint(x1, 1, 1, 1);
-  vtkNew<vtkPiecewiseFunction> opacity;
-  opacity->AddPoint(x0, a0);
-  opacity->AddPoint(x1, a1);
-  auto property = vtkSmartPointer<vtkVolumeProperty>::New();
-  property->SetColor(color);
-  property->SetScalarOpacity(opacity);
-  property->SetScalarOpacityUnitDistance(unitDistance);
-  property->SetInterpolationType(linear ? VTK_LINEAR_INTERPOLATION : VTK_NEAREST_INTERPOLATION);
-  return property;
-}
-
 void ConstantBox()
 {
   // 11³ voxels of spacing 0.5: the chord along z through the centre is L = 5 world units.
@@ -100,7 +83,7 @@ void ConstantBox()
 
   // Composite: 1 - (1 - a)^(L/u), colour white.
   const double a = 0.2, u = 0.7, L = 5.0;
-  volume->SetProperty(WhiteProperty(0, a, 255, a, u, true));
+  volume->SetProperty(vgtest::WhiteRampProperty(0, a, 255, a, u, true));
   double rgba[4];
   Centre(mapper.Get(), ren, volume, 31, rgba);
   const double expected = 1 - std::pow(1 - a, L / u);
@@ -111,7 +94,7 @@ void ConstantBox()
 
   // X-ray: a constant field (zero range) normalises to 1, so the sum is a L / u.
   mapper->SetBlendMode(vtkVolumeMapper::ADDITIVE_BLEND);
-  volume->SetProperty(WhiteProperty(0, 0.05, 255, 0.05, u, true));
+  volume->SetProperty(vgtest::WhiteRampProperty(0, 0.05, 255, 0.05, u, true));
   Centre(mapper.Get(), ren, volume, 31, rgba);
   Expect(std::abs(rgba[0] - 0.05 * L / u) < 1e-6,
     "constant box X-ray " + std::to_string(rgba[0]) + " = a L / u " + std::to_string(0.05 * L / u));
@@ -138,7 +121,7 @@ void Ramp()
   double rgba[4];
 
   // Composite with a(s) = s / 400, u = 1: τ = ∫₀⁴⁰ -ln(1 - t/400) dt = 400 (0.9 ln 0.9) + 40.
-  volume->SetProperty(WhiteProperty(0, 0, 40, 0.1, 1, true));
+  volume->SetProperty(vgtest::WhiteRampProperty(0, 0, 40, 0.1, 1, true));
   Centre(mapper.Get(), ren, volume, 5, rgba);
   const double tau = 400 * 0.9 * std::log(0.9) + 40;
   const double composite = 1 - std::exp(-tau);
@@ -149,12 +132,12 @@ void Ramp()
 
   // X-ray with a(s) = s / 1600: ∫₀⁴⁰ (t/1600)(t/40) dt = 1/3.
   mapper->SetBlendMode(vtkVolumeMapper::ADDITIVE_BLEND);
-  volume->SetProperty(WhiteProperty(0, 0, 40, 0.025, 1, true));
+  volume->SetProperty(vgtest::WhiteRampProperty(0, 0, 40, 0.025, 1, true));
   Centre(mapper.Get(), ren, volume, 5, rgba);
   Expect(std::abs(rgba[0] - 1.0 / 3.0) < 1e-6, "ramp X-ray " + std::to_string(rgba[0]) + " = 1/3");
 
   // Nearest: value k on [k - 1/2, k + 1/2] ∩ [0, 40], so Σ_{k=1}^{39} k²/64000 + (1/2)(1/40).
-  volume->SetProperty(WhiteProperty(0, 0, 40, 0.025, 1, false));
+  volume->SetProperty(vgtest::WhiteRampProperty(0, 0, 40, 0.025, 1, false));
   Centre(mapper.Get(), ren, volume, 5, rgba);
   const double nearest = (39.0 * 40.0 * 79.0 / 6.0) / 64000.0 + 0.5 / 40.0;
   Expect(std::abs(rgba[0] - nearest) < 1e-7, // the output is float
@@ -162,10 +145,10 @@ void Ramp()
 
   // Average intensity: the length-weighted mean of a(s) ŝ, (1/40) · 1/3.
   mapper->SetBlendMode(vtkVolumeMapper::AVERAGE_INTENSITY_BLEND);
-  volume->SetProperty(WhiteProperty(0, 0, 40, 0.025, 1, true));
+  volume->SetProperty(vgtest::WhiteRampProperty(0, 0, 40, 0.025, 1, true));
   Centre(mapper.Get(), ren, volume, 5, rgba);
-  Expect(std::abs(rgba[0] - 1.0 / 120.0) < 1e-6,
-    "ramp average " + std::to_string(rgba[0]) + " = 1/120");
+  Expect(
+    std::abs(rgba[0] - 1.0 / 120.0) < 1e-6, "ramp average " + std::to_string(rgba[0]) + " = 1/120");
 }
 
 // Marschner–Lobb 41³ seen obliquely: the reference converges, and the ray caster with ever finer
@@ -253,9 +236,9 @@ void MarschnerLobb()
   // the refined hits agree far below a voxel.
   Expect(metrics->GetHitMaskMismatch() < 0.01 && metrics->GetFractionOtherSurface() < 0.01 &&
       metrics->GetSameSurfaceDepthRMS() < 1e-3,
-    "iso 0.5: mask mismatch " + std::to_string(metrics->GetHitMaskMismatch()) +
-      ", other surface " + std::to_string(metrics->GetFractionOtherSurface()) +
-      ", same-surface depth RMS " + std::to_string(metrics->GetSameSurfaceDepthRMS()) + " voxels");
+    "iso 0.5: mask mismatch " + std::to_string(metrics->GetHitMaskMismatch()) + ", other surface " +
+      std::to_string(metrics->GetFractionOtherSurface()) + ", same-surface depth RMS " +
+      std::to_string(metrics->GetSameSurfaceDepthRMS()) + " voxels");
 }
 
 // Every mapper updates its producer before a frame, so RenderToImage works on a pipeline that
@@ -276,9 +259,8 @@ void UnupdatedPipeline()
     mapper->SetInputConnection(source->GetOutputPort());
     volume->SetMapper(mapper);
     vtkNew<vtkImageData> out;
-    const int ok = mapper == caster.Get()
-      ? caster->RenderToImage(ren, volume, 16, 16, out)
-      : reference->RenderToImage(ren, volume, 16, 16, out);
+    const int ok = mapper == caster.Get() ? caster->RenderToImage(ren, volume, 16, 16, out)
+                                          : reference->RenderToImage(ren, volume, 16, 16, out);
     Expect(ok == 1 && vgtest::MaxAbs(out) > 0,
       std::string(mapper->GetClassName()) + " renders a pipeline that was never updated");
   }
@@ -290,7 +272,7 @@ void BadInput()
   vtkNew<vtkVolume> volume;
   vtkNew<vtkVGReferenceMapper> mapper;
   volume->SetMapper(mapper);
-  volume->SetProperty(WhiteProperty(0, 0, 1, 1, 1, true));
+  volume->SetProperty(vgtest::WhiteRampProperty(0, 0, 1, 1, 1, true));
   vtkNew<vgtest::MessageObserver> errors;
   mapper->AddObserver(vtkCommand::ErrorEvent, errors);
   mapper->AddObserver(vtkCommand::WarningEvent, errors);
@@ -312,7 +294,8 @@ void BadInput()
     "cropping is refused");
   mapper->CroppingOff();
   mapper->Render(ren, volume);
-  Expect(errors->ErrorContains("offscreen"), "Render() reports that only RenderToImage is supported");
+  Expect(
+    errors->ErrorContains("offscreen"), "Render() reports that only RenderToImage is supported");
 }
 } // namespace
 

@@ -7,8 +7,11 @@
 
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
 #include "vtkVolume.h"
@@ -16,6 +19,34 @@
 
 namespace vgtest
 {
+
+/// A white transfer function whose opacity ramps linearly from a0 at x0 to a1 at x1.
+inline vtkSmartPointer<vtkVolumeProperty> WhiteRampProperty(
+  double x0, double a0, double x1, double a1, double unitDistance = 1.0, bool linear = true)
+{
+  vtkNew<vtkColorTransferFunction> color;
+  color->AddRGBPoint(x0, 1, 1, 1);
+  color->AddRGBPoint(x1, 1, 1, 1);
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->AddPoint(x0, a0);
+  opacity->AddPoint(x1, a1);
+  auto property = vtkSmartPointer<vtkVolumeProperty>::New();
+  property->SetColor(color);
+  property->SetScalarOpacity(opacity);
+  property->SetScalarOpacityUnitDistance(unitDistance);
+  property->SetInterpolationType(linear ? VTK_LINEAR_INTERPOLATION : VTK_NEAREST_INTERPOLATION);
+  return property;
+}
+
+/// An n³ float volume holding `value` everywhere.
+inline vtkSmartPointer<vtkImageData> FloatCube(int n, double value)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(n, n, n);
+  image->AllocateScalars(VTK_FLOAT, 1);
+  vtkFloatArray::SafeDownCast(image->GetPointData()->GetScalars())->FillValue(value);
+  return image;
+}
 
 /// Marschner–Lobb (values in [0,1]): a blue → white → red ramp, opacity rising over [0.3, 0.9].
 /// Opacity per unit distance 0.1 world units (a tenth of the [-1,1] box), so rays accumulate

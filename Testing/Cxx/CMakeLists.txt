@@ -139,6 +139,7 @@ vg_add_test(VG.SplatPopping TestVGSplatMapperPopping LABELS "rendering;sanitize"
 # More than 2^31 voxels (2.2 GB): 64-bit indexing of samples and space-leaping blocks.
 vg_add_test_executable(TestVGRayCastMapperLarge)
 vg_add_test(VG.RayCastLarge TestVGRayCastMapperLarge LABELS "rendering;large")
+set_tests_properties(VG.RayCastLarge PROPERTIES SKIP_RETURN_CODE 77)
 
 # The splatter against vtkFixedPointVolumeRayCastMapper on the same scene (a window for VTK's).
 vg_add_test_executable(TestVGSplatCrossCheckFixedPoint)

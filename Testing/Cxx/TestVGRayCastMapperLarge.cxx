@@ -3,7 +3,8 @@
 // where the linear index exceeds 2³¹. A 32-bit index would wrap there and read the zero voxels
 // near the start (or outside the array); the test needs the cube to appear exactly where it is,
 // in MIP and in composite, with space leaping on (its block ranges index the same way).
-// Skipped (passes, saying so) when the 2.2 GB cannot be allocated.
+// When the 2.2 GB cannot be allocated it exits with 77, which ctest reports as skipped (not as
+// passed).
 #include "vtkVGRayCastMapper.h"
 
 #include "vtkCamera.h"
@@ -41,7 +42,7 @@ int main()
   if (!data)
   {
     std::cout << "SKIPPED: cannot allocate " << total << " voxels\n";
-    return 0;
+    return 77;
   }
   std::memset(data, 0, static_cast<std::size_t>(total));
   // A 20³ cube of 255 ending 2 voxels before the far corner: every linear index of it lies

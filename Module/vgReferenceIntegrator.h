@@ -69,14 +69,14 @@ struct ReferenceSettings
 {
   BlendMode Mode = BlendMode::Composite;
   bool Linear = true;
-  double UnitDistance = 1;      ///< u, world units
+  double UnitDistance = 1;       ///< u, world units
   double InitialStep = 1.0 / 16; ///< h, world units
-  double Tolerance = 1e-6;      ///< largest change of a channel that counts as converged
-  int MaxRefinements = 6;       ///< halvings of h per ray at most
+  double Tolerance = 1e-6;       ///< largest change of a channel that counts as converged
+  int MaxRefinements = 6;        ///< halvings of h per ray at most
   double ScalarRange[2] = { 0, 1 };
   double AverageRange[2] = { -std::numeric_limits<double>::infinity(),
     std::numeric_limits<double>::infinity() };
-  std::vector<double> IsoValues; ///< ascending
+  std::vector<double> IsoValues;                      ///< ascending
   const ReferenceTransfer* GradientOpacity = nullptr; ///< opacity (A) of |∇f|, or null
   bool Shade = false;
   double Ambient = 0, Diffuse = 0, Specular = 0, SpecularPower = 1;
@@ -88,11 +88,19 @@ struct ReferenceSettings
 /// One pixel of the reference.
 struct ReferenceResult
 {
-  double RGBA[4] = { 0, 0, 0, 0 }; ///< premultiplied
+  double RGBA[4] = { 0, 0, 0, 0 };                        ///< premultiplied
   double HitT = std::numeric_limits<double>::quiet_NaN(); ///< first contribution, NaN: none
   bool Converged = true;
   int Refinements = 0;
   std::int64_t Samples = 0;
+};
+
+/// What shading needs of a ray, computed once per ray: its unit world direction and the
+/// Blinn half vector normalize(L - V) of every light.
+struct ReferenceRayView
+{
+  Vec3 View;
+  std::vector<Vec3> Half;
 };
 
 template <typename T>
@@ -129,6 +137,11 @@ public:
       return result;
     }
     std::vector<double> cuts = this->Pieces(indexRay, inside);
+    ReferenceRayView view{ viewDirection, {} };
+    for (const ShadingLight& light : this->Settings.Lights)
+    {
+      view.Half.push_back(glm::normalize(light.ToLight - viewDirection));
+    }
     switch (this->Settings.Mode)
     {
       case BlendMode::MaximumIntensity:
@@ -136,7 +149,7 @@ public:
         this->Extremum(indexRay, cuts, result);
         return result;
       case BlendMode::Isosurface:
-        this->Isosurface(indexRay, cuts, viewDirection, result);
+        this->Isosurface(indexRay, cuts, view, result);
         return result;
       default:
         break;
@@ -144,13 +157,13 @@ public:
     // Integrals: midpoint rule at step h, halved until the pixel stops changing.
     double h = this->Settings.InitialStep;
     ReferenceResult previous;
-    this->Integrate(indexRay, cuts, viewDirection, h, previous);
+    this->Integrate(indexRay, cuts, view, h, previous);
     std::int64_t samples = previous.Samples;
     for (int level = 1; level <= this->Settings.MaxRefinements; ++level)
     {
       h *= 0.5;
       ReferenceResult next;
-      this->Integrate(indexRay, cuts, viewDirection, h, next);
+      this->Integrate(indexRay, cuts, view, h, next);
       samples += next.Samples;
       double change = 0;
       for (int c = 0; c < 4; ++c)
@@ -181,10 +194,9 @@ public:
       for (int a = 0; a < 3; ++a)
       {
         const double x = std::floor(p[a] + 0.5);
-        const std::int64_t i = x < 0 ? 0
-                                     : (x > static_cast<double>(this->Last[a])
-                                           ? this->Last[a]
-                                           : static_cast<std::int64_t>(x));
+        const std::int64_t i = x < 0
+          ? 0
+          : (x > static_cast<double>(this->Last[a]) ? this->Last[a] : static_cast<std::int64_t>(x));
         base += i * this->Stride[a];
       }
       return static_cast<double>(this->Data[base]);
@@ -202,8 +214,14 @@ public:
       step[a] = this->Last[a] > 0 ? this->Stride[a] : 0; // a one-voxel axis has no neighbour
     }
     const T* v = this->Data + base;
-    auto at = [v](std::int64_t offset) { return static_cast<double>(v[offset]); };
-    auto lerp = [](double a, double b, double t) { return a + t * (b - a); };
+    auto at = [v](std::int64_t offset)
+    {
+      return static_cast<double>(v[offset]);
+    };
+    auto lerp = [](double a, double b, double t)
+    {
+      return a + t * (b - a);
+    };
     const double x00 = lerp(at(0), at(step[0]), w[0]);
     const double x10 = lerp(at(step[1]), at(step[1] + step[0]), w[0]);
     const double x01 = lerp(at(step[2]), at(step[2] + step[0]), w[0]);
@@ -276,7 +294,7 @@ private:
 
   /// Gradient-opacity weight and Blinn–Phong shading of a straight colour (the ray caster's
   /// model: white ambient, two-sided normal, shaded colour clamped to 1), exact pow().
-  void GradientTerms(const Vec3& p, double value, const Vec3& view, double rgb[3],
+  void GradientTerms(const Vec3& p, double value, const ReferenceRayView& view, double rgb[3],
     double& extinctionWeight) const
   {
     const ReferenceSettings& s = this->Settings;
@@ -295,17 +313,18 @@ private:
     Vec3 diffuse(s.Ambient), specular(0.0);
     const bool hasNormal = magnitude >= s.TinyGradient && magnitude > 0;
     Vec3 n = hasNormal ? -g / magnitude : Vec3(0.0);
-    if (glm::dot(n, view) > 0)
+    if (glm::dot(n, view.View) > 0)
     {
       n = -n;
     }
-    for (const ShadingLight& light : s.Lights)
+    for (std::size_t l = 0; l < s.Lights.size(); ++l)
     {
+      const ShadingLight& light = s.Lights[l];
       const double nDotL = hasNormal ? glm::dot(n, light.ToLight) : 0.0;
       if (nDotL > 0)
       {
         diffuse += s.Diffuse * nDotL * light.Diffuse;
-        const double nDotH = glm::dot(n, glm::normalize(light.ToLight - view));
+        const double nDotH = glm::dot(n, view.Half[l]);
         if (nDotH > 0)
         {
           specular += s.Specular * std::pow(nDotH, s.SpecularPower) * light.Specular;
@@ -319,8 +338,8 @@ private:
   }
 
   /// One midpoint-rule pass at step h: composite, additive or average intensity.
-  void Integrate(const Ray& ray, const std::vector<double>& cuts, const Vec3& view, double h,
-    ReferenceResult& out) const
+  void Integrate(const Ray& ray, const std::vector<double>& cuts, const ReferenceRayView& view,
+    double h, ReferenceResult& out) const
   {
     const ReferenceSettings& s = this->Settings;
     const bool gradient = s.Shade || s.GradientOpacity;
@@ -330,7 +349,8 @@ private:
     for (std::size_t piece = 0; piece + 1 < cuts.size(); ++piece)
     {
       const double ta = cuts[piece], length = cuts[piece + 1] - ta;
-      const std::int64_t n = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(length / h)));
+      const std::int64_t n =
+        std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(length / h)));
       const double step = length / static_cast<double>(n);
       for (std::int64_t m = 0; m < n; ++m)
       {
@@ -368,7 +388,8 @@ private:
           this->GradientTerms(p, v, view, tf, extinctionWeight);
         }
         // μ ℓ = -(ℓ / u) ln(1 - a): a = 1 gives +inf (this step is opaque), never NaN (ℓ > 0).
-        const double mu = -(step / s.UnitDistance) * std::log1p(-std::min(tf[3], 1.0)) * extinctionWeight;
+        const double mu =
+          -(step / s.UnitDistance) * std::log1p(-std::min(tf[3], 1.0)) * extinctionWeight;
         if (!(mu > 0))
         {
           continue;
@@ -492,8 +513,8 @@ private:
   void Extremum(const Ray& ray, const std::vector<double>& cuts, ReferenceResult& out) const
   {
     const bool maximum = this->Settings.Mode == BlendMode::MaximumIntensity;
-    double best = maximum ? -std::numeric_limits<double>::infinity()
-                          : std::numeric_limits<double>::infinity();
+    double best =
+      maximum ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();
     bool found = false;
     for (std::size_t piece = 0; piece + 1 < cuts.size(); ++piece)
     {
@@ -537,7 +558,7 @@ private:
 
   /// Every crossing of every iso value in ray order, composited front to back with the
   /// transfer function's unit colour and opacity at the value, shaded at the hit.
-  void Isosurface(const Ray& ray, const std::vector<double>& cuts, const Vec3& view,
+  void Isosurface(const Ray& ray, const std::vector<double>& cuts, const ReferenceRayView& view,
     ReferenceResult& out) const
   {
     const std::vector<double>& iso = this->Settings.IsoValues;
@@ -585,7 +606,8 @@ private:
           hits.push_back(Hit{ this->Settings.Linear ? this->Bisect(ray, ta, ga, tb, v) : tb, v });
         }
       }
-      std::sort(hits.begin(), hits.end(), [](const Hit& a, const Hit& b) { return a.Distance < b.Distance; });
+      std::sort(hits.begin(), hits.end(),
+        [](const Hit& a, const Hit& b) { return a.Distance < b.Distance; });
       for (const Hit& hit : hits)
       {
         double tf[4];

@@ -13,6 +13,13 @@
  *
  * The ranges are rebuilt when the data changes (Build); the empty flags when the transfer
  * function changes (Classify).
+ *
+ * Classify also computes, for every block, its chessboard (L∞) distance in blocks to the
+ * nearest non-empty block (0 for a non-empty block, saturated at 255). Every block within
+ * distance d - 1 of a block at distance d is empty, so a ray in such a block may jump to where
+ * it leaves that cube of (2d - 1)³ blocks instead of walking them one by one: empty space costs
+ * a few jumps per ray instead of one step per block (BlockWalker::CubeExit). The jump skips
+ * exactly the samples the block-by-block walk would have skipped.
  */
 #ifndef vgBlockGrid_h
 #define vgBlockGrid_h
@@ -47,6 +54,7 @@ public:
     this->Min.assign(count, std::numeric_limits<double>::infinity());
     this->Max.assign(count, -std::numeric_limits<double>::infinity());
     this->Empty.assign(count, 0);
+    this->Distance.assign(count, 0);
   }
 
   /// Computes the ranges of the blocks in slab z ∈ [bz0, bz1) (callers parallelise over slabs).
@@ -109,6 +117,14 @@ public:
       }
       this->Empty[id] = table.MaxUnitOpacity(c0, c1) > 0.0 ? 0 : 1;
     }
+    this->ComputeEmptyDistance();
+  }
+
+  /// Chessboard distance (in blocks) from block id to the nearest non-empty block, 0 for a
+  /// non-empty block; 255 means "255 or more" (also when no block is non-empty).
+  int GetEmptyDistance(std::int64_t id) const
+  {
+    return this->Distance[id];
   }
 
   const std::int64_t* GetDims() const
@@ -141,10 +157,68 @@ public:
   }
 
 private:
+  /**
+   * Two-pass chamfer transform with unit weights on all 26 neighbours, which is exact for the
+   * chessboard metric: the forward pass (z, y, x ascending) propagates from the 13 neighbours
+   * already visited, the backward pass from the other 13. O(27 · blocks), saturating at 255.
+   */
+  void ComputeEmptyDistance()
+  {
+    const std::int64_t nx = this->Dims[0], ny = this->Dims[1], nz = this->Dims[2];
+    for (std::size_t id = 0; id < this->Empty.size(); ++id)
+    {
+      this->Distance[id] = this->Empty[id] ? 255 : 0;
+    }
+    auto pass = [&](int sign)
+    {
+      const std::int64_t z0 = sign > 0 ? 0 : nz - 1, y0 = sign > 0 ? 0 : ny - 1,
+                         x0 = sign > 0 ? 0 : nx - 1;
+      for (std::int64_t z = z0; z >= 0 && z < nz; z += sign)
+      {
+        for (std::int64_t y = y0; y >= 0 && y < ny; y += sign)
+        {
+          for (std::int64_t x = x0; x >= 0 && x < nx; x += sign)
+          {
+            unsigned char& d = this->Distance[this->Id(x, y, z)];
+            if (d == 0)
+            {
+              continue;
+            }
+            // The neighbours before (x, y, z) in this pass's order: (dz, dy, dx) with the first
+            // non-zero offset against the direction of travel.
+            for (int dz = -1; dz <= 0; ++dz)
+            {
+              for (int dy = -1; dy <= 1; ++dy)
+              {
+                for (int dx = -1; dx <= 1; ++dx)
+                {
+                  if (dz == 0 && (dy > 0 || (dy == 0 && dx >= 0)))
+                  {
+                    continue;
+                  }
+                  const std::int64_t qx = x + sign * dx, qy = y + sign * dy, qz = z + sign * dz;
+                  if (qx < 0 || qy < 0 || qz < 0 || qx >= nx || qy >= ny || qz >= nz)
+                  {
+                    continue;
+                  }
+                  const int candidate = this->Distance[this->Id(qx, qy, qz)] + 1;
+                  d = static_cast<unsigned char>(candidate < d ? candidate : d);
+                }
+              }
+            }
+          }
+        }
+      }
+    };
+    pass(1);
+    pass(-1);
+  }
+
   std::int64_t VoxelDims[3] = { 0, 0, 0 };
   std::int64_t Dims[3] = { 0, 0, 0 };
   std::vector<double> Min, Max;
   std::vector<unsigned char> Empty;
+  std::vector<unsigned char> Distance;
 };
 
 /**
@@ -157,34 +231,63 @@ class BlockWalker
 public:
   BlockWalker(const BlockGrid& grid, const Ray& ray, double tNear, double tFar)
     : Grid(grid)
+    , Origin(ray.Origin)
+    , Direction(ray.Direction)
     , TFar(tFar)
   {
-    const Vec3 p = ray.Origin + tNear * ray.Direction;
     const double b = BlockGrid::BlockSize;
     for (int a = 0; a < 3; ++a)
     {
-      const std::int64_t last = grid.GetDims()[a] - 1;
-      this->Cell[a] = ClampBlock(p[a] / b, last);
       const double d = ray.Direction[a];
-      if (d > 0)
+      this->Step[a] = d > 0 ? 1 : (d < 0 ? -1 : 0);
+      this->TDelta[a] = d != 0 ? b / std::abs(d) : std::numeric_limits<double>::infinity();
+    }
+    this->Restart(tNear);
+  }
+
+  /// Continues the walk from the block that holds the ray's point at t (after a jump).
+  void Restart(double t)
+  {
+    const Vec3 p = this->Origin + t * this->Direction;
+    const double b = BlockGrid::BlockSize;
+    for (int a = 0; a < 3; ++a)
+    {
+      const std::int64_t last = this->Grid.GetDims()[a] - 1;
+      this->Cell[a] = ClampBlock(p[a] / b, last);
+      const double d = this->Direction[a];
+      if (this->Step[a] > 0)
       {
-        this->Step[a] = 1;
-        this->TNext[a] = tNear + ((this->Cell[a] + 1) * b - p[a]) / d;
-        this->TDelta[a] = b / d;
+        this->TNext[a] = t + ((this->Cell[a] + 1) * b - p[a]) / d;
       }
-      else if (d < 0)
+      else if (this->Step[a] < 0)
       {
-        this->Step[a] = -1;
-        this->TNext[a] = tNear + (this->Cell[a] * b - p[a]) / d;
-        this->TDelta[a] = -b / d;
+        this->TNext[a] = t + (this->Cell[a] * b - p[a]) / d;
       }
       else
       {
-        this->Step[a] = 0;
         this->TNext[a] = std::numeric_limits<double>::infinity();
-        this->TDelta[a] = std::numeric_limits<double>::infinity();
       }
     }
+    this->Done = false;
+  }
+
+  /**
+   * Where the ray leaves the cube of blocks within chessboard distance r of the current block
+   * (r = 0: the current block's own exit), clipped to tFar. The cube's faces lie r blocks
+   * beyond the current block's exit faces, so each axis's crossing is TNext + r·TDelta.
+   */
+  double CubeExit(std::int64_t r) const
+  {
+    double t = this->TFar;
+    for (int a = 0; a < 3; ++a)
+    {
+      if (this->Step[a] != 0)
+      {
+        const double ta = this->TNext[a] + static_cast<double>(r) * this->TDelta[a];
+        t = ta < t ? ta : t;
+      }
+    }
+    return t;
   }
 
   /// The current block and where the ray leaves it (clipped to tFar); false once past tFar.
@@ -237,6 +340,7 @@ private:
   }
 
   const BlockGrid& Grid;
+  Vec3 Origin, Direction;
   double TFar;
   std::int64_t Cell[3];
   int Step[3];

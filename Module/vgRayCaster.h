@@ -31,6 +31,10 @@
 #include <utility>
 #include <vector>
 
+#ifndef VG_COMPOSITE_BATCH
+#define VG_COMPOSITE_BATCH 8
+#endif
+
 namespace vg
 {
 
@@ -94,7 +98,7 @@ struct ShadingSettings
       return std::pow(nDotH, this->SpecularPower);
     }
     const double x = (nDotH < 1 ? nDotH : 1) * static_cast<double>(this->SpecularTable.size() - 1);
-    const std::size_t i = static_cast<std::size_t>(x);
+    const std::size_t i = static_cast<std::size_t>(static_cast<std::int64_t>(x)); // x >= 0
     if (i + 1 >= this->SpecularTable.size())
     {
       return this->SpecularTable.back();
@@ -270,6 +274,8 @@ public:
     , Geometry(geometry)
     , NeedsGradient(settings.Shading.Enabled || settings.GradientOpacity.Enabled)
     , PreClassify(settings.ClassifyBeforeInterpolation && settings.Linear)
+    , DirectComposite(settings.Linear && !this->PreClassify && !this->NeedsGradient &&
+        !geometry.CropRegions)
   {
     const double span = settings.ScalarRange[1] - settings.ScalarRange[0];
     this->NormalisedScale = span > 0 ? 1.0 / span : 0.0;
@@ -372,9 +378,24 @@ private:
       { return skippable ? true : visit(k0, k1); });
   }
 
+  /// Walk with skip = "the block is empty" (BlockGrid::IsEmpty): runs of empty blocks are then
+  /// crossed in jumps through the cubes of the empty-distance field, not block by block. The
+  /// ranges passed to visit are the same as Walk's with that predicate.
+  template <class Visit>
+  void WalkNonEmpty(const RaySegment& s, Visit visit) const
+  {
+    this->WalkRanges<true>(
+      s, [this](std::int64_t id) { return this->Blocks->IsEmpty(id); },
+      [&](std::int64_t k0, std::int64_t k1, bool skippable)
+      { return skippable ? true : visit(k0, k1); });
+  }
+
   /// As Walk, but every range is visited, with a flag telling whether skip() said its block
-  /// cannot contribute (the iso-surface search still needs the samples at its ends).
-  template <class Skip, class Visit>
+  /// cannot contribute (the iso-surface search still needs the samples at its ends). With
+  /// JumpEmpty, skip must be exactly BlockGrid::IsEmpty: an empty block at empty distance d >= 2
+  /// then ends its range where the ray leaves the cube of blocks within d - 1 of it, all of
+  /// which are empty, and the walk restarts there.
+  template <bool JumpEmpty = false, class Skip, class Visit>
   void WalkRanges(const RaySegment& s, Skip skip, Visit visit) const
   {
     if (!this->Blocks)
@@ -390,22 +411,47 @@ private:
     std::int64_t k = 0;
     std::int64_t id;
     double tExit;
+    const double perStep = 1.0 / ds; // the walk only rounds with it; samples stay on Start(k)
     while (k < lastAssigned && walker.Current(id, tExit))
     {
-      // First full-step sample at or beyond the block's exit: Start(k) + Offset Δs >= tExit.
-      const double x = (tExit - s.Inside.Near) / ds - s.Lattice.Offset;
+      const bool skippable = skip(id);
+      bool jump = false;
+      if (JumpEmpty && skippable)
+      {
+        const int distance = this->Blocks->GetEmptyDistance(id);
+        if (distance >= 2)
+        {
+          tExit = walker.CubeExit(distance - 1);
+          jump = true;
+        }
+      }
+      // First full-step sample at or beyond the range's exit: Start(k) + Offset Δs >= tExit.
+      // x is within an ulp or two of the exact quotient; a sample that rounding moves across
+      // tExit lies within a voxel of the block's points, which the block ranges cover.
+      const double x = (tExit - s.Inside.Near) * perStep - s.Lattice.Offset;
       std::int64_t kEnd = x > 0 ? static_cast<std::int64_t>(x) : 0;
       kEnd += (static_cast<double>(kEnd) < x) ? 1 : 0;
       kEnd = kEnd < lastAssigned ? kEnd : lastAssigned;
       if (kEnd > k)
       {
-        if (!visit(k, kEnd, skip(id)))
+        if (!visit(k, kEnd, skippable))
         {
           return;
         }
         k = kEnd;
       }
-      walker.Advance();
+      if (jump)
+      {
+        if (!(tExit < s.Inside.Far))
+        {
+          break;
+        }
+        walker.Restart(tExit);
+      }
+      else
+      {
+        walker.Advance();
+      }
     }
     if (k < s.Count)
     {
@@ -530,30 +576,51 @@ private:
     rgba.B = shade(rgba.B, diffuse.z, specular.z);
   }
 
-  VG_ALWAYS_INLINE bool EmptyBlock(std::int64_t id) const
-  {
-    return this->Blocks->IsEmpty(id);
-  }
-
   RGBA FrontToBack(const RaySegment& s, std::int64_t& samples, RayScratch& scratch) const
   {
     AccumulatedRGBA pixel;
     const double threshold = this->Settings.TerminationOpacity;
-    this->Walk(
-      s, [this](std::int64_t id) { return this->EmptyBlock(id); },
+    this->WalkNonEmpty(s,
       [&](std::int64_t k0, std::int64_t k1)
       {
-        for (std::int64_t k = k0; k < k1; ++k)
+        // Batches of samples: classifying a batch first gives the processor independent work
+        // (the samples do not depend on each other, only the compositing does) and keeps the
+        // compositing chain short. The arithmetic is that of one sample at a time, and the ray
+        // still stops at the first sample that reaches the threshold; at most Batch - 1
+        // samples are classified beyond it.
+        std::int64_t k = k0;
+        if (this->DirectComposite)
         {
-          ++samples;
-          RGBA rgba;
-          if (this->Classify(s, k, rgba))
+          // Every full step (the last, partial one goes through Classify below).
+          const std::int64_t full = k1 < s.Count - 1 ? k1 : s.Count - 1;
+          if (k < full && this->CompositeDirect(s, k, full, pixel, threshold, samples, scratch))
           {
-            if (pixel.A == 0.0 && rgba.A > 0.0f)
+            return false;
+          }
+          k = k > full ? k : full;
+        }
+        constexpr std::int64_t Batch = 8;
+        RGBA rgba[Batch];
+        bool contributes[Batch];
+        for (; k < k1; k += Batch)
+        {
+          const std::int64_t n = k1 - k < Batch ? k1 - k : Batch;
+          for (std::int64_t i = 0; i < n; ++i)
+          {
+            contributes[i] = this->Classify(s, k + i, rgba[i]);
+          }
+          samples += n;
+          for (std::int64_t i = 0; i < n; ++i)
+          {
+            if (!contributes[i])
             {
-              scratch.HitT = this->SampleT(s, k);
+              continue;
             }
-            CompositeFrontToBack(pixel, rgba);
+            if (pixel.A == 0.0 && rgba[i].A > 0.0f)
+            {
+              scratch.HitT = this->SampleT(s, k + i);
+            }
+            CompositeFrontToBack(pixel, rgba[i]);
             if (pixel.A >= threshold)
             {
               return false;
@@ -565,11 +632,82 @@ private:
     return pixel.ToFloat();
   }
 
+  /**
+   * Front-to-back compositing of the full steps [k0, k1) of one range for the common case:
+   * trilinear, post-classified, unshaded, uncropped. It computes exactly what Classify and
+   * CompositeFrontToBack compute (same positions, weights, table lookups and operation order,
+   * so the same pixels bit for bit) but keeps the pixel, the ray and the tables in locals and
+   * writes no memory in the loop, so nothing has to be reloaded per sample. Returns true when
+   * the pixel reached the termination threshold.
+   */
+  bool CompositeDirect(const RaySegment& s, std::int64_t k0, std::int64_t k1,
+    AccumulatedRGBA& pixel, double threshold, std::int64_t& samples, RayScratch& scratch) const
+  {
+    const double ox = s.IndexRay.Origin.x, oy = s.IndexRay.Origin.y, oz = s.IndexRay.Origin.z;
+    const double dx = s.IndexRay.Direction.x, dy = s.IndexRay.Direction.y,
+                 dz = s.IndexRay.Direction.z;
+    const double near = s.Lattice.Near, step = s.Lattice.Step, offset = s.Lattice.Offset;
+    const VolumeSampler<Scalar_t> volume = this->Volume;
+    double r = pixel.R, g = pixel.G, b = pixel.B, a = pixel.A;
+    double hitT = scratch.HitT;
+    // Batches: the reconstructions of a batch, then its classifications, are independent of
+    // each other, so the processor overlaps them instead of waiting on one sample's chain of
+    // loads and arithmetic before the next; only the compositing is sequential. The ray still
+    // stops at the first sample that reaches the threshold; at most Batch - 1 samples beyond
+    // it are reconstructed and classified (and counted).
+    constexpr int Batch = VG_COMPOSITE_BATCH;
+    double ts[Batch], values[Batch];
+    RGBA rgba[Batch];
+    bool valid[Batch];
+    for (std::int64_t k = k0; k < k1; k += Batch)
+    {
+      const int n = k1 - k < Batch ? static_cast<int>(k1 - k) : Batch;
+      for (int i = 0; i < n; ++i)
+      {
+        // SampleLattice::T for a full step: Start(k) + Offset·Δs.
+        const double t = (near + static_cast<double>(k + i) * step) + offset * step;
+        ts[i] = t;
+        values[i] = volume.TrilinearDirect(ox + t * dx, oy + t * dy, oz + t * dz);
+      }
+      for (int i = 0; i < n; ++i)
+      {
+        double c;
+        valid[i] = this->Table.Coordinate(values[i], c);
+        rgba[i] = valid[i] ? this->Table.StepColor(c) : RGBA{ 0.f, 0.f, 0.f, 0.f };
+      }
+      samples += n;
+      for (int i = 0; i < n; ++i)
+      {
+        if (!valid[i])
+        {
+          continue;
+        }
+        if (a == 0.0 && rgba[i].A > 0.0f)
+        {
+          hitT = ts[i];
+        }
+        const double transparency = 1.0 - a;
+        r += transparency * rgba[i].R;
+        g += transparency * rgba[i].G;
+        b += transparency * rgba[i].B;
+        a += transparency * rgba[i].A;
+        if (a >= threshold)
+        {
+          pixel = AccumulatedRGBA{ r, g, b, a };
+          scratch.HitT = hitT;
+          return true;
+        }
+      }
+    }
+    pixel = AccumulatedRGBA{ r, g, b, a };
+    scratch.HitT = hitT;
+    return false;
+  }
+
   RGBA BackToFront(const RaySegment& s, std::int64_t& samples, RayScratch& scratch) const
   {
     scratch.Ranges.clear();
-    this->Walk(
-      s, [this](std::int64_t id) { return this->EmptyBlock(id); },
+    this->WalkNonEmpty(s,
       [&](std::int64_t k0, std::int64_t k1)
       {
         scratch.Ranges.emplace_back(k0, k1);
@@ -710,8 +848,7 @@ private:
   {
     double sum = 0, compensation = 0;
     const double perUnit = 1.0 / this->Settings.UnitDistance;
-    this->Walk(
-      s, [this](std::int64_t id) { return this->EmptyBlock(id); },
+    this->WalkNonEmpty(s,
       [&](std::int64_t k0, std::int64_t k1)
       {
         for (std::int64_t k = k0; k < k1; ++k)
@@ -974,6 +1111,9 @@ private:
   const RayCastGeometry& Geometry;
   bool NeedsGradient;
   bool PreClassify;       ///< classify-then-interpolate (only differs from post for trilinear)
+  /// FrontToBack's full steps go through CompositeDirect (trilinear, post-classified,
+  /// unshaded, uncropped).
+  bool DirectComposite;
   double NormalisedScale; ///< 1 / (max - min) of the scalar range, 0 for a zero range
 };
 

@@ -29,6 +29,7 @@
 #define vgSplatKernel_h
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace vg
@@ -78,7 +79,8 @@ public:
       return 0.0f;
     }
     const float c = q * this->Scale;
-    const std::size_t e = static_cast<std::size_t>(c); // c >= 0: truncation is floor
+    // c >= 0: truncation is floor; through int64 (one cvttsd2si, not an unsigned sequence).
+    const std::size_t e = static_cast<std::size_t>(static_cast<std::int64_t>(c));
     const float w = c - static_cast<float>(e);
     // Table[N] (one past the last sample) is 0, so e + 1 is always valid.
     return this->Table[e] + w * (this->Table[e + 1] - this->Table[e]);

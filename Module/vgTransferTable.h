@@ -13,6 +13,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <vector>
 
@@ -234,7 +235,7 @@ public:
   StraightRGBA Classify(double c) const
   {
     // c >= 0 (from Coordinate): truncation is floor, without a libm call.
-    std::size_t e0 = static_cast<std::size_t>(c);
+    std::size_t e0 = static_cast<std::size_t>(static_cast<std::int64_t>(c));
     double w = c - static_cast<double>(e0);
     if (e0 + 1 >= this->Entries.size())
     {
@@ -365,9 +366,12 @@ private:
   VG_ALWAYS_INLINE void Split(double c, std::size_t& e0, float& w) const
   {
     // c >= 0 (from Coordinate), so truncation is floor, without the libm call std::floor makes
-    // on baseline x86-64: this runs once per ray sample.
-    e0 = static_cast<std::size_t>(c);
-    w = static_cast<float>(c - static_cast<double>(e0));
+    // on baseline x86-64: this runs once per ray sample. The conversion goes through a signed
+    // integer (one cvttsd2si; c is far below 2^63), not straight to size_t, which baseline
+    // x86-64 can only do with a compare-and-branch sequence.
+    const std::int64_t i = static_cast<std::int64_t>(c);
+    e0 = static_cast<std::size_t>(i);
+    w = static_cast<float>(c - static_cast<double>(i));
     if (e0 + 1 >= this->Entries.size())
     {
       // The last entry as the end of the last cell (weight 1), so that e0 + 1 is always a valid

@@ -162,6 +162,33 @@ public:
     }
   }
 
+  /**
+   * Trilinear(p) without a cell cache: the same weights, loads and arithmetic (so the same
+   * value, bit for bit), but nothing is stored. In a loop that writes no memory the compiler
+   * can then keep the sampler's fields in registers instead of reloading them after every
+   * store into a cache it cannot prove distinct from them.
+   */
+  VG_ALWAYS_INLINE double TrilinearDirect(double x, double y, double z) const
+  {
+    const double p[3] = { x, y, z };
+    double w[3];
+    std::int64_t base = 0;
+    for (int a = 0; a < 3; ++a)
+    {
+      const std::int64_t i = ClampedCell(p[a], this->LastCell[a]);
+      const double f = p[a] - static_cast<double>(i);
+      w[a] = this->Last[a] == 0 ? 0.0 : (f < 0.0 ? 0.0 : (f > 1.0 ? 1.0 : f));
+      base += i * this->Stride[a];
+    }
+    const T* v = this->Data + base;
+    double c[8];
+    for (int k = 0; k < 8; ++k)
+    {
+      c[k] = static_cast<double>(v[this->CornerOffset[k]]);
+    }
+    return Interpolate(c, w);
+  }
+
   VG_ALWAYS_INLINE double Sample(const Vec3& p, bool linear) const
   {
     return linear ? this->Trilinear(p) : this->Nearest(p);
@@ -208,7 +235,7 @@ public:
   }
 
 private:
-  static double Interpolate(const double c[8], const double w[3])
+  VG_ALWAYS_INLINE static double Interpolate(const double c[8], const double w[3])
   {
     const double c00 = c[0] + w[0] * (c[1] - c[0]);
     const double c10 = c[2] + w[0] * (c[3] - c[2]);

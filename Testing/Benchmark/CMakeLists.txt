@@ -11,7 +11,7 @@ target_compile_options(vgClassifierBenchmark PRIVATE -Wall -Wextra)
 add_executable(vgBench vgBench.cxx)
 target_link_libraries(vgBench PRIVATE
   VolumeGraphics::VolumeGraphics VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem
-  VTK::IOImage VTK::ImagingCore VTK::RenderingCore VTK::RenderingVolume VTK::RenderingOpenGL2
+  VTK::IOImage VTK::IOXML VTK::ImagingCore VTK::RenderingCore VTK::RenderingVolume VTK::RenderingOpenGL2
   VTK::RenderingVolumeOpenGL2 VTK::TestingRendering VTK::ChartsCore VTK::ViewsContext2D
   VTK::RenderingContextOpenGL2)
 target_include_directories(vgBench PRIVATE

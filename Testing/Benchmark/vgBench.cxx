@@ -57,6 +57,8 @@
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 #include "vtkWindowToImageFilter.h"
+#include "vtkXMLImageDataReader.h"
+#include "vtkXMLImageDataWriter.h"
 
 #include <algorithm>
 #include <cmath>
@@ -99,6 +101,12 @@ struct Options
 {
   bool Quick = false, Smoke = false, GPU = true, Fixed = true;
   int Frames = 7, Size = 512;
+  /// --reference-cache DIR: reuse reference images saved there by an earlier run (keyed by
+  /// scene name, projection, reconstruction and size; for iterating on one technique, stale if
+  /// a scene or the reference integrator changes) and save the ones computed.
+  std::string ReferenceCache;
+  /// --projection ortho|persp: run only that projection (both by default).
+  std::string Projection;
   std::string Out = "out/bench", Only, Report, Ch2 = "/usr/share/mricron/templates/ch2.nii.gz",
               AAL = "/usr/share/mricron/templates/aal.nii.gz";
 };
@@ -182,6 +190,15 @@ void PlaceCamera(vtkRenderer* ren, vtkVolume* volume, bool parallel)
   ren->ResetCameraClippingRange();
 }
 
+/// name with every character but letters and digits replaced by '_' (for file names).
+std::string FileKey(std::string name)
+{
+  std::replace_if(
+    name.begin(), name.end(), [](char c) { return !std::isalnum(static_cast<unsigned char>(c)); },
+    '_');
+  return name;
+}
+
 double SmallestSpacing(vtkImageData* image)
 {
   const double* s = image->GetSpacing();
@@ -249,6 +266,29 @@ public:
     auto referenceFor = [&](bool linear) -> vtkImageData*
     {
       auto& image = references[linear];
+      std::string cached;
+      if (!image && !this->Opt.ReferenceCache.empty())
+      {
+        cached = this->Opt.ReferenceCache + "/" +
+          FileKey(scene.Name + "_" + projection + (linear ? "_trilinear_" : "_nearest_") +
+            std::to_string(size)) +
+          ".vti";
+        struct stat info;
+        if (stat(cached.c_str(), &info) == 0)
+        {
+          vtkNew<vtkXMLImageDataReader> in;
+          in->SetFileName(cached.c_str());
+          in->Update();
+          if (in->GetOutput()->GetPointData()->GetScalars() &&
+            in->GetOutput()->GetDimensions()[0] == size)
+          {
+            image = vtkSmartPointer<vtkImageData>::New();
+            image->DeepCopy(in->GetOutput());
+            std::printf("reference (%s): read from %s\n", linear ? "trilinear" : "nearest",
+              cached.c_str());
+          }
+        }
+      }
       if (!image)
       {
         image = vtkSmartPointer<vtkImageData>::New();
@@ -262,6 +302,15 @@ public:
           static_cast<long long>(reference->GetLastUnconvergedPixelCount()),
           reference->GetLastMaxRefinementsUsed());
         volume->SetProperty(property);
+        if (!cached.empty())
+        {
+          vtkNew<vtkXMLImageDataWriter> out;
+          out->SetFileName(cached.c_str());
+          out->SetInputData(image);
+          // Inline binary: Debian 12's expat cannot parse VTK's appended raw section.
+          out->SetDataModeToBinary();
+          out->Write();
+        }
       }
       return image;
     };
@@ -275,6 +324,13 @@ public:
     const std::vector<double> distances = this->Opt.Smoke
       ? std::vector<double>{ 1.0, 0.5 }
       : std::vector<double>{ 2.0, 1.0, 0.5, 0.25, 0.125 };
+    // Ours also at 4 and 3 voxels: its midpoint rule and exact opacity keep the error of a
+    // coarse step low, and the comparison is at equal error, not at equal step.
+    if (!this->Opt.Smoke)
+    {
+      configs.push_back(CasterConfig{ "sd 4", 4.0 });
+      configs.push_back(CasterConfig{ "sd 3", 3.0 });
+    }
     for (double d : distances)
     {
       configs.push_back(CasterConfig{ "sd " + Format("%g", d), d });
@@ -283,6 +339,8 @@ public:
     {
       configs.push_back(CasterConfig{ "sd 1 taylor", 1.0, 0.99, true });
       configs.push_back(CasterConfig{ "sd 0.5 taylor", 0.5, 0.99, true });
+      configs.push_back(CasterConfig{ "sd 2 ert 0.997", 2.0, 0.997 });
+      configs.push_back(CasterConfig{ "sd 1 ert 0.997", 1.0, 0.997 });
       configs.push_back(CasterConfig{ "sd 1 ert 1", 1.0, 1.0 });
       configs.push_back(CasterConfig{ "sd 0.5 ert 1", 0.5, 1.0 });
       configs.push_back(CasterConfig{ "sd 0.25 ert 1", 0.25, 1.0 });
@@ -863,10 +921,7 @@ private:
     vtkNew<vtkWindowToImageFilter> grab;
     grab->SetInput(view->GetRenderWindow());
     grab->Update();
-    std::string name = scene + "_" + projection;
-    std::replace_if(
-      name.begin(), name.end(), [](char c) { return !std::isalnum(static_cast<unsigned char>(c)); },
-      '_');
+    const std::string name = FileKey(scene + "_" + projection);
     vtkNew<vtkPNGWriter> writer;
     writer->SetFileName((dir + "plot_" + name + ".png").c_str());
     writer->SetInputConnection(grab->GetOutputPort());
@@ -951,6 +1006,10 @@ int main(int argc, char* argv[])
       opt.Ch2 = next();
     else if (a == "--aal")
       opt.AAL = next();
+    else if (a == "--reference-cache")
+      opt.ReferenceCache = next();
+    else if (a == "--projection")
+      opt.Projection = next();
     else
     {
       std::fprintf(stderr, "vgBench: unknown option %s\n", a.c_str());
@@ -1039,6 +1098,10 @@ int main(int argc, char* argv[])
     }
   }
 
+  if (!opt.ReferenceCache.empty())
+  {
+    mkdir(opt.ReferenceCache.c_str(), 0755);
+  }
   Bench bench(opt);
   char machine[256];
   std::snprintf(machine, sizeof(machine),
@@ -1061,7 +1124,7 @@ int main(int argc, char* argv[])
     }
     for (bool parallel : { true, false })
     {
-      if (opt.Smoke && parallel)
+      if ((opt.Smoke && parallel) || (!opt.Projection.empty() && opt.Projection != (parallel ? "ortho" : "persp")))
       {
         continue;
       }

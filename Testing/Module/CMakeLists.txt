@@ -4,6 +4,7 @@
 find_package(GTest REQUIRED)
 
 set(vg_core_tests
+  TestBlockGrid
   TestCompositing
   TestImageMetrics
   TestRayBox

@@ -1,0 +1,217 @@
+// Empty-space skipping of the ray caster core: the empty-distance field of vg::BlockGrid against
+// its definition, and vg::RayCaster's jumps through it and its direct compositing loop against
+// the plain paths, ray by ray, bit for bit.
+#include "vgBlockGrid.h"
+#include "vgRayCaster.h"
+#include "vgTransferTable.h"
+#include "vgVolumeSampler.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <random>
+#include <vector>
+
+namespace
+{
+
+/// Chessboard distance to the nearest non-empty block by brute force (255 when there is none,
+/// saturated at 255), the definition the chamfer transform must reproduce.
+int BruteDistance(const vg::BlockGrid& grid, std::int64_t x, std::int64_t y, std::int64_t z)
+{
+  const std::int64_t* n = grid.GetDims();
+  int best = 255;
+  for (std::int64_t k = 0; k < n[2]; ++k)
+  {
+    for (std::int64_t j = 0; j < n[1]; ++j)
+    {
+      for (std::int64_t i = 0; i < n[0]; ++i)
+      {
+        if (!grid.IsEmpty(grid.Id(i, j, k)))
+        {
+          const std::int64_t d =
+            std::max({ std::llabs(i - x), std::llabs(j - y), std::llabs(k - z) });
+          best = static_cast<int>(std::min<std::int64_t>(best, d));
+        }
+      }
+    }
+  }
+  return best;
+}
+
+/// A table over [0, 255] whose opacity is zero below `threshold` and rises above it.
+vg::TransferTable RampTable(double threshold, double stepOverUnit)
+{
+  vg::TransferTable table;
+  const std::size_t n = 256;
+  table.Resize(n, 0.0, 255.0);
+  for (std::size_t e = 0; e < n; ++e)
+  {
+    const double s = table.ScalarOfEntry(e);
+    const double opacity = s < threshold ? 0.0 : 0.02 + 0.3 * (s - threshold) / 255.0;
+    table.SetEntry(e, s / 255.0, 1.0 - s / 255.0, 0.5, opacity);
+  }
+  table.SetStep(stepOverUnit, true);
+  return table;
+}
+
+/// A volume of mostly zero voxels with a few random blobs of high values: large empty regions
+/// (distances well above 2) around small non-empty ones.
+std::vector<unsigned char> BlobVolume(const std::int64_t dims[3], std::mt19937& rng)
+{
+  std::vector<unsigned char> v(static_cast<std::size_t>(dims[0] * dims[1] * dims[2]), 0);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int blob = 0; blob < 4; ++blob)
+  {
+    const double c[3] = { u(rng) * dims[0], u(rng) * dims[1], u(rng) * dims[2] };
+    const double r = 2.0 + 5.0 * u(rng);
+    for (std::int64_t k = 0; k < dims[2]; ++k)
+    {
+      for (std::int64_t j = 0; j < dims[1]; ++j)
+      {
+        for (std::int64_t i = 0; i < dims[0]; ++i)
+        {
+          const double d = std::hypot(i - c[0], j - c[1], k - c[2]);
+          if (d < r)
+          {
+            v[static_cast<std::size_t>(i + dims[0] * (j + dims[1] * k))] =
+              static_cast<unsigned char>(120 + 135 * (1.0 - d / r));
+          }
+        }
+      }
+    }
+  }
+  return v;
+}
+
+TEST(BlockGrid, EmptyDistanceIsTheChessboardDistance)
+{
+  // Guards against a chamfer pass that misses a neighbour direction (distances too large, so a
+  // jump would skip a non-empty block) or overestimates at the grid's faces.
+  std::mt19937 rng(7);
+  const std::int64_t shapes[][3] = { { 97, 41, 66 }, { 9, 9, 9 }, { 200, 2, 17 } };
+  for (const auto& dims : shapes)
+  {
+    const std::vector<unsigned char> v = BlobVolume(dims, rng);
+    vg::BlockGrid grid;
+    grid.Resize(dims);
+    grid.Build(v.data(), 0, grid.GetDims()[2]);
+    grid.Classify(RampTable(100.0, 1.0));
+    const std::int64_t* n = grid.GetDims();
+    for (std::int64_t z = 0; z < n[2]; ++z)
+    {
+      for (std::int64_t y = 0; y < n[1]; ++y)
+      {
+        for (std::int64_t x = 0; x < n[0]; ++x)
+        {
+          ASSERT_EQ(grid.GetEmptyDistance(grid.Id(x, y, z)), BruteDistance(grid, x, y, z))
+            << "block " << x << "," << y << "," << z << " of " << n[0] << "x" << n[1] << "x"
+            << n[2];
+        }
+      }
+    }
+  }
+}
+
+TEST(BlockGrid, AllEmptyAndNoneEmpty)
+{
+  const std::int64_t dims[3] = { 33, 33, 33 };
+  std::vector<unsigned char> zero(33 * 33 * 33, 0), full(33 * 33 * 33, 200);
+  vg::BlockGrid grid;
+  grid.Resize(dims);
+  grid.Build(zero.data(), 0, grid.GetDims()[2]);
+  grid.Classify(RampTable(100.0, 1.0));
+  EXPECT_EQ(grid.GetEmptyDistance(0), 255) << "no non-empty block: saturated";
+  grid.Build(full.data(), 0, grid.GetDims()[2]);
+  grid.Classify(RampTable(100.0, 1.0));
+  for (std::size_t id = 0; id < grid.GetNumberOfBlocks(); ++id)
+  {
+    ASSERT_EQ(grid.GetEmptyDistance(static_cast<std::int64_t>(id)), 0);
+  }
+}
+
+/// Casts the same random rays with two casters and requires bit-identical pixels and hit
+/// distances; returns the two sample counts.
+void CompareCasters(const vg::RayCaster<unsigned char>& a, const vg::RayCaster<unsigned char>& b,
+  const std::int64_t dims[3], std::mt19937& rng, std::int64_t& samplesA, std::int64_t& samplesB)
+{
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  vg::RayScratch sa, sb;
+  samplesA = samplesB = 0;
+  const vg::Vec3 centre(0.5 * (dims[0] - 1), 0.5 * (dims[1] - 1), 0.5 * (dims[2] - 1));
+  for (int r = 0; r < 3000; ++r)
+  {
+    // Origins outside the volume, aimed at random points inside it; every tenth ray is axis
+    // aligned (zero direction components, rays along block faces).
+    vg::Vec3 target = centre + vg::Vec3(u(rng) * centre.x, u(rng) * centre.y, u(rng) * centre.z);
+    vg::Vec3 origin = target + 3.0 * vg::Vec3(u(rng), u(rng), u(rng)) * double(dims[0] + dims[1]);
+    if (r % 10 == 0)
+    {
+      origin = target;
+      origin[r % 3] -= 2.0 * dims[r % 3];
+      target[(r + 1) % 3] = std::floor(target[(r + 1) % 3] / 8.0) * 8.0; // on a block face
+      origin[(r + 1) % 3] = target[(r + 1) % 3];
+    }
+    const vg::Vec3 direction = glm::normalize(target - origin);
+    const vg::Ray ray{ origin, direction };
+    const vg::Interval clip{ 0.0, 1e9 };
+    const vg::RGBA pa = a.Cast(ray, clip, samplesA, sa);
+    const vg::RGBA pb = b.Cast(ray, clip, samplesB, sb);
+    ASSERT_EQ(pa.R, pb.R) << "ray " << r;
+    ASSERT_EQ(pa.G, pb.G) << "ray " << r;
+    ASSERT_EQ(pa.B, pb.B) << "ray " << r;
+    ASSERT_EQ(pa.A, pb.A) << "ray " << r;
+    ASSERT_TRUE((std::isnan(sa.HitT) && std::isnan(sb.HitT)) || sa.HitT == sb.HitT) << "ray " << r;
+  }
+}
+
+TEST(RayCaster, JumpsAndDirectCompositingChangeNoPixel)
+{
+  // Guards against a jump that skips a sample of a non-empty block (lossy skipping) and against
+  // the direct compositing loop drifting from Classify + CompositeFrontToBack (its positions,
+  // lookups or operation order), for the exact and the Taylor opacity and several steps.
+  std::mt19937 rng(11);
+  const std::int64_t dims[3] = { 90, 70, 83 };
+  const std::vector<unsigned char> v = BlobVolume(dims, rng);
+  const vg::VolumeSampler<unsigned char> volume(v.data(), dims);
+  vg::BlockGrid grid;
+  grid.Resize(dims);
+  grid.Build(v.data(), 0, grid.GetDims()[2]);
+  vg::RayCastGeometry geometry;
+  geometry.BoxMax = vg::Vec3(dims[0] - 1, dims[1] - 1, dims[2] - 1);
+  for (double step : { 0.37, 1.0, 2.5 })
+  {
+    for (bool exact : { true, false })
+    {
+      vg::TransferTable table = RampTable(100.0, step);
+      table.SetStep(step, exact);
+      grid.Classify(table);
+      vg::RayCastSettings settings;
+      settings.SampleDistance = step;
+      settings.ExactOpacity = exact;
+      settings.TerminationOpacity = 0.95;
+      // Reference: no skipping, and cropping on with every region visible, which turns the
+      // direct loop off without removing any sample.
+      vg::RayCastGeometry general = geometry;
+      general.CropRegions = true;
+      general.CropPlanes[1] = general.CropPlanes[3] = general.CropPlanes[5] = 1e6;
+      general.CropFlags = (1 << 27) - 1;
+      vg::RayCastSettings plain = settings;
+      plain.SpaceLeaping = false;
+      const vg::RayCaster<unsigned char> reference(volume, table, &grid, plain, general);
+      const vg::RayCaster<unsigned char> leaping(volume, table, &grid, settings, geometry);
+      const vg::RayCaster<unsigned char> leapingGeneral(volume, table, &grid, settings, general);
+      const vg::RayCaster<unsigned char> direct(volume, table, &grid, plain, geometry);
+      std::int64_t nRef = 0, nLeap = 0;
+      CompareCasters(reference, leaping, dims, rng, nRef, nLeap);
+      EXPECT_LT(nLeap, nRef / 2) << "the jumps skip most samples of this sparse volume";
+      CompareCasters(reference, leapingGeneral, dims, rng, nRef, nLeap);
+      CompareCasters(reference, direct, dims, rng, nRef, nLeap);
+    }
+  }
+}
+
+} // namespace

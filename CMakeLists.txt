@@ -104,8 +104,74 @@ if (VG_ENABLE_PYTHON)
 endif ()
 
 # --- ParaView plugin -----------------------------------------------------------------------------
+# The plugin is called VolumeGraphics, and paraview_add_plugin() names its library target after
+# the plugin; in this project that name belongs to the module's target. So Plugin/ is a project of
+# its own, built here as an external project against this build tree's VolumeGraphics package
+# (written at configure time, below) and installed by `cmake --install` of this project.
 if (VG_ENABLE_PLUGIN)
-  add_subdirectory(Plugin)
+  include(ExternalProject)
+  set(VG_PLUGIN_SUBDIRECTORY "paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins")
+  set(VG_PLUGIN_BINARY_DIR "${CMAKE_BINARY_DIR}/vg_plugin")
+  # For the tests and the driver: the plugin's folder (a PV_PLUGIN_PATH entry) and file. The
+  # plugin project puts its libraries into this build's lib/ (CMAKE_LIBRARY_OUTPUT_DIRECTORY).
+  set(VG_PLUGIN_DIR "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/${VG_PLUGIN_SUBDIRECTORY}/VolumeGraphics")
+  set(VG_PLUGIN_FILE "${VG_PLUGIN_DIR}/VolumeGraphics${CMAKE_SHARED_MODULE_SUFFIX}")
+
+  # The wrapping of the imported module reads its hierarchy file, which the module's -hierarchy
+  # target writes.
+  set(vg_plugin_depends VolumeGraphics)
+  if (TARGET VolumeGraphics-hierarchy)
+    list(APPEND vg_plugin_depends VolumeGraphics-hierarchy)
+  endif ()
+  ExternalProject_Add(vg_plugin
+    SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/Plugin"
+    BINARY_DIR "${VG_PLUGIN_BINARY_DIR}"
+    PREFIX "${CMAKE_BINARY_DIR}/vg_plugin-prefix"
+    # The same toolchain, configuration, flags, install layout and ParaView as this project; a
+    # change to any of them re-configures the plugin project.
+    CMAKE_CACHE_ARGS
+      "-DCMAKE_BUILD_TYPE:STRING=${CMAKE_BUILD_TYPE}"
+      "-DCMAKE_C_COMPILER:FILEPATH=${CMAKE_C_COMPILER}"
+      "-DCMAKE_CXX_COMPILER:FILEPATH=${CMAKE_CXX_COMPILER}"
+      "-DCMAKE_C_FLAGS:STRING=${CMAKE_C_FLAGS}"
+      "-DCMAKE_CXX_FLAGS:STRING=${CMAKE_CXX_FLAGS}"
+      "-DCMAKE_SHARED_LINKER_FLAGS:STRING=${CMAKE_SHARED_LINKER_FLAGS}"
+      "-DCMAKE_MODULE_LINKER_FLAGS:STRING=${CMAKE_MODULE_LINKER_FLAGS}"
+      "-DBUILD_SHARED_LIBS:BOOL=${BUILD_SHARED_LIBS}"
+      "-DVG_SANITIZE:BOOL=${VG_SANITIZE}"
+      "-DCMAKE_INSTALL_PREFIX:PATH=${CMAKE_INSTALL_PREFIX}"
+      "-DCMAKE_INSTALL_LIBDIR:PATH=${CMAKE_INSTALL_LIBDIR}"
+      "-DCMAKE_INSTALL_BINDIR:PATH=${CMAKE_INSTALL_BINDIR}"
+      "-DCMAKE_INSTALL_INCLUDEDIR:PATH=${CMAKE_INSTALL_INCLUDEDIR}"
+      "-DCMAKE_ARCHIVE_OUTPUT_DIRECTORY:PATH=${CMAKE_ARCHIVE_OUTPUT_DIRECTORY}"
+      "-DCMAKE_LIBRARY_OUTPUT_DIRECTORY:PATH=${CMAKE_LIBRARY_OUTPUT_DIRECTORY}"
+      "-DCMAKE_RUNTIME_OUTPUT_DIRECTORY:PATH=${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+      "-DParaView_DIR:PATH=${ParaView_DIR}"
+      "-DVTK_DIR:PATH=${VTK_DIR}"
+      "-DVolumeGraphics_DIR:PATH=${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/cmake/VolumeGraphics"
+      "-DVG_PLUGIN_SUBDIRECTORY:STRING=${VG_PLUGIN_SUBDIRECTORY}"
+    DEPENDS ${vg_plugin_depends}
+    # The external build step is cheap when nothing changed, and only it sees edits to Plugin/
+    # (its CMake re-runs itself when its CMakeLists.txt change); a relink follows a rebuilt
+    # libVolumeGraphics.
+    BUILD_ALWAYS ON
+    # Installed with this project, below, into the prefix given at install time.
+    INSTALL_COMMAND "")
+
+  # `cmake --install build [--prefix P]` (and `make install`, DESTDIR included: the child
+  # inherits it from the environment) installs the plugin project into the same prefix.
+  install(CODE "
+    set(vg_plugin_install_config)
+    if (CMAKE_INSTALL_CONFIG_NAME)
+      set(vg_plugin_install_config --config \"\${CMAKE_INSTALL_CONFIG_NAME}\")
+    endif ()
+    execute_process(
+      COMMAND \"${CMAKE_COMMAND}\" --install \"${VG_PLUGIN_BINARY_DIR}\"
+        --prefix \"\${CMAKE_INSTALL_PREFIX}\" \${vg_plugin_install_config}
+      RESULT_VARIABLE vg_plugin_install_result)
+    if (NOT vg_plugin_install_result EQUAL 0)
+      message(FATAL_ERROR \"Installing the ParaView plugin (${VG_PLUGIN_BINARY_DIR}) failed: \${vg_plugin_install_result}\")
+    endif ()")
 endif ()
 
 # --- The CMake package: find_package(VolumeGraphics) --------------------------------------------

@@ -1,21 +1,74 @@
-# The ParaView plugin. Added by the top-level CMakeLists.txt when the ParaView SDK is found and
-# VG_ENABLE_PLUGIN is on.
+# The ParaView plugin VolumeGraphics, a CMake project of its own.
 #
-# The plugin wraps the VolumeGraphics::VolumeGraphics module that the top level has already built
-# with vtk_module_build(): paraview_add_plugin(MODULES <built module>) runs
-# vtk_module_wrap_client_server() on it (a static VolumeGraphicsCS library, linked into the
-# plugin and initialised when the plugin loads) and adds the server-manager XML. The module is not
-# declared or built a second time (no MODULE_FILES).
+# paraview_add_plugin(<name>) creates a library target called <name>, and the module
+# VolumeGraphics::VolumeGraphics owns the target VolumeGraphics in the project that builds it, so
+# a plugin named VolumeGraphics cannot live in that project. Here the module is an imported target
+# from find_package(VolumeGraphics): the top-level CMakeLists.txt builds this folder with
+# ExternalProject_Add against its build tree's package (VolumeGraphics_DIR), and the folder builds
+# just as well on its own against an installed VolumeGraphics (-DCMAKE_PREFIX_PATH=<prefix>).
 #
-# paraview_plugin_build() add_subdirectory()s the folder that holds the scanned paraview.plugin,
-# so the plugin lives one level down. It is called VolumeGraphicsPlugin because the module's own
-# target is already named VolumeGraphics (module VolumeGraphics::VolumeGraphics) and
-# paraview_add_plugin() names its library target after the plugin.
+# paraview_add_plugin(MODULES VolumeGraphics::VolumeGraphics ...) client-server wraps the
+# imported module (a static VolumeGraphicsCS library linked into the plugin and initialised when
+# it loads; the module's headers and hierarchy file come from its package) and adds the
+# server-manager XML. The module is not declared or built a second time.
+cmake_minimum_required(VERSION 3.16)
+# Not project(VolumeGraphics): that would set VolumeGraphics_VERSION and friends, which
+# find_package(VolumeGraphics) sets too. C is enabled because ParaView's package configuration
+# probes MPI and HDF5 with the C compiler.
+project(VolumeGraphicsParaView LANGUAGES C CXX)
+
+if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+  set_property(CACHE CMAKE_BUILD_TYPE PROPERTY STRINGS Debug Release RelWithDebInfo MinSizeRel)
+endif ()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+
+option(BUILD_SHARED_LIBS "Build shared libraries (a ParaView plugin must be shared to be loaded)" ON)
+include(GNUInstallDirs)
+# By default the libraries land in this build's lib/; the top level passes its own lib/, so that
+# the plugin sits in build/lib/paraview-X.Y/plugins/VolumeGraphics/ beside libVolumeGraphics,
+# where the build tree's VolumeGraphics_PLUGIN (and ./vg paraview) expect it.
+foreach (kind IN ITEMS ARCHIVE LIBRARY)
+  if (NOT DEFINED CMAKE_${kind}_OUTPUT_DIRECTORY)
+    set(CMAKE_${kind}_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+  endif ()
+endforeach ()
+if (NOT DEFINED CMAKE_RUNTIME_OUTPUT_DIRECTORY)
+  set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
+endif ()
+
+# The top level passes its VG_SANITIZE on, so that a sanitized build instruments the plugin
+# exactly as it instruments the module (then only loadable by an instrumented ParaView).
+option(VG_SANITIZE "Build the plugin with AddressSanitizer and UBSan" OFF)
+if (VG_SANITIZE)
+  set(VG_SANITIZER_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_compile_options(${VG_SANITIZER_FLAGS})
+  add_link_options(${VG_SANITIZER_FLAGS})
+endif ()
+
+find_package(ParaView REQUIRED)
+# After ParaView: the package then reuses the VTK targets ParaView's package already imported.
+find_package(VolumeGraphics REQUIRED)
+if (NOT TARGET VolumeGraphics::VolumeGraphics)
+  message(FATAL_ERROR "find_package(VolumeGraphics) gave no VolumeGraphics::VolumeGraphics target")
+endif ()
+# VTK 9.2's client-server wrapping (vtkModuleWrapClientServer.cmake) hands the wrapper the wrapped
+# module's INCLUDE_DIRECTORIES, the property a target builds with, which an imported target lacks:
+# the wrapper then finds neither VolumeGraphicsModule.h nor VTK's headers and stops at the export
+# macro. Give the imported module the include path its users get (its own and, transitively, its
+# dependencies').
+set_property(TARGET VolumeGraphics::VolumeGraphics PROPERTY INCLUDE_DIRECTORIES
+  "$<TARGET_PROPERTY:VolumeGraphics::VolumeGraphics,INTERFACE_INCLUDE_DIRECTORIES>")
+message(STATUS "VolumeGraphics plugin: ParaView ${ParaView_VERSION}, VolumeGraphics ${VolumeGraphics_VERSION} from ${VolumeGraphics_DIR}")
+
 # The "VG Volume" representation is a module of its own (it depends on ParaView::RemotingViews,
-# which the VolumeGraphics module must not), built here like the top level builds the main module
-# and linked against the already-built VolumeGraphics::VolumeGraphics target: the VTK build
-# cannot load one module twice, so the plugin wraps both built modules (MODULES) and declares
-# neither again.
+# which the VolumeGraphics module must not), built here against the imported
+# VolumeGraphics::VolumeGraphics. The plugin then wraps both (MODULES) and declares neither again.
+# Installed as before: library in lib/, headers in include/VolumeGraphics, CMake files beside the
+# VolumeGraphics package's.
 vtk_module_scan(
   MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Representation/vtk.module"
   REQUEST_MODULES VolumeGraphics::VolumeRepresentation
@@ -29,29 +82,28 @@ vtk_module_build(
   CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/VolumeGraphics"
   HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/VolumeGraphics"
   LIBRARY_NAME_SUFFIX ""
-  VERSION "${PROJECT_VERSION}"
+  VERSION "${VolumeGraphics_VERSION}"
   SOVERSION "0"
   TEST_DIRECTORY_NAME "NONE")
 
+# paraview_plugin_build() add_subdirectory()s the folder that holds the scanned paraview.plugin,
+# so the plugin lives one level down, in VolumeGraphics/.
 paraview_plugin_scan(
-  PLUGIN_FILES "${CMAKE_CURRENT_SOURCE_DIR}/VolumeGraphicsPlugin/paraview.plugin"
+  PLUGIN_FILES "${CMAKE_CURRENT_SOURCE_DIR}/VolumeGraphics/paraview.plugin"
   PROVIDES_PLUGINS vg_plugins
   ENABLE_BY_DEFAULT ON
   HIDE_PLUGINS_FROM_CACHE ON)
 
 # Laid out like ParaView's own plugins (lib/paraview-X.Y/plugins/<name>/<name>.so), in the build
-# tree and when installed.
-set(VG_PLUGIN_SUBDIRECTORY "paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins")
+# tree and when installed; the plugin's install RPATH ($ORIGIN/../../..) is that lib/, where the
+# VolumeGraphics package installs libVolumeGraphics. The top level passes the same subdirectory it
+# records in the package configuration.
+if (NOT VG_PLUGIN_SUBDIRECTORY)
+  set(VG_PLUGIN_SUBDIRECTORY "paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins")
+endif ()
 paraview_plugin_build(
   PLUGINS ${vg_plugins}
   RUNTIME_DESTINATION "${CMAKE_INSTALL_BINDIR}"
   LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
   LIBRARY_SUBDIRECTORY "${VG_PLUGIN_SUBDIRECTORY}"
   PLUGINS_FILE_NAME "VolumeGraphics.plugins.xml")
-
-# For the tests and the driver: the plugin's target (its file: $<TARGET_FILE:${VG_PLUGIN_TARGET}>)
-# and the folder that holds it (a PV_PLUGIN_PATH entry).
-set(VG_PLUGIN_SUBDIRECTORY "${VG_PLUGIN_SUBDIRECTORY}" PARENT_SCOPE)
-set(VG_PLUGIN_TARGET VolumeGraphicsPlugin PARENT_SCOPE)
-set(VG_PLUGIN_DIR "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/${VG_PLUGIN_SUBDIRECTORY}/VolumeGraphicsPlugin"
-  PARENT_SCOPE)

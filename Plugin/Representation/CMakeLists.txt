@@ -1,5 +1,6 @@
 # The "VG Volume" representation's module, built by Plugin/CMakeLists.txt with
-# vtk_module_build() and client-server wrapped by paraview_add_plugin(MODULES ...).
+# vtk_module_build() against the imported VolumeGraphics::VolumeGraphics and client-server
+# wrapped by paraview_add_plugin(MODULES ...).
 set(classes
   vtkVGVolumeRepresentation)
 

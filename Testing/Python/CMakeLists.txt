@@ -27,15 +27,17 @@ function (vg_add_python_test test_name script)
     TIMEOUT 600)
 endfunction ()
 
-# The ParaView plugin, loaded by path (Plugin/CMakeLists.txt sets VG_PLUGIN_TARGET).
-if (VG_ENABLE_PLUGIN AND TARGET "${VG_PLUGIN_TARGET}")
-  vg_add_python_test(VG.Python.Plugin TestVGPlugin.py ARGS "$<TARGET_FILE:${VG_PLUGIN_TARGET}>")
+# The ParaView plugin, loaded by path. It is built by an external project (Plugin/), whose
+# targets this project cannot name in generator expressions: the top level sets the file it
+# builds, VG_PLUGIN_FILE, and its folder, VG_PLUGIN_DIR.
+if (VG_ENABLE_PLUGIN AND VG_PLUGIN_FILE)
+  vg_add_python_test(VG.Python.Plugin TestVGPlugin.py ARGS "${VG_PLUGIN_FILE}")
   set_property(TEST VG.Python.Plugin APPEND PROPERTY LABELS plugin)
   # The pipeline test: NIfTI reader -> VG Classify / VG Label Classify, and -> VG Volume.
   if (VG_PVBATCH)
     vg_add_python_test(VG.Python.PluginPipeline TestVGPluginPipeline.py BATCH
       BASELINE "VGPluginVolume.png"
-      ARGS "$<TARGET_FILE:${VG_PLUGIN_TARGET}>" "${VG_HEAD_VOLUME}" "${VG_AAL_LABEL_MAP}")
+      ARGS "${VG_PLUGIN_FILE}" "${VG_HEAD_VOLUME}" "${VG_AAL_LABEL_MAP}")
     set_property(TEST VG.Python.PluginPipeline APPEND PROPERTY LABELS plugin)
 
     # Examples/Python/: ParaView-style pipeline scripts (reader -> filter -> representation ->
@@ -51,7 +53,7 @@ if (VG_ENABLE_PLUGIN AND TARGET "${VG_PLUGIN_TARGET}")
           "${VG_TEST_TEMP_DIR}/${script}.png")
       set_tests_properties(VG.Example.${script} PROPERTIES
         LABELS "python;render;plugin;example"
-        ENVIRONMENT "VG_PLUGIN=$<TARGET_FILE:${VG_PLUGIN_TARGET}>"
+        ENVIRONMENT "VG_PLUGIN=${VG_PLUGIN_FILE}"
         TIMEOUT 600)
     endforeach ()
   else ()
@@ -64,7 +66,7 @@ vg_add_python_test(VG.Python.Splat TestVGPythonSplat.py BASELINE "Splat_ewa_orth
 
 # The ParaView GUI finds and loads the plugin from PV_PLUGIN_PATH (what `./vg paraview` sets).
 find_program(VG_PARAVIEW_GUI NAMES paraview)
-if (VG_ENABLE_PLUGIN AND TARGET "${VG_PLUGIN_TARGET}" AND VG_PARAVIEW_GUI)
+if (VG_ENABLE_PLUGIN AND VG_PLUGIN_FILE AND VG_PARAVIEW_GUI)
   add_test(NAME VG.ParaView.GUI
     COMMAND "${CMAKE_COMMAND}" -DPARAVIEW=${VG_PARAVIEW_GUI} -DPLUGIN_DIR=${VG_PLUGIN_DIR}
       -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/TestVGParaViewGUI.py

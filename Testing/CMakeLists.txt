@@ -33,8 +33,13 @@ set(vg_install_pvpython "")
 if (VG_ENABLE_PYTHON AND VG_PVPYTHON_FOR_INSTALL)
   set(vg_install_pvpython "${VG_PVPYTHON_FOR_INSTALL}")
 endif ()
+set(vg_install_plugin_subdirectory "")
+if (VG_ENABLE_PLUGIN)
+  set(vg_install_plugin_subdirectory "${VG_PLUGIN_SUBDIRECTORY}")
+endif ()
 add_test(NAME VG.Install.Consumer
   COMMAND "${CMAKE_COMMAND}" -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
     -DWORK_DIR=${CMAKE_BINARY_DIR}/Testing/install-test -DPVPYTHON=${vg_install_pvpython}
+    -DLIBDIR=${CMAKE_INSTALL_LIBDIR} -DPLUGIN_SUBDIRECTORY=${vg_install_plugin_subdirectory}
     -P "${CMAKE_CURRENT_SOURCE_DIR}/Install/InstallAndConsume.cmake")
 set_tests_properties(VG.Install.Consumer PROPERTIES LABELS "install" TIMEOUT 900)

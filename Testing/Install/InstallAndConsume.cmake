@@ -1,7 +1,10 @@
 # Guards packaging: installs the build tree into a fresh prefix, builds Examples/Cxx/Consumer
-# against it with find_package(VolumeGraphics), runs it, and imports the installed Python
-# package in pvpython. A missing install rule, a broken package config or a wrong RPATH fails.
-# cmake -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=... -DPVPYTHON=... -P InstallAndConsume.cmake
+# against it with find_package(VolumeGraphics), runs it, imports the installed Python package in
+# pvpython and, when the plugin was built (PLUGIN_SUBDIRECTORY given), loads the installed plugin
+# from the prefix in pvpython. A missing install rule, a broken package config or a wrong RPATH
+# fails.
+# cmake -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=... -DPVPYTHON=... [-DLIBDIR=lib]
+#   [-DPLUGIN_SUBDIRECTORY=paraview-X.Y/plugins] -P InstallAndConsume.cmake
 file(REMOVE_RECURSE "${WORK_DIR}")
 set(prefix "${WORK_DIR}/prefix")
 
@@ -25,4 +28,30 @@ if (PVPYTHON)
   set(ENV{PYTHONPATH} "${prefix}/lib/python3/site-packages")
   run("${PVPYTHON}" -c
     "import volumegraphics, sys; m = volumegraphics.vtkVGRayCastMapper(); print(m.GetClassName()); sys.exit(0 if volumegraphics.__file__.startswith('${prefix}') else 1)")
+endif ()
+if (PLUGIN_SUBDIRECTORY)
+  if (NOT LIBDIR)
+    set(LIBDIR lib)
+  endif ()
+  set(plugin "${prefix}/${LIBDIR}/${PLUGIN_SUBDIRECTORY}/VolumeGraphics/VolumeGraphics.so")
+  if (NOT EXISTS "${plugin}")
+    message(FATAL_ERROR "the plugin was not installed at ${plugin}")
+  endif ()
+  if (PVPYTHON)
+    run("${PVPYTHON}" "${SOURCE_DIR}/Testing/Install/TestInstalledPlugin.py" "${plugin}" "${prefix}")
+  endif ()
+endif ()
+
+# A staged install (DESTDIR, as packagers run it) puts every part, the plugin project's included,
+# under DESTDIR/<prefix>.
+if (PLUGIN_SUBDIRECTORY)
+  set(stage "${WORK_DIR}/stage")
+  run("${CMAKE_COMMAND}" -E env "DESTDIR=${stage}"
+    "${CMAKE_COMMAND}" --install "${BUILD_DIR}" --prefix /opt/volumegraphics)
+  foreach (file IN ITEMS "${LIBDIR}/libVolumeGraphics.so"
+      "${LIBDIR}/${PLUGIN_SUBDIRECTORY}/VolumeGraphics/VolumeGraphics.so")
+    if (NOT EXISTS "${stage}/opt/volumegraphics/${file}")
+      message(FATAL_ERROR "DESTDIR install: ${stage}/opt/volumegraphics/${file} is missing")
+    endif ()
+  endforeach ()
 endif ()

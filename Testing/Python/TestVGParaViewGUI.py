@@ -1,7 +1,8 @@
 """Run inside the ParaView GUI (paraview --script=THIS --exit) with PV_PLUGIN_PATH naming the
 plugin's folder, as `./vg paraview` sets it: the plugin must have loaded by itself, with its
-filters, source, reader and the "VG Volume" representation, and a VG Volume must render in the
-GUI's own render view. Writes "passed" or the failures to the file given in VG_GUI_RESULT."""
+filters, source, reader and the "VG Volume" representation, the plugin manager must list it as
+VolumeGraphics, and a VG Volume must render in the GUI's own render view. Writes "passed" or the
+failures to the file given in VG_GUI_RESULT."""
 import os
 
 from paraview.simple import *
@@ -9,6 +10,11 @@ import paraview.servermanager as sm
 import volumegraphics  # noqa: F401 (the mappers' Python types, to read their statistics)
 
 failures = []
+# What Tools > Manage Plugins lists: the plugin, by its name, loaded from PV_PLUGIN_PATH.
+info = sm.vtkSMProxyManager.GetProxyManager().GetPluginManager().GetLocalInformation()
+loaded = [info.GetPluginName(i) for i in range(info.GetNumberOfPlugins()) if info.GetPluginLoaded(i)]
+if "VolumeGraphics" not in loaded:
+    failures.append("the plugin manager lists no loaded plugin VolumeGraphics: %s" % loaded)
 pxm = sm.ProxyManager()
 for group, name in [("filters", "VGClassify"), ("filters", "VGLabelClassify"),
                     ("sources", "VGMarschnerLobb"), ("sources", "VGNIfTIReader")]:

@@ -1,5 +1,6 @@
-"""The VolumeGraphics ParaView plugin: load it by path, build the VGMarschnerLobb source through
-the server manager, check its output and that an unknown property is refused.
+"""The VolumeGraphics ParaView plugin: load it by path, check ParaView knows it as VolumeGraphics,
+build the VGMarschnerLobb source through the server manager, check its output and that an
+unknown property is refused.
 
 usage: pvpython TestVGPlugin.py PLUGIN_FILE
 """
@@ -15,6 +16,11 @@ plugin = sys.argv[1]
 # remote=False: load into this process (pvpython's built-in server), as a builtin session does.
 LoadPlugin(plugin, remote=False, ns=globals())
 assert "VGMarschnerLobb" in globals(), "LoadPlugin did not define VGMarschnerLobb"
+
+# The name ParaView's plugin manager shows (Tools > Manage Plugins lists this information).
+info = servermanager.vtkSMProxyManager.GetProxyManager().GetPluginManager().GetLocalInformation()
+loaded = [info.GetPluginName(i) for i in range(info.GetNumberOfPlugins()) if info.GetPluginLoaded(i)]
+assert "VolumeGraphics" in loaded, "no loaded plugin called VolumeGraphics: %s" % loaded
 
 prototype = servermanager.ProxyManager().GetPrototypeProxy("sources", "VGMarschnerLobb")
 assert prototype is not None, "no sources/VGMarschnerLobb proxy definition"

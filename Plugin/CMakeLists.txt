@@ -64,19 +64,22 @@ set_property(TARGET VolumeGraphics::VolumeGraphics PROPERTY INCLUDE_DIRECTORIES
   "$<TARGET_PROPERTY:VolumeGraphics::VolumeGraphics,INTERFACE_INCLUDE_DIRECTORIES>")
 message(STATUS "VolumeGraphics plugin: ParaView ${ParaView_VERSION}, VolumeGraphics ${VolumeGraphics_VERSION} from ${VolumeGraphics_DIR}")
 
-# The "VG Volume" representation is a module of its own (it depends on ParaView::RemotingViews,
-# which the VolumeGraphics module must not), built here against the imported
-# VolumeGraphics::VolumeGraphics. The plugin then wraps both (MODULES) and declares neither again.
-# Installed as before: library in lib/, headers in include/VolumeGraphics, CMake files beside the
-# VolumeGraphics package's.
+# The plugin's own modules, which depend on ParaView (the VolumeGraphics module must not): the
+# "VG Volume" representation (Representation/, on ParaView::RemotingViews, built against the
+# imported VolumeGraphics::VolumeGraphics) and the server-manager helpers (ServerManager/: VG
+# Classify's initialization). The plugin then wraps them with the imported module (MODULES) and
+# declares none again. Installed as the representation always was: libraries in lib/, headers in
+# include/VolumeGraphics, CMake files beside the VolumeGraphics package's.
 vtk_module_scan(
-  MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Representation/vtk.module"
-  REQUEST_MODULES VolumeGraphics::VolumeRepresentation
-  PROVIDES_MODULES vg_representation_modules
+  MODULE_FILES
+    "${CMAKE_CURRENT_SOURCE_DIR}/Representation/vtk.module"
+    "${CMAKE_CURRENT_SOURCE_DIR}/ServerManager/vtk.module"
+  REQUEST_MODULES VolumeGraphics::VolumeRepresentation VolumeGraphics::ServerManager
+  PROVIDES_MODULES vg_plugin_modules
   HIDE_MODULES_FROM_CACHE ON
   ENABLE_TESTS OFF)
 vtk_module_build(
-  MODULES ${vg_representation_modules}
+  MODULES ${vg_plugin_modules}
   INSTALL_EXPORT VolumeGraphicsRepresentation
   PACKAGE VolumeGraphicsRepresentation
   CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/VolumeGraphics"

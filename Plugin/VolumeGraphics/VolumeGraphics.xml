@@ -117,6 +117,9 @@
         <Documentation>The point array to classify (one component).</Documentation>
       </StringVectorProperty>
 
+      <!-- The filter's own colour map and opacity function span the classified array's range:
+           vtkVGClassifyInitializationHelper (Hints, below) rescales them when the proxy is
+           initialized, in the GUI and in pvpython, whether or not the input has executed. -->
       <ProxyProperty name="ColorTransferFunction"
                      label="Color Map"
                      command="SetColorTransferFunction">
@@ -124,9 +127,10 @@
           <Proxy group="lookup_tables" name="PVLookupTable" />
         </ProxyListDomain>
         <Documentation>
-          The colour map (R, G, B of every voxel). By default a colour map of the filter's own,
-          rescaled to the array's range; from Python any colour map works, for example
-          GetColorTransferFunction('scalars'), which ParaView's colour map editor edits.
+          The colour map (R, G, B of every voxel). By default a colour map of the filter's own
+          (ParaView's default map) over the array's range; from Python any colour map works, for
+          example GetColorTransferFunction('scalars'), which ParaView's colour map editor edits,
+          and is used as given.
         </Documentation>
       </ProxyProperty>
 
@@ -144,7 +148,8 @@
         <Documentation>
           The opacity function (A of every voxel, per unit distance). By default a ramp of the
           filter's own over the array's range, edited in the panel; from Python any opacity
-          function works, for example GetOpacityTransferFunction('scalars').
+          function works, for example GetOpacityTransferFunction('scalars'), and is used as
+          given.
         </Documentation>
       </ProxyProperty>
 
@@ -175,6 +180,7 @@
 
       <Hints>
         <ShowInMenu category="VolumeGraphics" />
+        <InitializationHelper class="vtkVGClassifyInitializationHelper" />
       </Hints>
     </SourceProxy>
 

@@ -101,10 +101,28 @@ if same:
            "alpha follows the opacity function (0 below 40, at most 0.8, high in bright tissue)")
 expect(same, "VG Classify's unsigned char RGBA equals vtkVGClassifier's on the same data, byte for byte")
 
-own = VGClassify(Input=reader)  # noqa: F821
-rng = own.OpacityFunction.Points
-expect(abs(rng[0] - head.GetScalarRange()[0]) < 1e-9 and abs(rng[-4] - head.GetScalarRange()[1]) < 1e-9,
-       "the filter's own opacity function spans the array's range (%g .. %g)" % (rng[0], rng[-4]))
+# The filter's own colour map and opacity function: ParaView's defaults span [0, 1], which
+# would give every voxel above 1 the same colour and opacity; they must span the array's range,
+# whether or not the input has executed before the filter is created (pvpython does not run it).
+# The functions a user gives are used as given (checked byte for byte above).
+from vtkmodules.util.numpy_support import vtk_to_numpy
+lo, hi = head.GetScalarRange()
+head_scalars = vtk_to_numpy(head.GetPointData().GetScalars())
+for when, source in (("executed input", reader), ("input not yet executed", OpenDataFile(head_file))):
+    own = VGClassify(Input=source)  # noqa: F821
+    cx, ox = own.ColorMap.RGBPoints[0::4], own.OpacityFunction.Points[0::4]
+    expect(list(own.Scalars) == ["POINTS", array_name] and
+           abs(cx[0] - lo) < 1e-9 and abs(cx[-1] - hi) < 1e-9 and
+           abs(ox[0] - lo) < 1e-9 and abs(ox[-1] - hi) < 1e-9,
+           "%s: the filter's own colour map (%g .. %g) and opacity function (%g .. %g) span the "
+           "array's range (%g .. %g)" % (when, cx[0], cx[-1], ox[0], ox[-1], lo, hi))
+    own.UpdatePipeline()
+    own_rgba = vtk_to_numpy(servermanager.Fetch(own).GetPointData().GetArray("RGBA")).astype(float)
+    dark = own_rgba[(head_scalars > 0.15 * hi) & (head_scalars < 0.25 * hi)].mean(axis=0)
+    bright = own_rgba[head_scalars > 0.9 * hi].mean(axis=0)
+    expect(abs(dark - bright)[:3].max() > 40 and bright[3] - dark[3] > 100,
+           "%s: dark and bright tissue get different colours and opacities by default "
+           "(mean RGBA %s against %s)" % (when, dark.round(), bright.round()))
 own.OutputScalarType = "Float"
 own.UpdatePipeline()
 expect(own.PointData["RGBA"].GetDataType() == 10, "OutputScalarType Float gives float RGBA")

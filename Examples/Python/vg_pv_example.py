@@ -1,7 +1,7 @@
 """What the ParaView example scripts share: loading the plugin and checking a screenshot.
 
 The plugin file comes from the first command-line argument or the VG_PLUGIN environment variable
-(the path of VolumeGraphicsPlugin.so, e.g. build/lib/paraview-5.11/plugins/VolumeGraphicsPlugin/).
+(the path of the plugin VolumeGraphics.so, e.g. build/lib/paraview-5.11/plugins/VolumeGraphics/).
 """
 import os
 import sys

@@ -772,6 +772,82 @@ private:
       }
       md << " |\n";
     }
+    // Per scene and VTK mapper: the ratio at the mapper's most accurate configuration (lowest
+    // RMSE), the range over all its configurations, and in how many of them ours is at least
+    // 2x faster (issue 4's target) — what the README's table shows.
+    auto oursAsAccurate = [this](const Row& v) -> const Row*
+    {
+      const Row* best = nullptr;
+      for (const Row& r : this->Rows)
+      {
+        if (r.Scene == v.Scene && r.Projection == v.Projection &&
+          r.Technique.rfind("vtkVG", 0) == 0 && r.RMSE <= v.RMSE && r.MaxAbs <= v.MaxAbs &&
+          (!best || r.MedianMs < best->MedianMs))
+        {
+          best = &r;
+        }
+      }
+      return best;
+    };
+    md << "\n## Per scene: ours against each VTK mapper at equal or lower error\n\n"
+          "Ratio ours/VTK (below 1: ours is faster) at the VTK mapper's most accurate "
+          "configuration (lowest RMSE), its range over all the mapper's configurations, and the "
+          "number of those configurations where ours is at least 2x faster.\n\n"
+          "| scene | proj | VTK mapper | at its most accurate config | range | ours >= 2x faster |\n"
+          "|---|---|---|---|---|---|\n";
+    for (const auto& key : this->SceneKeys)
+    {
+      for (const char* mapper : { "vtkFixedPointVolumeRayCastMapper", "vtkGPUVolumeRayCastMapper" })
+      {
+        const Row* mostAccurate = nullptr;
+        double lo = 1e300, hi = 0;
+        int configs = 0, twice = 0, unmatched = 0;
+        for (const Row& v : this->Rows)
+        {
+          if (v.Scene != key.first || v.Projection != key.second || v.Technique != mapper)
+          {
+            continue;
+          }
+          ++configs;
+          if (!mostAccurate || v.RMSE < mostAccurate->RMSE)
+          {
+            mostAccurate = &v;
+          }
+          const Row* ours = oursAsAccurate(v);
+          if (!ours)
+          {
+            ++unmatched;
+            continue;
+          }
+          const double ratio = ours->MedianMs / v.MedianMs;
+          lo = std::min(lo, ratio);
+          hi = std::max(hi, ratio);
+          twice += ratio <= 0.5 ? 1 : 0;
+        }
+        if (!mostAccurate)
+        {
+          continue;
+        }
+        const Row* ours = oursAsAccurate(*mostAccurate);
+        md << "| " << key.first << " | " << key.second << " | "
+           << (std::string(mapper) == "vtkGPUVolumeRayCastMapper" ? "GPU" : "FixedPoint") << " | ";
+        if (ours)
+        {
+          md << Format("%.2f", ours->MedianMs / mostAccurate->MedianMs) << " (" << mostAccurate->Config
+             << ", " << Format("%.0f", mostAccurate->MedianMs) << " ms vs ours "
+             << (ours->Technique == "vtkVGSplatMapper" ? "splat " : "") << ours->Config << " "
+             << Format("%.0f", ours->MedianMs) << " ms)";
+        }
+        else
+        {
+          md << "none as accurate (" << mostAccurate->Config << ")";
+        }
+        md << " | "
+           << (hi > 0 ? Format("%.2f", lo) + "–" + Format("%.2f", hi) : std::string("-"))
+           << (unmatched ? " (" + std::to_string(unmatched) + " unmatched)" : std::string())
+           << " | " << twice << " of " << configs << " |\n";
+      }
+    }
     md << "\n## Against each VTK configuration at equal or lower error\n\n"
           "For every configuration of a VTK mapper: the fastest configuration of ours (ray caster or "
           "splatter) whose RMSE and maximum error are both at most that configuration's, and the "

@@ -214,4 +214,47 @@ TEST(RayCaster, JumpsAndDirectCompositingChangeNoPixel)
   }
 }
 
+TEST(RayCaster, ExtremumSkippingChangesNoPixel)
+{
+  // Guards against block or cell skipping that passes over the answer (a block or cell whose
+  // range only reaches the running extreme) or changes which of several equal samples wins:
+  // MIP and MinIP with blocks against the plain search without, value and position.
+  std::mt19937 rng(5);
+  const std::int64_t dims[3] = { 64, 71, 58 };
+  std::vector<unsigned char> v = BlobVolume(dims, rng);
+  // Plateaus of equal values (ties) and a few isolated bright voxels.
+  std::uniform_int_distribution<std::size_t> at(0, v.size() - 1);
+  for (int i = 0; i < 200; ++i)
+  {
+    v[at(rng)] = 255;
+  }
+  const vg::VolumeSampler<unsigned char> volume(v.data(), dims);
+  vg::BlockGrid grid;
+  grid.Resize(dims);
+  grid.Build(v.data(), 0, grid.GetDims()[2]);
+  vg::RayCastGeometry geometry;
+  geometry.BoxMax = vg::Vec3(dims[0] - 1, dims[1] - 1, dims[2] - 1);
+  for (vg::BlendMode mode : { vg::BlendMode::MaximumIntensity, vg::BlendMode::MinimumIntensity })
+  {
+    for (bool linear : { true, false })
+    {
+      for (double step : { 0.1, 0.3, 1.7 })
+      {
+        vg::TransferTable table = RampTable(0.0, step);
+        grid.Classify(table);
+        vg::RayCastSettings settings;
+        settings.Mode = mode;
+        settings.Linear = linear;
+        settings.SampleDistance = step;
+        vg::RayCastSettings plain = settings;
+        plain.SpaceLeaping = false;
+        const vg::RayCaster<unsigned char> reference(volume, table, &grid, plain, geometry);
+        const vg::RayCaster<unsigned char> skipping(volume, table, &grid, settings, geometry);
+        std::int64_t nPlain = 0, nSkipping = 0;
+        CompareCasters(reference, skipping, dims, rng, nPlain, nSkipping);
+      }
+    }
+  }
+}
+
 } // namespace

@@ -31,10 +31,6 @@
 #include <utility>
 #include <vector>
 
-#ifndef VG_COMPOSITE_BATCH
-#define VG_COMPOSITE_BATCH 8
-#endif
-
 namespace vg
 {
 
@@ -583,11 +579,6 @@ private:
     this->WalkNonEmpty(s,
       [&](std::int64_t k0, std::int64_t k1)
       {
-        // Batches of samples: classifying a batch first gives the processor independent work
-        // (the samples do not depend on each other, only the compositing does) and keeps the
-        // compositing chain short. The arithmetic is that of one sample at a time, and the ray
-        // still stops at the first sample that reaches the threshold; at most Batch - 1
-        // samples are classified beyond it.
         std::int64_t k = k0;
         if (this->DirectComposite)
         {
@@ -599,7 +590,10 @@ private:
           }
           k = k > full ? k : full;
         }
-        constexpr std::int64_t Batch = 8;
+        // The general path, also in batches (see CompositeDirect): classifying a batch first
+        // gives the processor independent work; the compositing stays sequential and stops at
+        // the first sample that reaches the threshold.
+        constexpr std::int64_t Batch = CompositeBatch;
         RGBA rgba[Batch];
         bool contributes[Batch];
         for (; k < k1; k += Batch)
@@ -636,9 +630,11 @@ private:
    * Front-to-back compositing of the full steps [k0, k1) of one range for the common case:
    * trilinear, post-classified, unshaded, uncropped. It computes exactly what Classify and
    * CompositeFrontToBack compute (same positions, weights, table lookups and operation order,
-   * so the same pixels bit for bit) but keeps the pixel, the ray and the tables in locals and
-   * writes no memory in the loop, so nothing has to be reloaded per sample. Returns true when
-   * the pixel reached the termination threshold.
+   * so the same pixels bit for bit) but keeps the pixel, the ray and the sampler in locals and
+   * writes only its own local arrays, so the compiler need not reload them after every store
+   * (Classify writes the ray's cell cache, which it cannot prove distinct from them). Returns
+   * true when the pixel reached the termination threshold. About 10 % less time per sample
+   * than Classify in measurements on ch2.
    */
   bool CompositeDirect(const RaySegment& s, std::int64_t k0, std::int64_t k1,
     AccumulatedRGBA& pixel, double threshold, std::int64_t& samples, RayScratch& scratch) const
@@ -655,7 +651,7 @@ private:
     // loads and arithmetic before the next; only the compositing is sequential. The ray still
     // stops at the first sample that reaches the threshold; at most Batch - 1 samples beyond
     // it are reconstructed and classified (and counted).
-    constexpr int Batch = VG_COMPOSITE_BATCH;
+    constexpr int Batch = static_cast<int>(CompositeBatch);
     double ts[Batch], values[Batch];
     RGBA rgba[Batch];
     bool valid[Batch];
@@ -1114,6 +1110,8 @@ private:
   /// FrontToBack's full steps go through CompositeDirect (trilinear, post-classified,
   /// unshaded, uncropped).
   bool DirectComposite;
+  /// Samples per batch of the compositing loops (8 measured 2-16 % faster than 1 on ch2).
+  static constexpr std::int64_t CompositeBatch = 8;
   double NormalisedScale; ///< 1 / (max - min) of the scalar range, 0 for a zero range
 };
 

@@ -164,9 +164,9 @@ public:
 
   /**
    * Trilinear(p) without a cell cache: the same weights, loads and arithmetic (so the same
-   * value, bit for bit), but nothing is stored. In a loop that writes no memory the compiler
-   * can then keep the sampler's fields in registers instead of reloading them after every
-   * store into a cache it cannot prove distinct from them.
+   * value, bit for bit), but nothing is stored. In a loop that writes only its own locals the
+   * compiler can then keep a local copy's fields in registers instead of reloading them after
+   * every store into a cache it cannot prove distinct from them.
    */
   VG_ALWAYS_INLINE double TrilinearDirect(double x, double y, double z) const
   {

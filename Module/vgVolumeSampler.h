@@ -141,15 +141,7 @@ public:
   /// and returns p's weights in it, each in [0, 1]: what pre-classification interpolates with.
   VG_ALWAYS_INLINE void Cell(const Vec3& p, CellCache& cache, double w[3]) const
   {
-    std::int64_t base = 0;
-    for (int a = 0; a < 3; ++a)
-    {
-      const std::int64_t i = ClampedCell(p[a], this->LastCell[a]);
-      const double f = p[a] - static_cast<double>(i);
-      // A one-voxel axis (Last 0) has no cell: its weight is 0 and its step 0 (CornerStep).
-      w[a] = this->Last[a] == 0 ? 0.0 : (f < 0.0 ? 0.0 : (f > 1.0 ? 1.0 : f));
-      base += i * this->Stride[a];
-    }
+    const std::int64_t base = this->CellBase(p, w);
     if (base != cache.Base)
     {
       const T* v = this->Data + base;
@@ -172,15 +164,7 @@ public:
   {
     const double p[3] = { x, y, z };
     double w[3];
-    std::int64_t base = 0;
-    for (int a = 0; a < 3; ++a)
-    {
-      const std::int64_t i = ClampedCell(p[a], this->LastCell[a]);
-      const double f = p[a] - static_cast<double>(i);
-      w[a] = this->Last[a] == 0 ? 0.0 : (f < 0.0 ? 0.0 : (f > 1.0 ? 1.0 : f));
-      base += i * this->Stride[a];
-    }
-    const T* v = this->Data + base;
+    const T* v = this->Data + this->CellBase(p, w);
     double c[8];
     for (int k = 0; k < 8; ++k)
     {
@@ -235,6 +219,23 @@ public:
   }
 
 private:
+  /// The linear index of the first voxel of p's trilinear cell, and p's weights in it, each in
+  /// [0, 1] (P: anything indexable by axis, a Vec3 or a double[3]).
+  template <class P>
+  VG_ALWAYS_INLINE std::int64_t CellBase(const P& p, double w[3]) const
+  {
+    std::int64_t base = 0;
+    for (int a = 0; a < 3; ++a)
+    {
+      const std::int64_t i = ClampedCell(p[a], this->LastCell[a]);
+      const double f = p[a] - static_cast<double>(i);
+      // A one-voxel axis (Last 0) has no cell: its weight is 0 and its step 0 (CornerStep).
+      w[a] = this->Last[a] == 0 ? 0.0 : (f < 0.0 ? 0.0 : (f > 1.0 ? 1.0 : f));
+      base += i * this->Stride[a];
+    }
+    return base;
+  }
+
   VG_ALWAYS_INLINE static double Interpolate(const double c[8], const double w[3])
   {
     const double c00 = c[0] + w[0] * (c[1] - c[0]);

@@ -616,6 +616,9 @@ private:
   void WriteCSV(const std::string& dir)
   {
     std::ofstream csv(dir + "results.csv");
+    // Round-trip precision: --report re-reads these numbers, and the headline's thresholds
+    // (e.g. a maximum error of exactly 4/255) must compare the same as in the run.
+    csv.precision(17);
     csv << "scene,projection,technique,config,sample_distance_voxels,early_termination,"
            "opacity_model,classification,interpolation,space_leaping,median_ms,min_ms,frames,"
            "rmse,psnr_db,max_abs,frac_over_1,frac_over_4,ssim,iso_mask_mismatch,"
@@ -860,16 +863,7 @@ private:
       {
         continue;
       }
-      const Row* best = nullptr;
-      for (const Row& r : this->Rows)
-      {
-        if (r.Scene == v.Scene && r.Projection == v.Projection &&
-          r.Technique.rfind("vtkVG", 0) == 0 && r.RMSE <= v.RMSE && r.MaxAbs <= v.MaxAbs &&
-          (!best || r.MedianMs < best->MedianMs))
-        {
-          best = &r;
-        }
-      }
+      const Row* best = oursAsAccurate(v);
       md << "| " << v.Scene << " | " << v.Projection << " | "
          << (v.Technique == "vtkGPUVolumeRayCastMapper" ? "GPU" : "FixedPoint") << " | "
          << v.Config << " | " << Format("%.1f", v.MedianMs) << " | "

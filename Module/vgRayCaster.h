@@ -582,39 +582,25 @@ private:
         std::int64_t k = k0;
         if (this->DirectComposite)
         {
-          // Every full step (the last, partial one goes through Classify below).
-          const std::int64_t full = k1 < s.Count - 1 ? k1 : s.Count - 1;
+          // Every full step; the last, partial one goes through Classify below.
+          const std::int64_t full = std::min(k1, s.Count - 1);
           if (k < full && this->CompositeDirect(s, k, full, pixel, threshold, samples, scratch))
           {
             return false;
           }
-          k = k > full ? k : full;
+          k = std::max(k, full);
         }
-        // The general path, also in batches (see CompositeDirect): classifying a batch first
-        // gives the processor independent work; the compositing stays sequential and stops at
-        // the first sample that reaches the threshold.
-        constexpr std::int64_t Batch = CompositeBatch;
-        RGBA rgba[Batch];
-        bool contributes[Batch];
-        for (; k < k1; k += Batch)
+        for (; k < k1; ++k)
         {
-          const std::int64_t n = k1 - k < Batch ? k1 - k : Batch;
-          for (std::int64_t i = 0; i < n; ++i)
+          ++samples;
+          RGBA rgba;
+          if (this->Classify(s, k, rgba))
           {
-            contributes[i] = this->Classify(s, k + i, rgba[i]);
-          }
-          samples += n;
-          for (std::int64_t i = 0; i < n; ++i)
-          {
-            if (!contributes[i])
+            if (pixel.A == 0.0 && rgba.A > 0.0f)
             {
-              continue;
+              scratch.HitT = this->SampleT(s, k);
             }
-            if (pixel.A == 0.0 && rgba[i].A > 0.0f)
-            {
-              scratch.HitT = this->SampleT(s, k + i);
-            }
-            CompositeFrontToBack(pixel, rgba[i]);
+            CompositeFrontToBack(pixel, rgba);
             if (pixel.A >= threshold)
             {
               return false;
@@ -651,7 +637,7 @@ private:
     // loads and arithmetic before the next; only the compositing is sequential. The ray still
     // stops at the first sample that reaches the threshold; at most Batch - 1 samples beyond
     // it are reconstructed and classified (and counted).
-    constexpr int Batch = static_cast<int>(CompositeBatch);
+    constexpr int Batch = CompositeBatch;
     double ts[Batch], values[Batch];
     RGBA rgba[Batch];
     bool valid[Batch];
@@ -1110,8 +1096,8 @@ private:
   /// FrontToBack's full steps go through CompositeDirect (trilinear, post-classified,
   /// unshaded, uncropped).
   bool DirectComposite;
-  /// Samples per batch of the compositing loops (8 measured 2-16 % faster than 1 on ch2).
-  static constexpr std::int64_t CompositeBatch = 8;
+  /// Samples per batch of CompositeDirect (8 measured 2-16 % faster than 1 on ch2).
+  static constexpr int CompositeBatch = 8;
   double NormalisedScale; ///< 1 / (max - min) of the scalar range, 0 for a zero range
 };
 

@@ -36,6 +36,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <limits>
 #include <type_traits>
 #include <vector>
 
@@ -217,6 +218,9 @@ struct vtkVGRayCastMapper::Internals
   vtkDataArray* BlocksArray = nullptr;
   vtkMTimeType BlocksBuildTime = 0;
   unsigned long BlocksTableVersion = ~0ul; // the table build the empty flags were made for
+  // Shading's x^p table (ShadingSettings::SpecularTable), rebuilt when the power changes.
+  std::vector<float> SpecularTable;
+  double SpecularTablePower = std::numeric_limits<double>::quiet_NaN();
   std::vector<unsigned char> Display;      // RGBA8 copy of the image for the display helper
   std::vector<float> Image;
   std::vector<float> DepthBuffer; // the window's depth buffer over the viewport (Render path)
@@ -477,7 +481,14 @@ bool vtkVGRayCastMapper::CastRays(vtkRenderer* ren, vtkVolume* vol, int width, i
     // A gradient below a millionth of a full-range jump per voxel has no meaningful direction.
     shading.TinyGradient = 1e-6 * span / smallestSpacing;
     shading.Lights = CollectLights(ren, camera);
-    shading.BuildSpecularTable();
+    // The x^p table follows the property's specular power, not the frame.
+    if (!(in.SpecularTablePower == shading.SpecularPower))
+    {
+      shading.BuildSpecularTable();
+      in.SpecularTable = shading.SpecularTable;
+      in.SpecularTablePower = shading.SpecularPower;
+    }
+    shading.SpecularTable = in.SpecularTable;
   }
   if (composite && !rgbaInput && vtkVGTransferTable::UsesGradientOpacity(property))
   {

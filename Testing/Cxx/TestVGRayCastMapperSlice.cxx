@@ -15,6 +15,7 @@
 #include "vtkPointData.h"
 #include "vtkRenderer.h"
 #include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
 
 #include "vgTestScenes.h"
 #include "vgTestUtilities.h"
@@ -131,6 +132,30 @@ int main(int argc, char* argv[])
     "early termination saves samples (" + std::to_string(mapper->GetLastSampleCount()) + " < " +
       std::to_string(samples) + ")");
   mapper->SetEarlyRayTerminationOpacity(1.0);
+
+  {
+    // The mapper keeps its specular table between frames: a new specular power must give what
+    // a fresh mapper gives at that power (a stale table would keep the old highlights).
+    vtkVolumeProperty* property = volume->GetProperty();
+    property->ShadeOn();
+    property->SetSpecular(0.6);
+    property->SetSpecularPower(5);
+    vtkNew<vtkImageData> soft, sharp, fresh;
+    mapper->RenderToImage(renderer, volume, w, h, soft);
+    property->SetSpecularPower(60);
+    mapper->RenderToImage(renderer, volume, w, h, sharp);
+    vtkNew<vtkVGRayCastMapper> other;
+    other->SetInputConnection(source->GetOutputPort());
+    other->SetSampleDistance(mapper->GetSampleDistance());
+    other->SetEarlyRayTerminationOpacity(1.0);
+    volume->SetMapper(other);
+    other->RenderToImage(renderer, volume, w, h, fresh);
+    volume->SetMapper(mapper);
+    expect(MaxDifference(soft, sharp) > 1e-3, "the specular power changes the image");
+    expect(MaxDifference(sharp, fresh) == 0.0,
+      "after a specular-power change: bit-identical to a fresh mapper");
+    property->ShadeOff();
+  }
 
   expect(vgtest::MatchesBaseline(argc, argv, vgtest::ToRGB8(image)), "matches the baseline");
   std::cout << (failures ? "FAILED" : "passed") << "\n";

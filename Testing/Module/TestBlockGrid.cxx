@@ -42,8 +42,9 @@ int BruteDistance(const vg::BlockGrid& grid, std::int64_t x, std::int64_t y, std
   return best;
 }
 
-/// A table over [0, 255] whose opacity is zero below `threshold` and rises above it.
-vg::TransferTable RampTable(double threshold, double stepOverUnit)
+/// A table over [0, 255] whose opacity is zero below `threshold` and rises above it, for steps
+/// of stepOverUnit with the exact or the Taylor opacity.
+vg::TransferTable RampTable(double threshold, double stepOverUnit, bool exact = true)
 {
   vg::TransferTable table;
   const std::size_t n = 256;
@@ -54,7 +55,7 @@ vg::TransferTable RampTable(double threshold, double stepOverUnit)
     const double opacity = s < threshold ? 0.0 : 0.02 + 0.3 * (s - threshold) / 255.0;
     table.SetEntry(e, s / 255.0, 1.0 - s / 255.0, 0.5, opacity);
   }
-  table.SetStep(stepOverUnit, true);
+  table.SetStep(stepOverUnit, exact);
   return table;
 }
 
@@ -87,6 +88,23 @@ std::vector<unsigned char> BlobVolume(const std::int64_t dims[3], std::mt19937& 
   return v;
 }
 
+/// The block ranges of a volume, built in one slab range.
+vg::BlockGrid BuildBlocks(const std::vector<unsigned char>& v, const std::int64_t dims[3])
+{
+  vg::BlockGrid grid;
+  grid.Resize(dims);
+  grid.Build(v.data(), 0, grid.GetDims()[2]);
+  return grid;
+}
+
+/// Rays through the whole index box [0, dims - 1], identity world → index.
+vg::RayCastGeometry WholeVolume(const std::int64_t dims[3])
+{
+  vg::RayCastGeometry geometry;
+  geometry.BoxMax = vg::Vec3(dims[0] - 1, dims[1] - 1, dims[2] - 1);
+  return geometry;
+}
+
 TEST(BlockGrid, EmptyDistanceIsTheChessboardDistance)
 {
   // Guards against a chamfer pass that misses a neighbour direction (distances too large, so a
@@ -95,10 +113,7 @@ TEST(BlockGrid, EmptyDistanceIsTheChessboardDistance)
   const std::int64_t shapes[][3] = { { 97, 41, 66 }, { 9, 9, 9 }, { 200, 2, 17 } };
   for (const auto& dims : shapes)
   {
-    const std::vector<unsigned char> v = BlobVolume(dims, rng);
-    vg::BlockGrid grid;
-    grid.Resize(dims);
-    grid.Build(v.data(), 0, grid.GetDims()[2]);
+    vg::BlockGrid grid = BuildBlocks(BlobVolume(dims, rng), dims);
     grid.Classify(RampTable(100.0, 1.0));
     const std::int64_t* n = grid.GetDims();
     for (std::int64_t z = 0; z < n[2]; ++z)
@@ -120,12 +135,10 @@ TEST(BlockGrid, AllEmptyAndNoneEmpty)
 {
   const std::int64_t dims[3] = { 33, 33, 33 };
   std::vector<unsigned char> zero(33 * 33 * 33, 0), full(33 * 33 * 33, 200);
-  vg::BlockGrid grid;
-  grid.Resize(dims);
-  grid.Build(zero.data(), 0, grid.GetDims()[2]);
+  vg::BlockGrid grid = BuildBlocks(zero, dims);
   grid.Classify(RampTable(100.0, 1.0));
   EXPECT_EQ(grid.GetEmptyDistance(0), 255) << "no non-empty block: saturated";
-  grid.Build(full.data(), 0, grid.GetDims()[2]);
+  grid = BuildBlocks(full, dims);
   grid.Classify(RampTable(100.0, 1.0));
   for (std::size_t id = 0; id < grid.GetNumberOfBlocks(); ++id)
   {
@@ -177,17 +190,13 @@ TEST(RayCaster, JumpsAndDirectCompositingChangeNoPixel)
   const std::int64_t dims[3] = { 90, 70, 83 };
   const std::vector<unsigned char> v = BlobVolume(dims, rng);
   const vg::VolumeSampler<unsigned char> volume(v.data(), dims);
-  vg::BlockGrid grid;
-  grid.Resize(dims);
-  grid.Build(v.data(), 0, grid.GetDims()[2]);
-  vg::RayCastGeometry geometry;
-  geometry.BoxMax = vg::Vec3(dims[0] - 1, dims[1] - 1, dims[2] - 1);
+  vg::BlockGrid grid = BuildBlocks(v, dims);
+  const vg::RayCastGeometry geometry = WholeVolume(dims);
   for (double step : { 0.37, 1.0, 2.5 })
   {
     for (bool exact : { true, false })
     {
-      vg::TransferTable table = RampTable(100.0, step);
-      table.SetStep(step, exact);
+      const vg::TransferTable table = RampTable(100.0, step, exact);
       grid.Classify(table);
       vg::RayCastSettings settings;
       settings.SampleDistance = step;
@@ -229,11 +238,8 @@ TEST(RayCaster, ExtremumSkippingChangesNoPixel)
     v[at(rng)] = 255;
   }
   const vg::VolumeSampler<unsigned char> volume(v.data(), dims);
-  vg::BlockGrid grid;
-  grid.Resize(dims);
-  grid.Build(v.data(), 0, grid.GetDims()[2]);
-  vg::RayCastGeometry geometry;
-  geometry.BoxMax = vg::Vec3(dims[0] - 1, dims[1] - 1, dims[2] - 1);
+  vg::BlockGrid grid = BuildBlocks(v, dims);
+  const vg::RayCastGeometry geometry = WholeVolume(dims);
   for (vg::BlendMode mode : { vg::BlendMode::MaximumIntensity, vg::BlendMode::MinimumIntensity })
   {
     for (bool linear : { true, false })

@@ -2,14 +2,7 @@ cmake_minimum_required(VERSION 3.16)
 # C is enabled too: ParaView's package configuration probes MPI and HDF5 with the C compiler.
 project(VolumeGraphics VERSION 0.1.0 LANGUAGES C CXX)
 
-if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
-  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
-  set_property(CACHE CMAKE_BUILD_TYPE PROPERTY STRINGS Debug Release RelWithDebInfo MinSizeRel)
-endif ()
-
-set(CMAKE_CXX_STANDARD 17)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
-set(CMAKE_CXX_EXTENSIONS OFF)
+include("${CMAKE_CURRENT_SOURCE_DIR}/cmake/vgProjectDefaults.cmake")
 
 option(BUILD_SHARED_LIBS "Build the module as a shared library (needed for Python and ParaView)" ON)
 include(GNUInstallDirs)
@@ -20,14 +13,6 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}"
 option(VG_ENABLE_PYTHON "Wrap the module for Python (import volumegraphics)" ON)
 option(VG_ENABLE_PLUGIN "Build the ParaView plugin (needs the ParaView SDK)" ON)
 option(VG_ENABLE_TESTING "Build the tests" ON)
-option(VG_SANITIZE "Build the project's own code with AddressSanitizer and UBSan" OFF)
-
-if (VG_SANITIZE)
-  # Applied to the project's own targets only; VTK itself stays uninstrumented.
-  set(VG_SANITIZER_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
-  add_compile_options(${VG_SANITIZER_FLAGS})
-  add_link_options(${VG_SANITIZER_FLAGS})
-endif ()
 
 # The VTK to build against is the one inside the ParaView SDK; a plain VTK >= 9.1 works too
 # (then without the plugin).

@@ -17,14 +17,9 @@ cmake_minimum_required(VERSION 3.16)
 # probes MPI and HDF5 with the C compiler.
 project(VolumeGraphicsParaView LANGUAGES C CXX)
 
-if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
-  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
-  set_property(CACHE CMAKE_BUILD_TYPE PROPERTY STRINGS Debug Release RelWithDebInfo MinSizeRel)
-endif ()
-
-set(CMAKE_CXX_STANDARD 17)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
-set(CMAKE_CXX_EXTENSIONS OFF)
+# The same defaults as the top level (build type, C++17, VG_SANITIZE, which the top level passes
+# on so that a sanitized build instruments the plugin as it instruments the module).
+include("${CMAKE_CURRENT_SOURCE_DIR}/../cmake/vgProjectDefaults.cmake")
 
 option(BUILD_SHARED_LIBS "Build shared libraries (a ParaView plugin must be shared to be loaded)" ON)
 include(GNUInstallDirs)
@@ -38,15 +33,6 @@ foreach (kind IN ITEMS ARCHIVE LIBRARY)
 endforeach ()
 if (NOT DEFINED CMAKE_RUNTIME_OUTPUT_DIRECTORY)
   set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
-endif ()
-
-# The top level passes its VG_SANITIZE on, so that a sanitized build instruments the plugin
-# exactly as it instruments the module (then only loadable by an instrumented ParaView).
-option(VG_SANITIZE "Build the plugin with AddressSanitizer and UBSan" OFF)
-if (VG_SANITIZE)
-  set(VG_SANITIZER_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
-  add_compile_options(${VG_SANITIZER_FLAGS})
-  add_link_options(${VG_SANITIZER_FLAGS})
 endif ()
 
 find_package(ParaView REQUIRED)

@@ -576,6 +576,26 @@ private:
   {
     AccumulatedRGBA pixel;
     const double threshold = this->Settings.TerminationOpacity;
+    if (this->DirectComposite && this->Blocks)
+    {
+      // Every full step in the leaping direct loop; the last, partial one (never skipped: its
+      // sample may lie before its lattice position) through Classify.
+      const std::int64_t last = s.Count - 1;
+      if (!this->CompositeLeaping(s, last, pixel, threshold, samples, scratch))
+      {
+        ++samples;
+        RGBA rgba;
+        if (this->Classify(s, last, rgba))
+        {
+          if (pixel.A == 0.0 && rgba.A > 0.0f)
+          {
+            scratch.HitT = this->SampleT(s, last);
+          }
+          CompositeFrontToBack(pixel, rgba);
+        }
+      }
+      return pixel.ToFloat();
+    }
     this->WalkNonEmpty(s,
       [&](std::int64_t k0, std::int64_t k1)
       {
@@ -683,6 +703,78 @@ private:
     }
     pixel = AccumulatedRGBA{ r, g, b, a };
     scratch.HitT = hitT;
+    return false;
+  }
+
+  /**
+   * CompositeDirect over the full steps [0, k1) with space leaping but without a block walk:
+   * each range starts at a sample, finds the block that holds the sample's own position, and
+   * ends where the ray leaves that block or, for an empty block at empty distance d >= 2, the
+   * cube of blocks within d - 1 of it (all empty). Empty ranges are skipped, the others
+   * composited. This skips only samples whose positions lie in empty blocks (up to rounding at
+   * the exit face, which the blocks' one-voxel overlap covers), so the pixels are those of the
+   * plain path bit for bit, while per block it costs a floor, a lookup and three face
+   * crossings instead of a DDA step and a call: at 2 voxels per step a block holds only about
+   * four samples. Returns true when the pixel reached the termination threshold.
+   */
+  bool CompositeLeaping(const RaySegment& s, std::int64_t k1, AccumulatedRGBA& pixel,
+    double threshold, std::int64_t& samples, RayScratch& scratch) const
+  {
+    const BlockGrid& blocks = *this->Blocks;
+    const std::int64_t* dims = blocks.GetDims();
+    constexpr double size = BlockGrid::BlockSize;
+    constexpr double perBlock = 1.0 / BlockGrid::BlockSize; // exact: a power of two
+    const Vec3& o = s.IndexRay.Origin;
+    const Vec3& d = s.IndexRay.Direction;
+    // Per axis: the inverse direction, and 1 when the ray leaves a block through its upper
+    // face (d > 0), 0 through its lower one; axes with d = 0 never end a range.
+    double inverse[3];
+    double ahead[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      inverse[a] = d[a] != 0 ? 1.0 / d[a] : 0.0;
+      ahead[a] = d[a] > 0 ? 1.0 : 0.0;
+    }
+    const double near = s.Lattice.Near, step = s.Lattice.Step, offset = s.Lattice.Offset;
+    const double perStep = 1.0 / step; // only rounds ranges; samples stay on Start(k)
+    std::int64_t k = 0;
+    while (k < k1)
+    {
+      // The sample's position exactly as CompositeDirect computes it.
+      const double t = (near + static_cast<double>(k) * step) + offset * step;
+      std::int64_t b[3];
+      for (int a = 0; a < 3; ++a)
+      {
+        const double x = (o[a] + t * d[a]) * perBlock;
+        const std::int64_t i = x > 0.0 ? static_cast<std::int64_t>(x) : 0;
+        b[a] = i < dims[a] - 1 ? i : dims[a] - 1;
+      }
+      const std::int64_t id = blocks.Id(b[0], b[1], b[2]);
+      const bool empty = blocks.IsEmpty(id);
+      const int distance = empty ? blocks.GetEmptyDistance(id) : 0;
+      const double r = distance >= 2 ? static_cast<double>(distance - 1) : 0.0;
+      // Where the ray leaves the cube of blocks within r of b: the nearest face crossing ahead.
+      double tExit = std::numeric_limits<double>::infinity();
+      for (int a = 0; a < 3; ++a)
+      {
+        if (d[a] != 0)
+        {
+          const double face = (static_cast<double>(b[a]) + ahead[a] + (d[a] > 0 ? r : -r)) * size;
+          const double ta = (face - o[a]) * inverse[a];
+          tExit = ta < tExit ? ta : tExit;
+        }
+      }
+      // First full step whose sample lies at or beyond tExit, and at least the next one.
+      const double x = (tExit - near) * perStep - offset;
+      std::int64_t kEnd = x < static_cast<double>(k1) ? static_cast<std::int64_t>(x) : k1;
+      kEnd += (kEnd < k1 && static_cast<double>(kEnd) < x) ? 1 : 0;
+      kEnd = kEnd > k ? kEnd : k + 1;
+      if (!empty && this->CompositeDirect(s, k, kEnd, pixel, threshold, samples, scratch))
+      {
+        return true;
+      }
+      k = kEnd;
+    }
     return false;
   }
 

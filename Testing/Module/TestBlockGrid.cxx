@@ -183,9 +183,11 @@ void CompareCasters(const vg::RayCaster<unsigned char>& a, const vg::RayCaster<u
 
 TEST(RayCaster, JumpsAndDirectCompositingChangeNoPixel)
 {
-  // Guards against a jump that skips a sample of a non-empty block (lossy skipping) and against
-  // the direct compositing loop drifting from Classify + CompositeFrontToBack (its positions,
-  // lookups or operation order), for the exact and the Taylor opacity and several steps.
+  // Guards against a jump that skips a sample of a non-empty block (lossy skipping: the walk's
+  // jumps for the general path, the leaping direct loop's own block lookups and cube exits for
+  // the direct one) and against the direct compositing loop drifting from Classify +
+  // CompositeFrontToBack (its positions, lookups or operation order), for the exact and the
+  // Taylor opacity and several steps.
   std::mt19937 rng(11);
   const std::int64_t dims[3] = { 90, 70, 83 };
   const std::vector<unsigned char> v = BlobVolume(dims, rng);

@@ -29,6 +29,7 @@
 #include <cstdint>
 #include <limits>
 #include <utility>
+#include <type_traits>
 #include <vector>
 
 namespace vg
@@ -125,6 +126,10 @@ struct RayCastSettings
   double UnitDistance = 1;       ///< the transfer function's opacity unit distance u, world units
   bool ExactOpacity = true;      ///< 1 - exp(-μΔs) (true) or μΔs
   bool SpaceLeaping = true;      ///< skip blocks that cannot contribute (lossless)
+  /// Maximum / minimum intensity with trilinear reconstruction and no region cropping: the
+  /// exact extreme of the reconstruction along the ray, found cell by cell (RayCaster's
+  /// ExactExtremum), instead of the extreme of samples SampleDistance apart.
+  bool ExactExtremum = false;
   /// Pre-classification (trilinear only): classify the 8 voxels of the cell, then interpolate
   /// their premultiplied colours, instead of interpolating the scalar and classifying it.
   bool ClassifyBeforeInterpolation = false;
@@ -319,9 +324,15 @@ public:
         return this->Settings.FrontToBack ? this->FrontToBack(segment, samples, scratch)
                                           : this->BackToFront(segment, samples, scratch);
       case BlendMode::MaximumIntensity:
-        return this->Extremum(segment, samples, true, scratch);
       case BlendMode::MinimumIntensity:
-        return this->Extremum(segment, samples, false, scratch);
+      {
+        const bool maximum = this->Settings.Mode == BlendMode::MaximumIntensity;
+        return this->Settings.ExactExtremum && this->Settings.Linear &&
+            !this->Geometry.CropRegions
+          ? (maximum ? this->ExactExtremum<true>(segment, samples, scratch)
+                     : this->ExactExtremum<false>(segment, samples, scratch))
+          : this->Extremum(segment, samples, maximum, scratch);
+      }
       case BlendMode::AverageIntensity:
         return this->Average(segment, samples);
       case BlendMode::Additive:
@@ -862,6 +873,280 @@ private:
     return this->Table.UnitColor(c);
   }
 
+  /**
+   * Maximum (or minimum) intensity, exact: the extreme of the trilinear reconstruction over the
+   * ray's whole interval rather than over samples on it, so the sample distance plays no part.
+   * Along a line the trilinear field is a cubic in t within each cell. The ray's cells are
+   * visited in order (3D DDA, cell faces at integer index coordinates); a cell whose corner
+   * range cannot beat the running extreme is passed over, and in the others the extreme of the
+   * cubic over the chord is the best of its ends and the zeros of its derivative inside
+   * (CellExtreme). Every candidate is the reconstruction at a point of the chord (clamped into
+   * the cell), so the result never beats the true extreme by more than rounding, and no sample
+   * on the ray beats it. With blocks, a block whose range
+   * cannot beat the running extreme is left in one jump to its exit face. Cells with a
+   * non-finite corner are empty, as the samples in them are for Extremum. Each cell examined
+   * counts as a sample.
+   */
+  template <bool Maximum>
+  RGBA ExactExtremum(const RaySegment& s, std::int64_t& samples, RayScratch& scratch) const
+  {
+    constexpr bool maximum = Maximum;
+    const Vec3& o = s.IndexRay.Origin;
+    const Vec3& d = s.IndexRay.Direction;
+    const std::int64_t* lastCell = this->Volume.GetLastCell();
+    const std::int64_t* last = this->Volume.GetLast();
+    const double far = s.Inside.Far;
+    double inverse[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      // A one-voxel axis has a single layer and no faces to cross.
+      inverse[a] = (d[a] != 0 && last[a] > 0) ? 1.0 / d[a] : 0.0;
+    }
+    // Beats the running extreme (anything beats it before the first finite value).
+    double best = maximum ? -std::numeric_limits<double>::infinity()
+                          : std::numeric_limits<double>::infinity();
+    double bestT = std::numeric_limits<double>::quiet_NaN();
+    bool found = false;
+    auto beats = [&](double v) { return !found || (maximum ? v > best : v < best); };
+    auto offer = [&](double v, double t)
+    {
+      if (beats(v))
+      {
+        best = v;
+        bestT = t;
+        found = true;
+      }
+    };
+    std::int64_t cell[3];
+    double tNext[3];
+    // The cells holding the ray's point at t; the faces ahead of them. tNext follows from the
+    // cell index alone (not accumulated), so a cell's chord does not depend on how the walk
+    // reached it.
+    auto enter = [&](double t)
+    {
+      for (int a = 0; a < 3; ++a)
+      {
+        cell[a] = ClampedCell(o[a] + t * d[a], lastCell[a]);
+      }
+    };
+    auto faces = [&]()
+    {
+      for (int a = 0; a < 3; ++a)
+      {
+        tNext[a] = inverse[a] == 0.0 ? std::numeric_limits<double>::infinity()
+                                     : (static_cast<double>(cell[a] + (d[a] > 0 ? 1 : 0)) - o[a]) *
+            inverse[a];
+      }
+    };
+    const BlockGrid* blocks = this->Blocks;
+    std::int64_t block = -1;
+    bool blockSkippable = false;
+    double t0 = s.Inside.Near;
+    enter(t0);
+    faces();
+    for (;;)
+    {
+      const double t1 = std::min(far, std::min(tNext[0], std::min(tNext[1], tNext[2])));
+      if (blocks)
+      {
+        constexpr std::int64_t size = BlockGrid::BlockSize;
+        const std::int64_t* dims = blocks->GetDims();
+        std::int64_t b[3];
+        for (int a = 0; a < 3; ++a)
+        {
+          // cell >= 0: the shift is the floor division by the (power-of-two) block size.
+          static_assert((size & (size - 1)) == 0, "the block size is a power of two");
+          b[a] = std::min(cell[a] >> BlockShift, dims[a] - 1);
+        }
+        const std::int64_t id = blocks->Id(b[0], b[1], b[2]);
+        if (id != block)
+        {
+          block = id;
+          blockSkippable =
+            found && (maximum ? blocks->GetMax(id) <= best : blocks->GetMin(id) >= best);
+        }
+        if (blockSkippable)
+        {
+          // Leave the block: the nearest of its faces ahead (cells [b·B, (b+1)·B) are inside).
+          double tExit = far;
+          int axis = -1;
+          for (int a = 0; a < 3; ++a)
+          {
+            if (inverse[a] != 0.0)
+            {
+              const double face = static_cast<double>((b[a] + (d[a] > 0 ? 1 : 0)) * size);
+              const double ta = (face - o[a]) * inverse[a];
+              if (ta < tExit)
+              {
+                tExit = ta;
+                axis = a;
+              }
+            }
+          }
+          if (axis < 0 || !(tExit < far))
+          {
+            break;
+          }
+          t0 = std::max(t0, tExit);
+          enter(t0);
+          // Across the exit face even if rounding put the point back inside the block.
+          cell[axis] = d[axis] > 0 ? std::max(cell[axis], (b[axis] + 1) * size)
+                                   : std::min(cell[axis], b[axis] * size - 1);
+          if (cell[axis] < 0 || cell[axis] > lastCell[axis])
+          {
+            break;
+          }
+          faces();
+          continue;
+        }
+      }
+      ++samples;
+      double c[8];
+      this->Volume.CellCorners(cell, c);
+      double extreme = c[0];
+      for (int q = 1; q < 8; ++q)
+      {
+        extreme = maximum ? (c[q] > extreme ? c[q] : extreme) : (c[q] < extreme ? c[q] : extreme);
+      }
+      bool finite = true;
+      if (!std::is_integral<Scalar_t>::value)
+      {
+        for (int q = 0; q < 8; ++q)
+        {
+          finite = finite && std::abs(c[q]) <= std::numeric_limits<double>::max();
+        }
+      }
+      if (beats(extreme) && finite)
+      {
+        this->CellExtreme(c, cell, o, d, t0, std::max(t0, t1), maximum, offer);
+      }
+      if (!(t1 < far))
+      {
+        break;
+      }
+      // Next cell: across the nearest face (ties: the lowest axis first, the others follow).
+      int axis = 0;
+      axis = tNext[1] < tNext[axis] ? 1 : axis;
+      axis = tNext[2] < tNext[axis] ? 2 : axis;
+      cell[axis] += d[axis] > 0 ? 1 : -1;
+      if (cell[axis] < 0 || cell[axis] > lastCell[axis])
+      {
+        break; // left the volume (only through rounding at the exit face)
+      }
+      tNext[axis] =
+        (static_cast<double>(cell[axis] + (d[axis] > 0 ? 1 : 0)) - o[axis]) * inverse[axis];
+      t0 = std::max(t0, t1);
+    }
+    double coordinate;
+    if (!found || !this->Table.Coordinate(best, coordinate))
+    {
+      return RGBA{ 0.f, 0.f, 0.f, 0.f };
+    }
+    scratch.HitT = bestT;
+    return this->Table.UnitColor(coordinate);
+  }
+
+  /**
+   * Offers offer(value, t) (which keeps the best) the extreme candidates of the trilinear field
+   * of corners c over the ray's chord [t0, t1] through `cell`. With s in [0, 1] along the chord
+   * the weights are w(s) = u + s v, and the three lerps of trilinear interpolation (along x,
+   * then y, then z) turn into products of polynomials in s: the x edges are linear, the y faces
+   * quadratic and the field f(s) = a0 + a1 s + a2 s² + a3 s³ cubic, exactly. a0 is computed with
+   * the very operations of VolumeSampler::Interpolate at s = 0, so it equals the sample there
+   * bit for bit. The Bernstein coefficients b0..b3 of f bound it over the chord (convex hull):
+   * when b1 and b2 cannot beat the better end, the ends are the candidates; otherwise so are
+   * the zeros of f' = a1 + 2 a2 s + 3 a3 s² inside (0, 1), from the cancellation-free quadratic
+   * formula, evaluated by Horner's rule (a rounded root moves the point; the value's error is
+   * second order there).
+   */
+  template <class Offer>
+  VG_ALWAYS_INLINE void CellExtreme(const double c[8], const std::int64_t cell[3], const Vec3& o,
+    const Vec3& d, double t0, double t1, bool maximum, Offer& offer) const
+  {
+    double u[3], v[3];
+    const std::int64_t* last = this->Volume.GetLast();
+    for (int a = 0; a < 3; ++a)
+    {
+      if (last[a] == 0)
+      {
+        u[a] = v[a] = 0.0; // a one-voxel axis: weight 0
+        continue;
+      }
+      const double base = static_cast<double>(cell[a]);
+      const double wa = std::min(1.0, std::max(0.0, o[a] + t0 * d[a] - base));
+      const double wb = std::min(1.0, std::max(0.0, o[a] + t1 * d[a] - base));
+      u[a] = wa;
+      v[a] = wb - wa;
+    }
+    // x edges: e_k(s) = p_k + q_k s.
+    double p[4], q[4];
+    for (int k = 0; k < 4; ++k)
+    {
+      const double delta = c[2 * k + 1] - c[2 * k];
+      p[k] = c[2 * k] + u[0] * delta;
+      q[k] = v[0] * delta;
+    }
+    // y faces: g(s) = e_lo + w1(s) (e_hi - e_lo) = g0 + g1 s + g2 s².
+    auto face = [&](int lo, int hi, double g[3])
+    {
+      const double h0 = p[hi] - p[lo], h1 = q[hi] - q[lo];
+      g[0] = p[lo] + u[1] * h0;
+      g[1] = q[lo] + u[1] * h1 + v[1] * h0;
+      g[2] = v[1] * h1;
+    };
+    double g[3], gz[3];
+    face(0, 1, g);
+    face(2, 3, gz);
+    const double G0 = gz[0] - g[0], G1 = gz[1] - g[1], G2 = gz[2] - g[2];
+    const double a0 = g[0] + u[2] * G0;
+    const double a1 = g[1] + u[2] * G1 + v[2] * G0;
+    const double a2 = g[2] + u[2] * G2 + v[2] * G1;
+    const double a3 = v[2] * G2;
+    const double f1 = a0 + a1 + a2 + a3;
+    offer(a0, t0);
+    offer(f1, t1);
+    const double b1 = a0 + a1 * (1.0 / 3.0);
+    const double b2 = a0 + a1 * (2.0 / 3.0) + a2 * (1.0 / 3.0);
+    const bool interior = maximum ? std::max(b1, b2) > std::max(a0, f1)
+                                  : std::min(b1, b2) < std::min(a0, f1);
+    if (!interior || !(t1 > t0))
+    {
+      return;
+    }
+    // Zeros of f'(s) = A s² + B s + C.
+    const double A = 3.0 * a3, B = 2.0 * a2, C = a1;
+    double roots[2];
+    int n = 0;
+    if (A == 0.0)
+    {
+      if (B != 0.0)
+      {
+        roots[n++] = -C / B;
+      }
+    }
+    else
+    {
+      const double disc = B * B - 4.0 * A * C;
+      if (disc >= 0.0)
+      {
+        const double r = -0.5 * (B + std::copysign(std::sqrt(disc), B));
+        roots[n++] = r / A;
+        if (r != 0.0)
+        {
+          roots[n++] = C / r;
+        }
+      }
+    }
+    for (int k = 0; k < n; ++k)
+    {
+      const double x = roots[k];
+      if (x > 0.0 && x < 1.0)
+      {
+        offer(a0 + x * (a1 + x * (a2 + x * a3)), t0 + x * (t1 - t0));
+      }
+    }
+  }
+
   /// The scalar normalised to [0, 1] over the data range (1 for a zero range).
   VG_ALWAYS_INLINE double Normalised(double v) const
   {
@@ -1190,6 +1475,9 @@ private:
   bool DirectComposite;
   /// Samples per batch of CompositeDirect (8 measured 2-16 % faster than 1 on ch2).
   static constexpr int CompositeBatch = 8;
+  /// log2(BlockGrid::BlockSize), for block indices of non-negative cell indices.
+  static constexpr int BlockShift = 3;
+  static_assert((1 << BlockShift) == BlockGrid::BlockSize, "BlockShift follows BlockSize");
   double NormalisedScale; ///< 1 / (max - min) of the scalar range, 0 for a zero range
 };
 

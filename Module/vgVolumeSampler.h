@@ -173,6 +173,40 @@ public:
     return Interpolate(c, w);
   }
 
+  const std::int64_t* GetLast() const
+  {
+    return this->Last;
+  }
+  /// The first voxel index of the last trilinear cell along each axis (0 on a one-voxel axis).
+  const std::int64_t* GetLastCell() const
+  {
+    return this->LastCell;
+  }
+
+  /// The eight corners of trilinear cell `cell` (each index in [0, LastCell]), corner
+  /// k = dx + 2dy + 4dz, as Cell loads them.
+  VG_ALWAYS_INLINE void CellCorners(const std::int64_t cell[3], double c[8]) const
+  {
+    const T* v =
+      this->Data + cell[0] * this->Stride[0] + cell[1] * this->Stride[1] + cell[2] * this->Stride[2];
+    for (int k = 0; k < 8; ++k)
+    {
+      c[k] = static_cast<double>(v[this->CornerOffset[k]]);
+    }
+  }
+
+  /// Trilinear interpolation of corners c (corner k = dx + 2dy + 4dz) at weights w in [0, 1].
+  VG_ALWAYS_INLINE static double Interpolate(const double c[8], const double w[3])
+  {
+    const double c00 = c[0] + w[0] * (c[1] - c[0]);
+    const double c10 = c[2] + w[0] * (c[3] - c[2]);
+    const double c01 = c[4] + w[0] * (c[5] - c[4]);
+    const double c11 = c[6] + w[0] * (c[7] - c[6]);
+    const double c0 = c00 + w[1] * (c10 - c00);
+    const double c1 = c01 + w[1] * (c11 - c01);
+    return c0 + w[2] * (c1 - c0);
+  }
+
   VG_ALWAYS_INLINE double Sample(const Vec3& p, bool linear) const
   {
     return linear ? this->Trilinear(p) : this->Nearest(p);
@@ -234,17 +268,6 @@ private:
       base += i * this->Stride[a];
     }
     return base;
-  }
-
-  VG_ALWAYS_INLINE static double Interpolate(const double c[8], const double w[3])
-  {
-    const double c00 = c[0] + w[0] * (c[1] - c[0]);
-    const double c10 = c[2] + w[0] * (c[3] - c[2]);
-    const double c01 = c[4] + w[0] * (c[5] - c[4]);
-    const double c11 = c[6] + w[0] * (c[7] - c[6]);
-    const double c0 = c00 + w[1] * (c10 - c00);
-    const double c1 = c01 + w[1] * (c11 - c01);
-    return c0 + w[2] * (c1 - c0);
   }
 
   /**

@@ -401,6 +401,7 @@ bool vtkVGRayCastMapper::CastRays(vtkRenderer* ren, vtkVolume* vol, int width, i
   settings.FrontToBack = this->CompositeOrder == FRONT_TO_BACK;
   settings.TerminationOpacity = this->EarlyRayTerminationOpacity;
   settings.SpaceLeaping = this->SpaceLeaping;
+  settings.ExactExtremum = this->ExactExtremum;
   settings.ClassifyBeforeInterpolation = this->ClassifyBeforeInterpolation;
   settings.AverageRange[0] = this->AverageIPScalarRange[0];
   settings.AverageRange[1] = this->AverageIPScalarRange[1];
@@ -633,6 +634,7 @@ void vtkVGRayCastMapper::PrintSelf(ostream& os, vtkIndent indent)
      << (this->CompositeOrder == FRONT_TO_BACK ? "FrontToBack" : "BackToFront") << "\n";
   os << indent << "OpacityModel: " << (this->OpacityModel == EXACT ? "Exact" : "Taylor") << "\n";
   os << indent << "SpaceLeaping: " << (this->SpaceLeaping ? "On" : "Off") << "\n";
+  os << indent << "ExactExtremum: " << (this->ExactExtremum ? "On" : "Off") << "\n";
   os << indent
      << "ClassifyBeforeInterpolation: " << (this->ClassifyBeforeInterpolation ? "On" : "Off")
      << "\n";

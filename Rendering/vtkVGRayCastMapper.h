@@ -155,6 +155,23 @@ public:
 
   ///@{
   /**
+   * Exact maximum / minimum intensity (default off). With it on, MAXIMUM_INTENSITY and
+   * MINIMUM_INTENSITY with linear interpolation find the extreme of the trilinear
+   * reconstruction along the whole ray, cell by cell (the field is a cubic along the ray in each
+   * cell), instead of the extreme of samples SampleDistance apart: no thin feature between two
+   * samples is missed, the result never exceeds the true extreme (up to rounding), and
+   * SampleDistance has no effect. The cost follows the cells a ray crosses (LastSampleCount
+   * counts the cells examined); cells and blocks that cannot beat the running extreme are
+   * skipped. Nearest interpolation and cropping regions other than a sub-volume keep the
+   * sampled search.
+   */
+  vtkSetMacro(ExactExtremum, bool);
+  vtkGetMacro(ExactExtremum, bool);
+  vtkBooleanMacro(ExactExtremum, bool);
+  ///@}
+
+  ///@{
+  /**
    * Pre-classification (off by default: post-classification). With trilinear interpolation,
    * the 8 voxels around a sample are classified one by one (the same table the classification
    * filters use) and their premultiplied colours are interpolated, instead of classifying the
@@ -205,6 +222,7 @@ protected:
   int OpacityModel = EXACT;
   int NumberOfThreads = 0;
   bool SpaceLeaping = true;
+  bool ExactExtremum = false;
   bool ClassifyBeforeInterpolation = false;
   double LastRenderTimeInSeconds = 0.0;
   vtkIdType LastSampleCount = 0;

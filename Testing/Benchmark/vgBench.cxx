@@ -230,6 +230,7 @@ struct CasterConfig
   double SampleVoxels = 0.5;
   double ERT = 0.99;
   bool Taylor = false, Pre = false, Nearest = false, SpaceLeaping = true;
+  bool ExactExtremum = false; ///< MIP / MinIP: the exact search (the sample distance is unused)
 };
 
 class Bench
@@ -352,6 +353,12 @@ public:
     {
       configs.push_back(CasterConfig{ "sd 0.5 nearest", 0.5, 0.99, false, false, true });
     }
+    if (scene.Blend == vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND ||
+      scene.Blend == vtkVolumeMapper::MINIMUM_INTENSITY_BLEND)
+    {
+      configs.push_back(
+        CasterConfig{ "exact extremum", 1.0, 0.99, false, false, false, true, true });
+    }
 
     vtkNew<vtkVGRayCastMapper> ours;
     ours->SetInputData(scene.Data);
@@ -371,6 +378,7 @@ public:
       ours->SetOpacityModel(c.Taylor ? vtkVGRayCastMapper::TAYLOR : vtkVGRayCastMapper::EXACT);
       ours->SetClassifyBeforeInterpolation(c.Pre);
       ours->SetSpaceLeaping(c.SpaceLeaping);
+      ours->SetExactExtremum(c.ExactExtremum);
       const bool linear = c.Nearest ? false : scene.Linear;
       vtkImageData* ref = referenceFor(linear);
       volume->SetProperty(linear == scene.Linear ? property : MakeProperty(scene, linear));

@@ -353,6 +353,40 @@ int main()
     Expect(brightest <= largest + 1e-4 && brightest > 0.8 * largest,
       "MIP brightest pixel " + std::to_string(brightest) + " <= largest voxel " +
         std::to_string(largest));
+
+    // The exact search (ExactExtremumOn): the extreme of the reconstruction, so never darker
+    // than the sampled search at any pixel, still never beyond the largest voxel, and the same
+    // image whatever the sample distance. Guards against the mapper not passing the setting on
+    // and against a search that depends on the sample lattice.
+    mapper->ExactExtremumOn();
+    vtkNew<vtkImageData> exact;
+    mapper->RenderToImage(renderer, volume, 64, 64, exact);
+    mapper->SetSampleDistance(3.0);
+    vtkNew<vtkImageData> exactCoarse;
+    mapper->RenderToImage(renderer, volume, 64, 64, exactCoarse);
+    auto* e = vtkFloatArray::SafeDownCast(exact->GetPointData()->GetScalars());
+    auto* ec = vtkFloatArray::SafeDownCast(exactCoarse->GetPointData()->GetScalars());
+    double exactBrightest = 0, darkest = 0;
+    bool sameImage = true;
+    int brighter = 0;
+    for (vtkIdType t = 0; t < e->GetNumberOfTuples(); ++t)
+    {
+      const double ev = e->GetTypedComponent(t, 0), sv = pixels->GetTypedComponent(t, 0);
+      exactBrightest = std::max(exactBrightest, ev);
+      darkest = std::min(darkest, ev - sv);
+      brighter += ev > sv + 1e-3 ? 1 : 0;
+      for (int c = 0; c < 4; ++c)
+      {
+        sameImage = sameImage && e->GetTypedComponent(t, c) == ec->GetTypedComponent(t, c);
+      }
+    }
+    // 1e-4: the table's error between entries (as above).
+    Expect(darkest >= -1e-4 && brighter > 0,
+      "exact MIP never darker than the sampled one (worst " + std::to_string(darkest) + "), " +
+        std::to_string(brighter) + " pixels brighter");
+    Expect(exactBrightest <= largest + 1e-4,
+      "exact MIP brightest " + std::to_string(exactBrightest) + " <= largest voxel");
+    Expect(sameImage, "exact MIP: the same image at sample distance 0.37 and 3");
   }
 
   std::cout << (failures ? "FAILED" : "passed") << "\n";

@@ -1,6 +1,7 @@
 // Empty-space skipping of the ray caster core: the empty-distance field of vg::BlockGrid against
 // its definition, and vg::RayCaster's jumps through it and its direct compositing loop against
-// the plain paths, ray by ray, bit for bit.
+// the plain paths, ray by ray, bit for bit; and the exact maximum / minimum intensity search
+// (cell by cell, with and without blocks) against a dense search of the reconstruction.
 #include "vgBlockGrid.h"
 #include "vgRayCaster.h"
 #include "vgTransferTable.h"
@@ -11,7 +12,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -89,7 +92,8 @@ std::vector<unsigned char> BlobVolume(const std::int64_t dims[3], std::mt19937& 
 }
 
 /// The block ranges of a volume, built in one slab range.
-vg::BlockGrid BuildBlocks(const std::vector<unsigned char>& v, const std::int64_t dims[3])
+template <typename T>
+vg::BlockGrid BuildBlocks(const std::vector<T>& v, const std::int64_t dims[3])
 {
   vg::BlockGrid grid;
   grid.Resize(dims);
@@ -261,6 +265,229 @@ TEST(RayCaster, ExtremumSkippingChangesNoPixel)
         std::int64_t nPlain = 0, nSkipping = 0;
         CompareCasters(reference, skipping, dims, rng, nPlain, nSkipping);
       }
+    }
+  }
+}
+
+/// The extreme of the trilinear reconstruction on [near, far] of the ray by dense search
+/// (non-finite samples left out, as the caster leaves them out): samples h = 0.004 apart, then a
+/// ternary search of [t - h, t + h] around every strict local extreme of those samples within
+/// 0.5 of the best (where the true extreme may lie; the field may have a kink there, so without
+/// the refinement the error would be first order, up to h·|f'| / 2 ≈ 0.9 for 8-bit data). False
+/// if no sample is finite.
+template <typename T>
+bool DenseExtreme(const vg::VolumeSampler<T>& volume, const vg::Ray& ray, const vg::Interval& in,
+  bool maximum, double& extreme)
+{
+  const double h = 0.004;
+  const double sign = maximum ? 1.0 : -1.0;
+  auto value = [&](double t) // signed, -inf where not finite
+  {
+    const double v =
+      volume.Trilinear(ray.Origin + std::min(std::max(t, in.Near), in.Far) * ray.Direction);
+    return std::isfinite(v) ? sign * v : -std::numeric_limits<double>::infinity();
+  };
+  const std::int64_t n = static_cast<std::int64_t>(std::ceil(in.Length() / h));
+  std::vector<double> v(static_cast<std::size_t>(n + 1));
+  double best = -std::numeric_limits<double>::infinity();
+  for (std::int64_t k = 0; k <= n; ++k)
+  {
+    v[k] = value(in.Near + static_cast<double>(k) * h);
+    best = std::max(best, v[k]);
+  }
+  if (!std::isfinite(best))
+  {
+    return false;
+  }
+  const double coarse = best;
+  for (std::int64_t k = 0; k <= n; ++k)
+  {
+    const bool rises = k == 0 || v[k] > v[k - 1];
+    const bool peak = rises && (k == n || v[k] >= v[k + 1]);
+    if (!peak || v[k] < coarse - 0.5)
+    {
+      continue;
+    }
+    double lo = in.Near + (static_cast<double>(k) - 1.0) * h;
+    double hi = in.Near + (static_cast<double>(k) + 1.0) * h;
+    for (int i = 0; i < 60; ++i)
+    {
+      const double m1 = lo + (hi - lo) / 3.0, m2 = hi - (hi - lo) / 3.0;
+      (value(m1) < value(m2) ? lo : hi) = value(m1) < value(m2) ? m1 : m2;
+    }
+    best = std::max(best, value(0.5 * (lo + hi)));
+  }
+  extreme = sign * best;
+  return true;
+}
+
+/// The reconstruction at the ray's point t; a point on the face of a cell with a non-finite
+/// corner may read that cell, so the nearest finite value within 1e-7 along the ray is used.
+template <typename T>
+double ValueAt(const vg::VolumeSampler<T>& volume, const vg::Ray& ray, double t)
+{
+  for (double dt : { 0.0, 1e-7, -1e-7 })
+  {
+    const double v = volume.Trilinear(ray.Origin + (t + dt) * ray.Direction);
+    if (std::isfinite(v))
+    {
+      return v;
+    }
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+/// Checks the exact search of `exact` against the dense search and against the sampled search
+/// of `sampled` on random rays (in the plane z = 0 for a one-voxel-thick volume); returns the
+/// number of rays on which the exact extreme beats the sampled one by more than `margin`.
+template <typename T>
+int CheckExactExtremum(const vg::VolumeSampler<T>& volume, const vg::RayCaster<T>& exact,
+  const vg::RayCaster<T>& exactPlain, const vg::RayCaster<T>& sampled, const std::int64_t dims[3],
+  bool maximum, std::mt19937& rng, double margin)
+{
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const vg::Vec3 centre(0.5 * (dims[0] - 1), 0.5 * (dims[1] - 1), 0.5 * (dims[2] - 1));
+  const vg::Vec3 boxMax(dims[0] - 1, dims[1] - 1, dims[2] - 1);
+  const bool flat = dims[2] == 1;
+  int beaten = 0;
+  for (int r = 0; r < 400; ++r)
+  {
+    vg::Vec3 target = centre + vg::Vec3(u(rng) * centre.x, u(rng) * centre.y, u(rng) * centre.z);
+    vg::Vec3 origin = target + 2.0 * vg::Vec3(u(rng), u(rng), flat ? 0.0 : u(rng)) * 100.0;
+    if (r % 10 == 0)
+    {
+      origin = target;
+      origin[r % 2] -= 2.0 * dims[r % 2]; // axis-aligned (zero direction components)
+    }
+    const vg::Ray ray{ origin, glm::normalize(target - origin) };
+    const vg::Interval clip{ 0.0, 1e9 };
+    const vg::Interval inside = vg::IntersectRayBox(ray, vg::Vec3(0.0), boxMax, 0.0, 1e9);
+    std::int64_t samples = 0;
+    vg::RayScratch se, sp, ss;
+    exact.Cast(ray, clip, samples, se);
+    exactPlain.Cast(ray, clip, samples, sp);
+    sampled.Cast(ray, clip, samples, ss);
+    double dense = 0;
+    const bool any = !inside.IsEmpty() && DenseExtreme(volume, ray, inside, maximum, dense);
+    EXPECT_EQ(std::isnan(se.HitT), !any) << "ray " << r << ": found by one search only";
+    if (!any || std::isnan(se.HitT))
+    {
+      continue;
+    }
+    // The value at the reported position is the extreme: never beaten by the dense search, and
+    // beyond it by no more than that search's own error.
+    const double value = ValueAt(volume, ray, se.HitT);
+    const double sign = maximum ? 1.0 : -1.0;
+    EXPECT_GE(sign * (value - dense), -1e-6) << "ray " << r << ": the dense search beats it";
+    EXPECT_LE(sign * (value - dense), 1e-6) << "ray " << r << ": beyond the reconstruction";
+    EXPECT_FALSE(std::isnan(sp.HitT)) << "ray " << r;
+    const double plainValue = ValueAt(volume, ray, sp.HitT);
+    EXPECT_NEAR(value, plainValue, 1e-9) << "ray " << r << ": the blocks changed the extreme";
+    if (!std::isnan(ss.HitT))
+    {
+      const double sampledValue = ValueAt(volume, ray, ss.HitT);
+      EXPECT_GE(sign * (value - sampledValue), -1e-9) << "ray " << r << ": a sample beats it";
+      beaten += sign * (value - sampledValue) > margin ? 1 : 0;
+    }
+  }
+  return beaten;
+}
+
+TEST(RayCaster, ExactExtremumIsTheExtremeOfTheReconstruction)
+{
+  // Guards against an exact maximum / minimum search that misses a feature between samples or
+  // inside a cell (a wrong derivative root, a cell or block skipped although it could beat the
+  // running extreme), that overshoots the reconstruction (a candidate off the chord, an
+  // unclamped weight), that reports a position whose value is not the extreme, or that reads
+  // non-finite voxels or a one-voxel axis wrongly: with and without blocks, 8-bit and float
+  // data with NaN and infinite voxels, and a one-voxel-thick volume.
+  std::mt19937 rng(23);
+  for (int variant = 0; variant < 3; ++variant)
+  {
+    std::int64_t dims[3] = { 41, 33, 29 };
+    if (variant == 2)
+    {
+      dims[2] = 1;
+    }
+    std::vector<unsigned char> bytes = BlobVolume(dims, rng);
+    // Under the blobs a ramp, so that the running extreme rises steadily along a ray and the
+    // blocks ahead reach just beyond it (a block skipped one value too early changes the result).
+    for (std::int64_t k = 0; k < dims[2]; ++k)
+    {
+      for (std::int64_t j = 0; j < dims[1]; ++j)
+      {
+        for (std::int64_t i = 0; i < dims[0]; ++i)
+        {
+          unsigned char& b = bytes[static_cast<std::size_t>(i + dims[0] * (j + dims[1] * k))];
+          b = std::max(b, static_cast<unsigned char>(100 * (i + j + k) / (dims[0] + dims[1] + dims[2])));
+        }
+      }
+    }
+    if (variant == 1)
+    {
+      // Inverted: bright background, dark blobs, so that minimum intensity has features too.
+      for (unsigned char& b : bytes)
+      {
+        b = static_cast<unsigned char>(255 - b);
+      }
+    }
+    // Isolated bright and dark voxels: features thinner than the sample distance.
+    std::uniform_int_distribution<std::size_t> at(0, bytes.size() - 1);
+    for (std::size_t i = 0; i < bytes.size() / 250; ++i)
+    {
+      bytes[at(rng)] = 255;
+      bytes[at(rng)] = 0;
+    }
+    std::vector<float> floats(bytes.begin(), bytes.end());
+    if (variant == 1)
+    {
+      for (int i = 0; i < 20; ++i)
+      {
+        floats[at(rng)] = std::numeric_limits<float>::quiet_NaN();
+        floats[at(rng)] = (i % 2 ? 1 : -1) * std::numeric_limits<float>::infinity();
+      }
+    }
+    for (bool maximum : { true, false })
+    {
+      vg::RayCastSettings settings;
+      settings.Mode = maximum ? vg::BlendMode::MaximumIntensity : vg::BlendMode::MinimumIntensity;
+      settings.SampleDistance = 1.7;
+      vg::RayCastSettings exactSettings = settings;
+      exactSettings.ExactExtremum = true;
+      vg::RayCastSettings exactPlain = exactSettings;
+      exactPlain.SpaceLeaping = false;
+      const vg::TransferTable table = RampTable(0.0, 1.7);
+      const vg::RayCastGeometry geometry = WholeVolume(dims);
+      int beaten = 0;
+      if (variant == 1)
+      {
+        const vg::VolumeSampler<float> volume(floats.data(), dims);
+        vg::BlockGrid grid = BuildBlocks(floats, dims);
+        grid.Classify(table);
+        const vg::RayCaster<float> exact(volume, table, &grid, exactSettings, geometry);
+        const vg::RayCaster<float> plain(volume, table, &grid, exactPlain, geometry);
+        const vg::RayCaster<float> sampled(volume, table, &grid, settings, geometry);
+        beaten = CheckExactExtremum(volume, exact, plain, sampled, dims, maximum, rng, 5.0);
+      }
+      else
+      {
+        const vg::VolumeSampler<unsigned char> volume(bytes.data(), dims);
+        vg::BlockGrid grid = BuildBlocks(bytes, dims);
+        grid.Classify(table);
+        const vg::RayCaster<unsigned char> exact(volume, table, &grid, exactSettings, geometry);
+        const vg::RayCaster<unsigned char> plain(volume, table, &grid, exactPlain, geometry);
+        const vg::RayCaster<unsigned char> sampled(volume, table, &grid, settings, geometry);
+        beaten = CheckExactExtremum(volume, exact, plain, sampled, dims, maximum, rng, 5.0);
+      }
+      // The case the exact search exists for: thin features that samples 1.7 apart miss (on a
+      // zero background for MIP, and the inverted volume's bright one for MinIP; the other
+      // mode sees the background's constant there).
+      if (maximum == (variant != 1))
+      {
+        EXPECT_GT(beaten, 10) << "variant " << variant << (maximum ? " MIP" : " MinIP");
+      }
+      std::printf("variant %d %s: exact beats samples 1.7 apart by > 5 on %d of 400 rays\n",
+        variant, maximum ? "MIP" : "MinIP", beaten);
     }
   }
 }

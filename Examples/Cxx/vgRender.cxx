@@ -303,7 +303,9 @@ Technique CreateTechnique(const Options& options)
     return Wrap<vtkVGSplatMapper>(options); // splats take no sample distance
   }
   Technique technique = Wrap<vtkVGRayCastMapper>(options);
-  vtkVGRayCastMapper::SafeDownCast(technique.Mapper)->SetSampleDistance(options.SampleDistanceWorld);
+  auto* rayCaster = vtkVGRayCastMapper::SafeDownCast(technique.Mapper);
+  rayCaster->SetSampleDistance(options.SampleDistanceWorld);
+  rayCaster->SetExactExtremum(options.ExactExtremum);
   return technique;
 }
 

@@ -30,6 +30,8 @@ with VolumeGraphics' CPU volume renderer into a PNG, without a window.
                              applying a preset), preset = use them as they are; auto (default):
                              data for --tf files and mri, preset for ct-bone and ct-skin (HU)
   --shade                    Blinn-Phong shading with a headlight (composite; iso always shades)
+  --exact-extremum           mip, minip: the exact extreme of the trilinear reconstruction along
+                             each ray instead of that of its samples (no sample distance)
   --size WxH                 image size in pixels (default 512x512)
   --azimuth DEG              rotate the camera about the view-up axis (default 0)
   --elevation DEG            rotate the camera up or down (default 0)
@@ -248,6 +250,7 @@ bool ParseOptions(int argc, char* argv[], Options& o, std::string& error)
   const std::map<std::string, bool*> flags = {
     { "parallel", &o.Parallel },
     { "shade", &o.Shade },
+    { "exact-extremum", &o.ExactExtremum },
     { "help", &o.Help },
   };
 
@@ -336,6 +339,11 @@ bool ParseOptions(int argc, char* argv[], Options& o, std::string& error)
   if (o.Mode != "iso" && o.HaveIsoValue)
   {
     error = "--iso applies to --mode iso only";
+    return false;
+  }
+  if (o.ExactExtremum && ((o.Mode != "mip" && o.Mode != "minip") || o.Technique != "raycast"))
+  {
+    error = "--exact-extremum applies to --mode mip or minip with --technique raycast only";
     return false;
   }
   return true;

@@ -36,6 +36,7 @@ struct Options
   double Zoom = 1.0;
   bool Parallel = false;
   bool Shade = false;
+  bool ExactExtremum = false; // mip/minip: the exact extreme of the reconstruction per ray
   bool HaveIsoValue = false;
   double IsoValue = 0.0;
   double SampleDistanceWorld = 0.0; // 0: the mapper's default (half the smallest spacing)

@@ -51,6 +51,7 @@ void vtkVGVolumeRepresentation::UpdateMapperParameters()
     rayCaster->SetEarlyRayTerminationOpacity(this->EarlyRayTerminationOpacity);
     rayCaster->SetOpacityModel(this->OpacityModel);
     rayCaster->SetCompositeOrder(this->CompositeOrder);
+    rayCaster->SetExactExtremum(this->ExactExtremum);
   }
   else if (auto* splatter = vtkVGSplatMapper::SafeDownCast(mapper))
   {
@@ -71,6 +72,7 @@ void vtkVGVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "OpacityModel: " << (this->OpacityModel ? "Taylor" : "Exact") << "\n";
   os << indent << "CompositeOrder: " << (this->CompositeOrder ? "BackToFront" : "FrontToBack")
      << "\n";
+  os << indent << "ExactExtremum: " << (this->ExactExtremum ? "On" : "Off") << "\n";
   os << indent << "SplatMode: " << this->SplatMode << "\n";
   os << indent << "KernelRadius: " << this->KernelRadius << "\n";
 }

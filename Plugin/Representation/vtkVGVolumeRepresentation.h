@@ -85,6 +85,14 @@ public:
   ///@}
 
   ///@{
+  /** Ray caster, maximum / minimum intensity: the exact extreme of the reconstruction along
+   * each ray instead of the extreme of samples (vtkVGRayCastMapper::SetExactExtremum; off by
+   * default). */
+  vtkSetMacro(ExactExtremum, bool);
+  vtkGetMacro(ExactExtremum, bool);
+  ///@}
+
+  ///@{
   /** Splatter: 0 axis-aligned sheets, 1 image-aligned sheets, 2 EWA (default). */
   vtkSetClampMacro(SplatMode, int, 0, 2);
   vtkGetMacro(SplatMode, int);
@@ -113,6 +121,7 @@ protected:
   double EarlyRayTerminationOpacity = 0.99;
   int OpacityModel = 0;
   int CompositeOrder = 0;
+  bool ExactExtremum = false;
   int SplatMode = 2;        // EWA, the splatter's default
   double KernelRadius = 3.0; // the splatter's default (ripple < 0.1 %)
 

@@ -362,6 +362,20 @@
         </Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty name="ExactExtremum"
+                         command="SetExactExtremum"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Ray Cast, Maximum and Minimum Intensity with linear interpolation: find the exact
+          extreme of the trilinear reconstruction along each ray, cell by cell, instead of the
+          extreme of samples SampleDistance apart. Thin bright (or dark) features between
+          samples are not missed, the result never exceeds the true extreme, and SampleDistance
+          has no effect.
+        </Documentation>
+      </IntVectorProperty>
+
       <IntVectorProperty name="SplatMode"
                          command="SetSplatMode"
                          number_of_elements="1"
@@ -416,6 +430,7 @@
             <Property name="EarlyRayTerminationOpacity" />
             <Property name="OpacityModel" />
             <Property name="CompositeOrder" />
+            <Property name="ExactExtremum" />
             <Property name="SplatMode" />
             <Property name="KernelRadius" />
             <Hints>

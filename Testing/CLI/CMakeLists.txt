@@ -69,6 +69,11 @@ vg_add_cli_test(ct-bone ARGS "${VG_CH2}" --preset ct-bone --tf-range data --shad
 vg_add_cli_test(ct-skin ARGS "${VG_CH2}" --preset ct-skin --tf-range data --shade --azimuth -30
   --elevation 15 BASELINE CLI_ct-skin.png)
 vg_add_cli_test(mip ARGS "${VG_CH2}" --mode mip --azimuth 90 BASELINE CLI_mip.png)
+# The exact search: a baseline of its own, and the same image at a coarse sample distance.
+vg_add_cli_test(mip-exact ARGS "${VG_CH2}" --mode mip --azimuth 90 --exact-extremum
+  BASELINE CLI_mip_exact.png FIXTURES_SETUP cli_mip_exact)
+vg_add_cli_test(mip-exact-coarse ARGS "${VG_CH2}" --mode mip --azimuth 90 --exact-extremum
+  --sample-distance 7 SAME_AS mip-exact.png FIXTURES_REQUIRED cli_mip_exact)
 vg_add_cli_test(splat ARGS "${VG_CH2}" --technique splat --preset mri BASELINE CLI_splat.png)
 vg_add_cli_test(iso ARGS "${VG_CH2}" --mode iso --iso 100 --azimuth 30 --elevation 20
   BASELINE CLI_iso.png)
@@ -141,6 +146,8 @@ vg_add_cli_test(bad-size-zero ARGS "${VG_CH2}" ${out} --size 0x256
   EXPECT_EXIT 2 EXPECT_ERROR "--size needs WIDTHxHEIGHT")
 vg_add_cli_test(bad-mode ARGS "${VG_CH2}" ${out} --mode slice
   EXPECT_EXIT 2 EXPECT_ERROR "--mode must be one of composite\\|mip")
+vg_add_cli_test(bad-exact-mode ARGS "${VG_CH2}" ${out} --exact-extremum
+  EXPECT_EXIT 2 EXPECT_ERROR "--exact-extremum applies to --mode mip or minip")
 vg_add_cli_test(bad-iso-missing ARGS "${VG_CH2}" ${out} --mode iso
   EXPECT_EXIT 2 EXPECT_ERROR "--mode iso needs --iso VALUE")
 vg_add_cli_test(bad-zoom ARGS "${VG_CH2}" ${out} --zoom -1

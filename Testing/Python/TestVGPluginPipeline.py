@@ -213,6 +213,13 @@ expect(mapper.GetCompositeOrder() == 1, "CompositeOrder reaches the mapper")
 expect(mapper.GetLastSampleCount() != before,
        "a new sample distance changes the number of samples (%d -> %d)"
        % (before, mapper.GetLastSampleCount()))
+sampledCount = mapper.GetLastSampleCount()
+display.ExactExtremum = 1
+Render(view)
+expect(mapper.GetExactExtremum() and mapper.GetLastSampleCount() != sampledCount,
+       "ExactExtremum reaches the mapper (MIP counts cells, not samples: %d -> %d)"
+       % (sampledCount, mapper.GetLastSampleCount()))
+display.ExactExtremum = 0
 
 # Technique: Splat renders with the splatter, with the splat properties.
 display.Technique = "Splat"

@@ -28,8 +28,8 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <utility>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace vg
@@ -275,8 +275,8 @@ public:
     , Geometry(geometry)
     , NeedsGradient(settings.Shading.Enabled || settings.GradientOpacity.Enabled)
     , PreClassify(settings.ClassifyBeforeInterpolation && settings.Linear)
-    , DirectComposite(settings.Linear && !this->PreClassify && !this->NeedsGradient &&
-        !geometry.CropRegions)
+    , DirectComposite(
+        settings.Linear && !this->PreClassify && !this->NeedsGradient && !geometry.CropRegions)
   {
     const double span = settings.ScalarRange[1] - settings.ScalarRange[0];
     this->NormalisedScale = span > 0 ? 1.0 / span : 0.0;
@@ -327,8 +327,7 @@ public:
       case BlendMode::MinimumIntensity:
       {
         const bool maximum = this->Settings.Mode == BlendMode::MaximumIntensity;
-        return this->Settings.ExactExtremum && this->Settings.Linear &&
-            !this->Geometry.CropRegions
+        return this->Settings.ExactExtremum && this->Settings.Linear && !this->Geometry.CropRegions
           ? (maximum ? this->ExactExtremum<true>(segment, samples, scratch)
                      : this->ExactExtremum<false>(segment, samples, scratch))
           : this->Extremum(segment, samples, maximum, scratch);
@@ -864,6 +863,13 @@ private:
         }
         return true;
       });
+    return this->ExtremeColor(found, best, bestT, scratch);
+  }
+
+  /// The colour of an extreme found at bestT, classified with the transfer function's own
+  /// opacity, as VTK's mappers do; transparent when none was found (no finite value).
+  RGBA ExtremeColor(bool found, double best, double bestT, RayScratch& scratch) const
+  {
     double c;
     if (!found || !this->Table.Coordinate(best, c))
     {
@@ -882,10 +888,9 @@ private:
    * cubic over the chord is the best of its ends and the zeros of its derivative inside
    * (CellExtreme). Every candidate is the reconstruction at a point of the chord (clamped into
    * the cell), so the result never beats the true extreme by more than rounding, and no sample
-   * on the ray beats it. With blocks, a block whose range
-   * cannot beat the running extreme is left in one jump to its exit face. Cells with a
-   * non-finite corner are empty, as the samples in them are for Extremum. Each cell examined
-   * counts as a sample.
+   * on the ray beats it. With blocks, a block whose range cannot beat the running extreme is
+   * left in one jump to its exit face. Cells with a non-finite corner are empty, as the samples
+   * in them are for Extremum. Each cell examined counts as a sample.
    */
   template <bool Maximum>
   RGBA ExactExtremum(const RaySegment& s, std::int64_t& samples, RayScratch& scratch) const
@@ -903,11 +908,14 @@ private:
       inverse[a] = (d[a] != 0 && last[a] > 0) ? 1.0 / d[a] : 0.0;
     }
     // Beats the running extreme (anything beats it before the first finite value).
-    double best = maximum ? -std::numeric_limits<double>::infinity()
-                          : std::numeric_limits<double>::infinity();
+    double best =
+      maximum ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();
     double bestT = std::numeric_limits<double>::quiet_NaN();
     bool found = false;
-    auto beats = [&](double v) { return !found || (maximum ? v > best : v < best); };
+    auto beats = [&](double v)
+    {
+      return !found || (maximum ? v > best : v < best);
+    };
     auto offer = [&](double v, double t)
     {
       if (beats(v))
@@ -933,9 +941,9 @@ private:
     {
       for (int a = 0; a < 3; ++a)
       {
-        tNext[a] = inverse[a] == 0.0 ? std::numeric_limits<double>::infinity()
-                                     : (static_cast<double>(cell[a] + (d[a] > 0 ? 1 : 0)) - o[a]) *
-            inverse[a];
+        tNext[a] = inverse[a] == 0.0
+          ? std::numeric_limits<double>::infinity()
+          : (static_cast<double>(cell[a] + (d[a] > 0 ? 1 : 0)) - o[a]) * inverse[a];
       }
     };
     const BlockGrid* blocks = this->Blocks;
@@ -1037,13 +1045,7 @@ private:
         (static_cast<double>(cell[axis] + (d[axis] > 0 ? 1 : 0)) - o[axis]) * inverse[axis];
       t0 = std::max(t0, t1);
     }
-    double coordinate;
-    if (!found || !this->Table.Coordinate(best, coordinate))
-    {
-      return RGBA{ 0.f, 0.f, 0.f, 0.f };
-    }
-    scratch.HitT = bestT;
-    return this->Table.UnitColor(coordinate);
+    return this->ExtremeColor(found, best, bestT, scratch);
   }
 
   /**
@@ -1107,8 +1109,8 @@ private:
     offer(f1, t1);
     const double b1 = a0 + a1 * (1.0 / 3.0);
     const double b2 = a0 + a1 * (2.0 / 3.0) + a2 * (1.0 / 3.0);
-    const bool interior = maximum ? std::max(b1, b2) > std::max(a0, f1)
-                                  : std::min(b1, b2) < std::min(a0, f1);
+    const bool interior =
+      maximum ? std::max(b1, b2) > std::max(a0, f1) : std::min(b1, b2) < std::min(a0, f1);
     if (!interior || !(t1 > t0))
     {
       return;
@@ -1469,7 +1471,7 @@ private:
   const RayCastSettings& Settings;
   const RayCastGeometry& Geometry;
   bool NeedsGradient;
-  bool PreClassify;       ///< classify-then-interpolate (only differs from post for trilinear)
+  bool PreClassify; ///< classify-then-interpolate (only differs from post for trilinear)
   /// FrontToBack's full steps go through CompositeDirect (trilinear, post-classified,
   /// unshaded, uncropped).
   bool DirectComposite;

@@ -127,14 +127,7 @@ public:
   {
     double w[3];
     this->Cell(p, cache, w);
-    const double* c = cache.Corner;
-    const double c00 = c[0] + w[0] * (c[1] - c[0]);
-    const double c10 = c[2] + w[0] * (c[3] - c[2]);
-    const double c01 = c[4] + w[0] * (c[5] - c[4]);
-    const double c11 = c[6] + w[0] * (c[7] - c[6]);
-    const double c0 = c00 + w[1] * (c10 - c00);
-    const double c1 = c01 + w[1] * (c11 - c01);
-    return c0 + w[2] * (c1 - c0);
+    return Interpolate(cache.Corner, w);
   }
 
   /// Loads the cell around p into `cache` (corner k = dx + 2dy + 4dz, reused when unchanged)
@@ -187,8 +180,8 @@ public:
   /// k = dx + 2dy + 4dz, as Cell loads them.
   VG_ALWAYS_INLINE void CellCorners(const std::int64_t cell[3], double c[8]) const
   {
-    const T* v =
-      this->Data + cell[0] * this->Stride[0] + cell[1] * this->Stride[1] + cell[2] * this->Stride[2];
+    const T* v = this->Data + cell[0] * this->Stride[0] + cell[1] * this->Stride[1] +
+      cell[2] * this->Stride[2];
     for (int k = 0; k < 8; ++k)
     {
       c[k] = static_cast<double>(v[this->CornerOffset[k]]);

@@ -221,7 +221,7 @@ struct vtkVGRayCastMapper::Internals
   // Shading's x^p table (ShadingSettings::SpecularTable), rebuilt when the power changes.
   std::vector<float> SpecularTable;
   double SpecularTablePower = std::numeric_limits<double>::quiet_NaN();
-  std::vector<unsigned char> Display;      // RGBA8 copy of the image for the display helper
+  std::vector<unsigned char> Display; // RGBA8 copy of the image for the display helper
   std::vector<float> Image;
   std::vector<float> DepthBuffer; // the window's depth buffer over the viewport (Render path)
 };

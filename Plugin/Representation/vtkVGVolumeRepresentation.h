@@ -29,7 +29,7 @@
 
 #include "VolumeGraphicsRepresentationModule.h" // For export macro
 #include "vtkImageVolumeRepresentation.h"
-#include "vtkNew.h"            // For vtkNew
+#include "vtkNew.h"             // For vtkNew
 #include "vtkVGRayCastMapper.h" // For vtkNew
 #include "vtkVGSplatMapper.h"   // For vtkNew
 
@@ -122,7 +122,7 @@ protected:
   int OpacityModel = 0;
   int CompositeOrder = 0;
   bool ExactExtremum = false;
-  int SplatMode = 2;        // EWA, the splatter's default
+  int SplatMode = 2;         // EWA, the splatter's default
   double KernelRadius = 3.0; // the splatter's default (ripple < 0.1 %)
 
 private:

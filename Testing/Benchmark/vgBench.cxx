@@ -285,8 +285,8 @@ public:
           {
             image = vtkSmartPointer<vtkImageData>::New();
             image->DeepCopy(in->GetOutput());
-            std::printf("reference (%s): read from %s\n", linear ? "trilinear" : "nearest",
-              cached.c_str());
+            std::printf(
+              "reference (%s): read from %s\n", linear ? "trilinear" : "nearest", cached.c_str());
           }
         }
       }
@@ -404,8 +404,8 @@ public:
     }
     if (leapingRMSE >= 0 && noLeapingRMSE >= 0 && leapingRMSE != noLeapingRMSE)
     {
-      std::printf("WARNING: space leaping changed the error (%.9g vs %.9g)\n", leapingRMSE,
-        noLeapingRMSE);
+      std::printf(
+        "WARNING: space leaping changed the error (%.9g vs %.9g)\n", leapingRMSE, noLeapingRMSE);
       this->LossyLeaping = true;
     }
 
@@ -502,8 +502,8 @@ public:
     ours->SetEarlyRayTerminationOpacity(1.0);
     volume->SetMapper(ours);
     const double voxel = SmallestSpacing(scene.Data);
-    std::printf("\n== convergence (%s, %dx%d, no early termination)\n", scene.Name.c_str(), size,
-      size);
+    std::printf(
+      "\n== convergence (%s, %dx%d, no early termination)\n", scene.Name.c_str(), size, size);
     for (int taylor = 0; taylor < 2; ++taylor)
     {
       ours->SetOpacityModel(taylor ? vtkVGRayCastMapper::TAYLOR : vtkVGRayCastMapper::EXACT);
@@ -596,8 +596,9 @@ public:
       if (f.size() >= 6)
       {
         this->ConvergenceScene = f[0];
-        this->ConvergenceRows.push_back({ f[1], std::atof(f[2].c_str()), std::atof(f[3].c_str()),
-          std::atof(f[4].c_str()), f[5] == "nan" || f[5] == "-nan" ? NAN : std::atof(f[5].c_str()) });
+        this->ConvergenceRows.push_back(
+          { f[1], std::atof(f[2].c_str()), std::atof(f[3].c_str()), std::atof(f[4].c_str()),
+            f[5] == "nan" || f[5] == "-nan" ? NAN : std::atof(f[5].c_str()) });
       }
     }
     return true;
@@ -636,8 +637,8 @@ private:
       csv << r.Scene << "," << r.Projection << "," << r.Technique << "," << r.Config << ","
           << r.SampleVoxels << "," << r.ERT << "," << r.Opacity << "," << r.Classification << ","
           << r.Interpolation << "," << (r.SpaceLeaping ? 1 : 0) << "," << r.MedianMs << ","
-          << r.MinMs << "," << r.Frames << "," << r.RMSE << "," << r.PSNR << "," << r.MaxAbs
-          << "," << r.Over1 << "," << r.Over4 << "," << r.SSIM << "," << r.IsoMismatch << ","
+          << r.MinMs << "," << r.Frames << "," << r.RMSE << "," << r.PSNR << "," << r.MaxAbs << ","
+          << r.Over1 << "," << r.Over4 << "," << r.SSIM << "," << r.IsoMismatch << ","
           << r.IsoDepthRMS << "," << r.PeakMB << "," << r.Samples << "," << r.Skipped << "\n";
     }
     std::ofstream conv(dir + "convergence.csv");
@@ -744,7 +745,8 @@ private:
     md << "## Headline: fastest configuration with RMSE <= 1/255 and max error <= 4/255\n\n";
     md << "Ours is the faster of vtkVGRayCastMapper and vtkVGSplatMapper at the headline error; a "
           "ratio below 1 means ours is faster.\n\n";
-    md << "| scene | projection | vtkVGRayCastMapper | vtkVGSplatMapper | FixedPoint | GPU (llvmpipe) "
+    md << "| scene | projection | vtkVGRayCastMapper | vtkVGSplatMapper | FixedPoint | GPU "
+          "(llvmpipe) "
           "| ours/FixedPoint | ours/GPU |\n|---|---|---|---|---|---|---|---|\n";
     const char* techniques[4] = { "vtkVGRayCastMapper", "vtkVGSplatMapper",
       "vtkFixedPointVolumeRayCastMapper", "vtkGPUVolumeRayCastMapper" };
@@ -800,12 +802,13 @@ private:
       }
       return best;
     };
-    md << "\n## Per scene: ours against each VTK mapper at equal or lower error\n\n"
-          "Ratio ours/VTK (below 1: ours is faster) at the VTK mapper's most accurate "
-          "configuration (lowest RMSE), its range over all the mapper's configurations, and the "
-          "number of those configurations where ours is at least 2x faster.\n\n"
-          "| scene | proj | VTK mapper | at its most accurate config | range | ours >= 2x faster |\n"
-          "|---|---|---|---|---|---|\n";
+    md
+      << "\n## Per scene: ours against each VTK mapper at equal or lower error\n\n"
+         "Ratio ours/VTK (below 1: ours is faster) at the VTK mapper's most accurate "
+         "configuration (lowest RMSE), its range over all the mapper's configurations, and the "
+         "number of those configurations where ours is at least 2x faster.\n\n"
+         "| scene | proj | VTK mapper | at its most accurate config | range | ours >= 2x faster |\n"
+         "|---|---|---|---|---|---|\n";
     for (const auto& key : this->SceneKeys)
     {
       for (const char* mapper : { "vtkFixedPointVolumeRayCastMapper", "vtkGPUVolumeRayCastMapper" })
@@ -844,23 +847,23 @@ private:
            << (std::string(mapper) == "vtkGPUVolumeRayCastMapper" ? "GPU" : "FixedPoint") << " | ";
         if (ours)
         {
-          md << Format("%.2f", ours->MedianMs / mostAccurate->MedianMs) << " (" << mostAccurate->Config
-             << ", " << Format("%.0f", mostAccurate->MedianMs) << " ms vs ours "
-             << (ours->Technique == "vtkVGSplatMapper" ? "splat " : "") << ours->Config << " "
-             << Format("%.0f", ours->MedianMs) << " ms)";
+          md << Format("%.2f", ours->MedianMs / mostAccurate->MedianMs) << " ("
+             << mostAccurate->Config << ", " << Format("%.0f", mostAccurate->MedianMs)
+             << " ms vs ours " << (ours->Technique == "vtkVGSplatMapper" ? "splat " : "")
+             << ours->Config << " " << Format("%.0f", ours->MedianMs) << " ms)";
         }
         else
         {
           md << "none as accurate (" << mostAccurate->Config << ")";
         }
-        md << " | "
-           << (hi > 0 ? Format("%.2f", lo) + "–" + Format("%.2f", hi) : std::string("-"))
+        md << " | " << (hi > 0 ? Format("%.2f", lo) + "–" + Format("%.2f", hi) : std::string("-"))
            << (unmatched ? " (" + std::to_string(unmatched) + " unmatched)" : std::string())
            << " | " << twice << " of " << configs << " |\n";
       }
     }
     md << "\n## Against each VTK configuration at equal or lower error\n\n"
-          "For every configuration of a VTK mapper: the fastest configuration of ours (ray caster or "
+          "For every configuration of a VTK mapper: the fastest configuration of ours (ray caster "
+          "or "
           "splatter) whose RMSE and maximum error are both at most that configuration's, and the "
           "time ratio (below 1: ours is faster).\n\n"
           "| scene | proj | VTK mapper | config | VTK ms | RMSE /255 | max /255 | ours | ours ms | "
@@ -873,9 +876,9 @@ private:
       }
       const Row* best = oursAsAccurate(v);
       md << "| " << v.Scene << " | " << v.Projection << " | "
-         << (v.Technique == "vtkGPUVolumeRayCastMapper" ? "GPU" : "FixedPoint") << " | "
-         << v.Config << " | " << Format("%.1f", v.MedianMs) << " | "
-         << Format("%.2f", 255 * v.RMSE) << " | " << Format("%.1f", 255 * v.MaxAbs) << " | ";
+         << (v.Technique == "vtkGPUVolumeRayCastMapper" ? "GPU" : "FixedPoint") << " | " << v.Config
+         << " | " << Format("%.1f", v.MedianMs) << " | " << Format("%.2f", 255 * v.RMSE) << " | "
+         << Format("%.1f", 255 * v.MaxAbs) << " | ";
       if (best)
       {
         md << (best->Technique == "vtkVGSplatMapper" ? "splat " : "raycast ") << best->Config
@@ -1202,7 +1205,8 @@ int main(int argc, char* argv[])
     }
     for (bool parallel : { true, false })
     {
-      if ((opt.Smoke && parallel) || (!opt.Projection.empty() && opt.Projection != (parallel ? "ortho" : "persp")))
+      if ((opt.Smoke && parallel) ||
+        (!opt.Projection.empty() && opt.Projection != (parallel ? "ortho" : "persp")))
       {
         continue;
       }

@@ -419,7 +419,8 @@ TEST(RayCaster, ExactExtremumIsTheExtremeOfTheReconstruction)
         for (std::int64_t i = 0; i < dims[0]; ++i)
         {
           unsigned char& b = bytes[static_cast<std::size_t>(i + dims[0] * (j + dims[1] * k))];
-          b = std::max(b, static_cast<unsigned char>(100 * (i + j + k) / (dims[0] + dims[1] + dims[2])));
+          b = std::max(
+            b, static_cast<unsigned char>(100 * (i + j + k) / (dims[0] + dims[1] + dims[2])));
         }
       }
     }

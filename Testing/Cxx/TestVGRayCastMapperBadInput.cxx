@@ -21,10 +21,13 @@
 #include "vgTestScenes.h"
 #include "vgTestUtilities.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
 #include <limits>
+#include <string>
+#include <vector>
 
 namespace
 {
@@ -204,6 +207,77 @@ int main()
     const int result = scene.Render(out);
     Expect(result == 1 && scene.Observer->Errors == 0 && vgtest::MaxAbs(out) > 0.5,
       "camera inside the volume renders what lies ahead");
+  }
+  {
+    // The exact maximum / minimum search on the same hard inputs: NaN/Inf voxels (cells with a
+    // non-finite corner are empty), a 1-voxel volume (zero-length rays: blank), a constant
+    // volume and a camera inside it (both: the sampled search's image, white at opacity 0.5).
+    // Guards against a cell walk that reads past the array, loops, or lets a non-finite value
+    // through.
+    for (int blend :
+      { vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND, vtkVolumeMapper::MINIMUM_INTENSITY_BLEND })
+    {
+      const std::string name =
+        blend == vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND ? "exact MIP" : "exact MinIP";
+      // Renders input with the exact (or the sampled) search; true for no error. `pixels` gets
+      // the image, `finite` whether every value is finite.
+      auto run =
+        [&](vtkImageData* input, bool inside, bool exact, std::vector<double>& pixels, bool& finite)
+      {
+        Scene scene;
+        scene.Mapper->SetInputData(input);
+        scene.Mapper->SetBlendMode(blend);
+        scene.Mapper->SetExactExtremum(exact);
+        if (inside)
+        {
+          scene.Renderer->GetActiveCamera()->SetPosition(4, 4, 5);
+          scene.Renderer->GetActiveCamera()->SetFocalPoint(4, 4, 0);
+          scene.Renderer->GetActiveCamera()->SetClippingRange(0.1, 100);
+        }
+        vtkNew<vtkImageData> out;
+        const int result = scene.Render(out);
+        vtkDataArray* image = out->GetPointData()->GetScalars();
+        pixels.resize(static_cast<std::size_t>(image->GetNumberOfValues()));
+        finite = true;
+        for (vtkIdType v = 0; v < image->GetNumberOfValues(); ++v)
+        {
+          pixels[v] = image->GetTuple(v / 4)[v % 4];
+          finite = finite && std::isfinite(pixels[v]);
+        }
+        return result == 1 && scene.Observer->Errors == 0;
+      };
+      auto largest = [](const std::vector<double>& p)
+      {
+        return p.empty() ? 0.0 : *std::max_element(p.begin(), p.end());
+      };
+      auto cube = vgtest::FloatCube(5, 0.5);
+      auto* values = vtkFloatArray::SafeDownCast(cube->GetPointData()->GetScalars());
+      values->SetValue(0, std::numeric_limits<float>::quiet_NaN());
+      values->SetValue(1, std::numeric_limits<float>::infinity());
+      values->SetValue(2, -std::numeric_limits<float>::infinity());
+      values->SetValue(62, std::numeric_limits<float>::quiet_NaN());
+      std::vector<double> exact, sampled;
+      bool finite = false, sampledFinite = false;
+      bool ok = run(cube, false, true, exact, finite);
+      Expect(ok && finite && largest(exact) > 0, name + ": NaN/Inf voxels, finite pixels");
+      ok = run(vgtest::FloatCube(1, 0.5), false, true, exact, finite);
+      Expect(ok && largest(exact) == 0, name + ": 1-voxel volume, blank image, no error");
+      for (bool inside : { false, true })
+      {
+        auto constant = vgtest::FloatCube(inside ? 9 : 5, 1.0);
+        ok = run(constant, inside, true, exact, finite) &&
+          run(constant, inside, false, sampled, sampledFinite);
+        double difference = 0;
+        for (std::size_t v = 0; v < exact.size() && v < sampled.size(); ++v)
+        {
+          difference = std::max(difference, std::abs(exact[v] - sampled[v]));
+        }
+        Expect(ok && finite && exact.size() == sampled.size() && difference == 0 &&
+            largest(exact) > 0.49,
+          name + (inside ? ": camera inside a constant volume" : ": constant volume") +
+            ", the sampled search's image (" + std::to_string(largest(exact)) + ")");
+      }
+    }
   }
   {
     // Input that is not image data is refused (vtkVolumeMapper does not even connect it, so the

@@ -280,6 +280,7 @@ public:
   {
     const double span = settings.ScalarRange[1] - settings.ScalarRange[0];
     this->NormalisedScale = span > 0 ? 1.0 / span : 0.0;
+    this->PerStep = 1.0 / settings.SampleDistance;
   }
 
   /**
@@ -309,7 +310,13 @@ public:
       this->Settings.Mode == BlendMode::AverageIntensity;
     const SampleLattice lattice{ inside.Near, inside.Far, this->Settings.SampleDistance, n,
       integrating ? 0.5 : 0.0 };
-    RaySegment segment{ ray, inside, n, lattice, worldRay.Direction, {}, CellCache{} };
+    // Member by member: the 8 half vectors are left unset unless shading fills (and reads) them.
+    RaySegment segment;
+    segment.IndexRay = ray;
+    segment.Inside = inside;
+    segment.Count = n;
+    segment.Lattice = lattice;
+    segment.ViewDirection = worldRay.Direction;
     if (this->Settings.Shading.Enabled)
     {
       const auto& lights = this->Settings.Shading.Lights;
@@ -350,7 +357,8 @@ private:
     std::int64_t Count; ///< number of lattice samples
     SampleLattice Lattice;
     Vec3 ViewDirection; ///< unit world direction of the ray (for shading)
-    /// Blinn half vectors normalize(L - V) of the first 8 lights, per ray, not per sample.
+    /// Blinn half vectors normalize(L - V) of the first 8 lights, per ray, not per sample; set
+    /// (and read) only when shading is on.
     Vec3 Half[8];
     mutable CellCache Cache{}; ///< the last trilinear cell this ray read
   };
@@ -588,10 +596,12 @@ private:
     const double threshold = this->Settings.TerminationOpacity;
     if (this->DirectComposite && this->Blocks)
     {
-      // Every full step in the leaping direct loop; the last, partial one (never skipped: its
-      // sample may lie before its lattice position) through Classify.
+      // Every full step in the leaping direct loop; the last, partial one through Classify
+      // unless its own sample position lies in an empty block (it may lie before its lattice
+      // position, so the block is looked up from the position, as the loop does).
       const std::int64_t last = s.Count - 1;
-      if (!this->CompositeLeaping(s, last, pixel, threshold, samples, scratch))
+      if (!this->CompositeLeaping(s, last, pixel, threshold, samples, scratch) &&
+        !this->InEmptyBlock(s.IndexRay.Origin + this->SampleT(s, last) * s.IndexRay.Direction))
       {
         ++samples;
         RGBA rgba;
@@ -716,6 +726,28 @@ private:
     return false;
   }
 
+  /// The block that holds index-space point p (clamped into the grid): the point's value lies
+  /// in that block's range.
+  VG_ALWAYS_INLINE void BlockOf(double x, double y, double z, std::int64_t b[3]) const
+  {
+    constexpr double perBlock = 1.0 / BlockGrid::BlockSize; // exact: a power of two
+    const std::int64_t* dims = this->Blocks->GetDims();
+    const double p[3] = { x * perBlock, y * perBlock, z * perBlock };
+    for (int a = 0; a < 3; ++a)
+    {
+      const std::int64_t i = p[a] > 0.0 ? static_cast<std::int64_t>(p[a]) : 0;
+      b[a] = i < dims[a] - 1 ? i : dims[a] - 1;
+    }
+  }
+
+  /// True when the block holding p is empty: a sample there contributes nothing.
+  VG_ALWAYS_INLINE bool InEmptyBlock(const Vec3& p) const
+  {
+    std::int64_t b[3];
+    this->BlockOf(p.x, p.y, p.z, b);
+    return this->Blocks->IsEmpty(this->Blocks->Id(b[0], b[1], b[2]));
+  }
+
   /**
    * CompositeDirect over the full steps [0, k1) with space leaping but without a block walk:
    * each range starts at a sample, finds the block that holds the sample's own position, and
@@ -731,9 +763,7 @@ private:
     double threshold, std::int64_t& samples, RayScratch& scratch) const
   {
     const BlockGrid& blocks = *this->Blocks;
-    const std::int64_t* dims = blocks.GetDims();
     constexpr double size = BlockGrid::BlockSize;
-    constexpr double perBlock = 1.0 / BlockGrid::BlockSize; // exact: a power of two
     const Vec3& o = s.IndexRay.Origin;
     const Vec3& d = s.IndexRay.Direction;
     // Per axis: the inverse direction, and 1 when the ray leaves a block through its upper
@@ -746,19 +776,14 @@ private:
       ahead[a] = d[a] > 0 ? 1.0 : 0.0;
     }
     const double near = s.Lattice.Near, step = s.Lattice.Step, offset = s.Lattice.Offset;
-    const double perStep = 1.0 / step; // only rounds ranges; samples stay on Start(k)
+    const double perStep = this->PerStep; // only rounds ranges; samples stay on Start(k)
     std::int64_t k = 0;
     while (k < k1)
     {
       // The sample's position exactly as CompositeDirect computes it.
       const double t = (near + static_cast<double>(k) * step) + offset * step;
       std::int64_t b[3];
-      for (int a = 0; a < 3; ++a)
-      {
-        const double x = (o[a] + t * d[a]) * perBlock;
-        const std::int64_t i = x > 0.0 ? static_cast<std::int64_t>(x) : 0;
-        b[a] = i < dims[a] - 1 ? i : dims[a] - 1;
-      }
+      this->BlockOf(o[0] + t * d[0], o[1] + t * d[1], o[2] + t * d[2], b);
       const std::int64_t id = blocks.Id(b[0], b[1], b[2]);
       const bool empty = blocks.IsEmpty(id);
       const int distance = empty ? blocks.GetEmptyDistance(id) : 0;
@@ -1481,6 +1506,7 @@ private:
   static constexpr int BlockShift = 3;
   static_assert((1 << BlockShift) == BlockGrid::BlockSize, "BlockShift follows BlockSize");
   double NormalisedScale; ///< 1 / (max - min) of the scalar range, 0 for a zero range
+  double PerStep;         ///< 1 / SampleDistance
 };
 
 /**

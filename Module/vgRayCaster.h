@@ -603,16 +603,7 @@ private:
       if (!this->CompositeLeaping(s, last, pixel, threshold, samples, scratch) &&
         !this->InEmptyBlock(s.IndexRay.Origin + this->SampleT(s, last) * s.IndexRay.Direction))
       {
-        ++samples;
-        RGBA rgba;
-        if (this->Classify(s, last, rgba))
-        {
-          if (pixel.A == 0.0 && rgba.A > 0.0f)
-          {
-            scratch.HitT = this->SampleT(s, last);
-          }
-          CompositeFrontToBack(pixel, rgba);
-        }
+        this->CompositeSample(s, last, pixel, threshold, samples, scratch);
       }
       return pixel.ToFloat();
     }
@@ -632,24 +623,33 @@ private:
         }
         for (; k < k1; ++k)
         {
-          ++samples;
-          RGBA rgba;
-          if (this->Classify(s, k, rgba))
+          if (this->CompositeSample(s, k, pixel, threshold, samples, scratch))
           {
-            if (pixel.A == 0.0 && rgba.A > 0.0f)
-            {
-              scratch.HitT = this->SampleT(s, k);
-            }
-            CompositeFrontToBack(pixel, rgba);
-            if (pixel.A >= threshold)
-            {
-              return false;
-            }
+            return false;
           }
         }
         return true;
       });
     return pixel.ToFloat();
+  }
+
+  /// Classifies sample k (general path: Classify) and composites it front to back, noting the
+  /// first contributing sample's distance; true when the pixel reached the threshold.
+  VG_ALWAYS_INLINE bool CompositeSample(const RaySegment& s, std::int64_t k, AccumulatedRGBA& pixel,
+    double threshold, std::int64_t& samples, RayScratch& scratch) const
+  {
+    ++samples;
+    RGBA rgba;
+    if (!this->Classify(s, k, rgba))
+    {
+      return false;
+    }
+    if (pixel.A == 0.0 && rgba.A > 0.0f)
+    {
+      scratch.HitT = this->SampleT(s, k);
+    }
+    CompositeFrontToBack(pixel, rgba);
+    return pixel.A >= threshold;
   }
 
   /**
@@ -962,13 +962,18 @@ private:
         cell[a] = ClampedCell(o[a] + t * d[a], lastCell[a]);
       }
     };
+    // Where the ray crosses the face ahead of cell[a] (infinity on an axis it does not cross).
+    auto faceAhead = [&](int a)
+    {
+      return inverse[a] == 0.0
+        ? std::numeric_limits<double>::infinity()
+        : (static_cast<double>(cell[a] + (d[a] > 0 ? 1 : 0)) - o[a]) * inverse[a];
+    };
     auto faces = [&]()
     {
       for (int a = 0; a < 3; ++a)
       {
-        tNext[a] = inverse[a] == 0.0
-          ? std::numeric_limits<double>::infinity()
-          : (static_cast<double>(cell[a] + (d[a] > 0 ? 1 : 0)) - o[a]) * inverse[a];
+        tNext[a] = faceAhead(a);
       }
     };
     const BlockGrid* blocks = this->Blocks;
@@ -1066,8 +1071,7 @@ private:
       {
         break; // left the volume (only through rounding at the exit face)
       }
-      tNext[axis] =
-        (static_cast<double>(cell[axis] + (d[axis] > 0 ? 1 : 0)) - o[axis]) * inverse[axis];
+      tNext[axis] = faceAhead(axis);
       t0 = std::max(t0, t1);
     }
     return this->ExtremeColor(found, best, bestT, scratch);

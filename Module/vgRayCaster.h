@@ -615,7 +615,9 @@ private:
         {
           // Every full step; the last, partial one goes through Classify below.
           const std::int64_t full = std::min(k1, s.Count - 1);
-          if (k < full && this->CompositeDirect(s, k, full, pixel, threshold, samples, scratch))
+          if (k < full &&
+            this->CompositeDirect<false>(s, k, full, pixel, threshold, samples, scratch) ==
+              Terminated)
           {
             return false;
           }
@@ -652,17 +654,31 @@ private:
     return pixel.A >= threshold;
   }
 
+  /// What CompositeDirect returns when the pixel reached the termination threshold.
+  static constexpr std::int64_t Terminated = -1;
+
   /**
    * Front-to-back compositing of the full steps [k0, k1) of one range for the common case:
    * trilinear, post-classified, unshaded, uncropped. It computes exactly what Classify and
    * CompositeFrontToBack compute (same positions, weights, table lookups and operation order,
    * so the same pixels bit for bit) but keeps the pixel, the ray and the sampler in locals and
    * writes only its own local arrays, so the compiler need not reload them after every store
-   * (Classify writes the ray's cell cache, which it cannot prove distinct from them). Returns
-   * true when the pixel reached the termination threshold. About 10 % less time per sample
-   * than Classify in measurements on ch2.
+   * (Classify writes the ray's cell cache, which it cannot prove distinct from them). About
+   * 10 % less time per sample than Classify in measurements on ch2.
+   *
+   * With StopAtEmpty it stops, before compositing it, at the first sample whose trilinear cell
+   * lies in an empty block (the cell's 8 corners are in that block, so its value, a convex
+   * combination of them, is within the block's range: the sample contributes nothing) and
+   * returns that step; the caller leaps from there. One range then spans any number of
+   * non-empty blocks for the price of a shift, a multiply-add and a byte load per sample,
+   * instead of a range (face crossings, a call, a partial batch) per block: at 2–4 voxels per
+   * step a block holds only 2–4 samples.
+   *
+   * Returns Terminated when the pixel reached the termination threshold, else the step where it
+   * stopped (k1 when it did not).
    */
-  bool CompositeDirect(const RaySegment& s, std::int64_t k0, std::int64_t k1,
+  template <bool StopAtEmpty>
+  std::int64_t CompositeDirect(const RaySegment& s, std::int64_t k0, std::int64_t k1,
     AccumulatedRGBA& pixel, double threshold, std::int64_t& samples, RayScratch& scratch) const
   {
     const double ox = s.IndexRay.Origin.x, oy = s.IndexRay.Origin.y, oz = s.IndexRay.Origin.z;
@@ -670,6 +686,9 @@ private:
                  dz = s.IndexRay.Direction.z;
     const double near = s.Lattice.Near, step = s.Lattice.Step, offset = s.Lattice.Offset;
     const VolumeSampler<Scalar_t> volume = this->Volume;
+    const BlockGrid* blocks = this->Blocks;
+    const std::int64_t blocksX = StopAtEmpty ? blocks->GetDims()[0] : 0;
+    const std::int64_t blocksXY = StopAtEmpty ? blocksX * blocks->GetDims()[1] : 0;
     double r = pixel.R, g = pixel.G, b = pixel.B, a = pixel.A;
     double hitT = scratch.HitT;
     // Batches: the reconstructions of a batch, then its classifications, are independent of
@@ -683,13 +702,23 @@ private:
     bool valid[Batch];
     for (std::int64_t k = k0; k < k1; k += Batch)
     {
-      const int n = k1 - k < Batch ? static_cast<int>(k1 - k) : Batch;
+      int n = k1 - k < Batch ? static_cast<int>(k1 - k) : Batch;
+      bool stopped = false;
       for (int i = 0; i < n; ++i)
       {
         // SampleLattice::T for a full step: Start(k) + Offset·Δs.
         const double t = (near + static_cast<double>(k + i) * step) + offset * step;
         ts[i] = t;
-        values[i] = volume.TrilinearDirect(ox + t * dx, oy + t * dy, oz + t * dz);
+        std::int64_t cell[3];
+        values[i] = volume.TrilinearDirect(ox + t * dx, oy + t * dy, oz + t * dz, cell);
+        if (StopAtEmpty &&
+          blocks->IsEmpty((cell[0] >> BlockShift) + blocksX * (cell[1] >> BlockShift) +
+            blocksXY * (cell[2] >> BlockShift)))
+        {
+          n = i;
+          stopped = true;
+          break;
+        }
       }
       for (int i = 0; i < n; ++i)
       {
@@ -717,13 +746,19 @@ private:
         {
           pixel = AccumulatedRGBA{ r, g, b, a };
           scratch.HitT = hitT;
-          return true;
+          return Terminated;
         }
+      }
+      if (stopped)
+      {
+        pixel = AccumulatedRGBA{ r, g, b, a };
+        scratch.HitT = hitT;
+        return k + n;
       }
     }
     pixel = AccumulatedRGBA{ r, g, b, a };
     scratch.HitT = hitT;
-    return false;
+    return k1;
   }
 
   /// The block that holds index-space point p (clamped into the grid): the point's value lies
@@ -749,15 +784,15 @@ private:
   }
 
   /**
-   * CompositeDirect over the full steps [0, k1) with space leaping but without a block walk:
-   * each range starts at a sample, finds the block that holds the sample's own position, and
-   * ends where the ray leaves that block or, for an empty block at empty distance d >= 2, the
-   * cube of blocks within d - 1 of it (all empty). Empty ranges are skipped, the others
-   * composited. This skips only samples whose positions lie in empty blocks (up to rounding at
-   * the exit face, which the blocks' one-voxel overlap covers), so the pixels are those of the
-   * plain path bit for bit, while per block it costs a floor, a lookup and three face
-   * crossings instead of a DDA step and a call: at 2 voxels per step a block holds only about
-   * four samples. Returns true when the pixel reached the termination threshold.
+   * CompositeDirect over the full steps [0, k1) with space leaping but without a block walk.
+   * From a sample whose position lies in a non-empty block it composites (CompositeDirect with
+   * StopAtEmpty) up to the first sample whose cell lies in an empty block. From a sample whose
+   * position lies in an empty block at empty distance d it skips every sample before the ray
+   * leaves the cube of blocks within d - 1 of it (all empty; just the block itself for d <= 1).
+   * Only samples that contribute nothing are skipped (a skipped sample's position or cell is in
+   * an empty block, and the blocks overlap by the interpolation support), so the pixels are
+   * those of the plain path bit for bit. Returns true when the pixel reached the termination
+   * threshold.
    */
   bool CompositeLeaping(const RaySegment& s, std::int64_t k1, AccumulatedRGBA& pixel,
     double threshold, std::int64_t& samples, RayScratch& scratch) const
@@ -785,8 +820,20 @@ private:
       std::int64_t b[3];
       this->BlockOf(o[0] + t * d[0], o[1] + t * d[1], o[2] + t * d[2], b);
       const std::int64_t id = blocks.Id(b[0], b[1], b[2]);
-      const bool empty = blocks.IsEmpty(id);
-      const int distance = empty ? blocks.GetEmptyDistance(id) : 0;
+      if (!blocks.IsEmpty(id))
+      {
+        const std::int64_t stop =
+          this->CompositeDirect<true>(s, k, k1, pixel, threshold, samples, scratch);
+        if (stop == Terminated)
+        {
+          return true;
+        }
+        // stop == k: the sample's cell is in an empty block although its position's block is
+        // not (a cell clamped at the upper face); it contributes nothing.
+        k = stop > k ? stop : k + 1;
+        continue;
+      }
+      const int distance = blocks.GetEmptyDistance(id);
       const double r = distance >= 2 ? static_cast<double>(distance - 1) : 0.0;
       // Where the ray leaves the cube of blocks within r of b: the nearest face crossing ahead.
       double tExit = std::numeric_limits<double>::infinity();
@@ -803,12 +850,7 @@ private:
       const double x = (tExit - near) * perStep - offset;
       std::int64_t kEnd = x < static_cast<double>(k1) ? static_cast<std::int64_t>(x) : k1;
       kEnd += (kEnd < k1 && static_cast<double>(kEnd) < x) ? 1 : 0;
-      kEnd = kEnd > k ? kEnd : k + 1;
-      if (!empty && this->CompositeDirect(s, k, kEnd, pixel, threshold, samples, scratch))
-      {
-        return true;
-      }
-      k = kEnd;
+      k = kEnd > k ? kEnd : k + 1;
     }
     return false;
   }

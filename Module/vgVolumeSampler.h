@@ -155,9 +155,17 @@ public:
    */
   VG_ALWAYS_INLINE double TrilinearDirect(double x, double y, double z) const
   {
+    std::int64_t cell[3];
+    return this->TrilinearDirect(x, y, z, cell);
+  }
+
+  /// TrilinearDirect(x, y, z) that also returns the cell it read (its first voxel per axis,
+  /// each in [0, LastCell]): the value is a convex combination of that cell's 8 corners.
+  VG_ALWAYS_INLINE double TrilinearDirect(double x, double y, double z, std::int64_t cell[3]) const
+  {
     const double p[3] = { x, y, z };
     double w[3];
-    const T* v = this->Data + this->CellBase(p, w);
+    const T* v = this->Data + this->CellBase(p, w, cell);
     double c[8];
     for (int k = 0; k < 8; ++k)
     {
@@ -251,10 +259,19 @@ private:
   template <class P>
   VG_ALWAYS_INLINE std::int64_t CellBase(const P& p, double w[3]) const
   {
+    std::int64_t cell[3];
+    return this->CellBase(p, w, cell);
+  }
+
+  /// As CellBase(p, w), also returning the cell's first voxel per axis.
+  template <class P>
+  VG_ALWAYS_INLINE std::int64_t CellBase(const P& p, double w[3], std::int64_t cell[3]) const
+  {
     std::int64_t base = 0;
     for (int a = 0; a < 3; ++a)
     {
       const std::int64_t i = ClampedCell(p[a], this->LastCell[a]);
+      cell[a] = i;
       const double f = p[a] - static_cast<double>(i);
       // A one-voxel axis (Last 0) has no cell: its weight is 0 and its step 0 (CornerStep).
       w[a] = this->Last[a] == 0 ? 0.0 : (f < 0.0 ? 0.0 : (f > 1.0 ? 1.0 : f));

@@ -91,6 +91,41 @@ std::vector<unsigned char> BlobVolume(const std::int64_t dims[3], std::mt19937& 
   return v;
 }
 
+/// Zero voxels, and in a random 30 % of the 8-voxel blocks a solid core (voxels 2 … 6 of the
+/// block along each axis) of random values from 150 to 250: non-empty blocks among empty ones
+/// everywhere (the cores are far enough from the faces that the neighbours, whose ranges
+/// overlap by one voxel, stay empty), with content that contributes wherever a sample lands
+/// in a core.
+std::vector<unsigned char> BlockCoreVolume(const std::int64_t dims[3], std::mt19937& rng)
+{
+  std::vector<unsigned char> v(static_cast<std::size_t>(dims[0] * dims[1] * dims[2]), 0);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<char> filled;
+  const std::int64_t blocks[3] = { (dims[0] + 7) / 8, (dims[1] + 7) / 8, (dims[2] + 7) / 8 };
+  for (std::int64_t n = 0; n < blocks[0] * blocks[1] * blocks[2]; ++n)
+  {
+    filled.push_back(u(rng) < 0.3);
+  }
+  for (std::int64_t k = 0; k < dims[2]; ++k)
+  {
+    for (std::int64_t j = 0; j < dims[1]; ++j)
+    {
+      for (std::int64_t i = 0; i < dims[0]; ++i)
+      {
+        const bool core =
+          i % 8 >= 2 && i % 8 <= 6 && j % 8 >= 2 && j % 8 <= 6 && k % 8 >= 2 && k % 8 <= 6;
+        if (core &&
+          filled[static_cast<std::size_t>(i / 8 + blocks[0] * (j / 8 + blocks[1] * (k / 8)))])
+        {
+          v[static_cast<std::size_t>(i + dims[0] * (j + dims[1] * k))] =
+            static_cast<unsigned char>(150 + 100 * u(rng));
+        }
+      }
+    }
+  }
+  return v;
+}
+
 /// The block ranges of a volume, built in one slab range.
 template <typename T>
 vg::BlockGrid BuildBlocks(const std::vector<T>& v, const std::int64_t dims[3])
@@ -192,39 +227,47 @@ TEST(RayCaster, JumpsAndDirectCompositingChangeNoPixel)
   // the direct one) and against the direct compositing loop drifting from Classify +
   // CompositeFrontToBack (its positions, lookups or operation order), for the exact and the
   // Taylor opacity and several steps.
+  //
+  // The blob volume has large empty regions around small non-empty ones (long jumps); the
+  // block-core one has non-empty blocks among empty ones everywhere, so the direct loop often
+  // stops at an empty block and restarts a step or two later. Steps up to 7 voxels: at coarse
+  // steps a block holds one or two samples.
   std::mt19937 rng(11);
   const std::int64_t dims[3] = { 90, 70, 83 };
-  const std::vector<unsigned char> v = BlobVolume(dims, rng);
-  const vg::VolumeSampler<unsigned char> volume(v.data(), dims);
-  vg::BlockGrid grid = BuildBlocks(v, dims);
-  const vg::RayCastGeometry geometry = WholeVolume(dims);
-  for (double step : { 0.37, 1.0, 2.5 })
+  for (bool cores : { false, true })
   {
-    for (bool exact : { true, false })
+    const std::vector<unsigned char> v = cores ? BlockCoreVolume(dims, rng) : BlobVolume(dims, rng);
+    const vg::VolumeSampler<unsigned char> volume(v.data(), dims);
+    vg::BlockGrid grid = BuildBlocks(v, dims);
+    const vg::RayCastGeometry geometry = WholeVolume(dims);
+    for (double step : { 0.37, 1.0, 2.5, 4.5, 7.0 })
     {
-      const vg::TransferTable table = RampTable(100.0, step, exact);
-      grid.Classify(table);
-      vg::RayCastSettings settings;
-      settings.SampleDistance = step;
-      settings.ExactOpacity = exact;
-      settings.TerminationOpacity = 0.95;
-      // Reference: no skipping, and cropping on with every region visible, which turns the
-      // direct loop off without removing any sample.
-      vg::RayCastGeometry general = geometry;
-      general.CropRegions = true;
-      general.CropPlanes[1] = general.CropPlanes[3] = general.CropPlanes[5] = 1e6;
-      general.CropFlags = (1 << 27) - 1;
-      vg::RayCastSettings plain = settings;
-      plain.SpaceLeaping = false;
-      const vg::RayCaster<unsigned char> reference(volume, table, &grid, plain, general);
-      const vg::RayCaster<unsigned char> leaping(volume, table, &grid, settings, geometry);
-      const vg::RayCaster<unsigned char> leapingGeneral(volume, table, &grid, settings, general);
-      const vg::RayCaster<unsigned char> direct(volume, table, &grid, plain, geometry);
-      std::int64_t nRef = 0, nLeap = 0;
-      CompareCasters(reference, leaping, dims, rng, nRef, nLeap);
-      EXPECT_LT(nLeap, nRef / 2) << "the jumps skip most samples of this sparse volume";
-      CompareCasters(reference, leapingGeneral, dims, rng, nRef, nLeap);
-      CompareCasters(reference, direct, dims, rng, nRef, nLeap);
+      for (bool exact : { true, false })
+      {
+        const vg::TransferTable table = RampTable(100.0, step, exact);
+        grid.Classify(table);
+        vg::RayCastSettings settings;
+        settings.SampleDistance = step;
+        settings.ExactOpacity = exact;
+        settings.TerminationOpacity = 0.95;
+        // Reference: no skipping, and cropping on with every region visible, which turns the
+        // direct loop off without removing any sample.
+        vg::RayCastGeometry general = geometry;
+        general.CropRegions = true;
+        general.CropPlanes[1] = general.CropPlanes[3] = general.CropPlanes[5] = 1e6;
+        general.CropFlags = (1 << 27) - 1;
+        vg::RayCastSettings plain = settings;
+        plain.SpaceLeaping = false;
+        const vg::RayCaster<unsigned char> reference(volume, table, &grid, plain, general);
+        const vg::RayCaster<unsigned char> leaping(volume, table, &grid, settings, geometry);
+        const vg::RayCaster<unsigned char> leapingGeneral(volume, table, &grid, settings, general);
+        const vg::RayCaster<unsigned char> direct(volume, table, &grid, plain, geometry);
+        std::int64_t nRef = 0, nLeap = 0;
+        CompareCasters(reference, leaping, dims, rng, nRef, nLeap);
+        EXPECT_LT(nLeap, cores ? nRef : nRef / 2) << "the jumps skip most samples of the blobs";
+        CompareCasters(reference, leapingGeneral, dims, rng, nRef, nLeap);
+        CompareCasters(reference, direct, dims, rng, nRef, nLeap);
+      }
     }
   }
 }

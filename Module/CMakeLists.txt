@@ -12,6 +12,8 @@ add_library(vg_core STATIC
   vgRayBox.h
   vgRayGeneration.cxx
   vgRayGeneration.h
+  vgTileEntry.cxx
+  vgTileEntry.h
   vgReferenceIntegrator.h
   vgSplatKernel.cxx
   vgSplatKernel.h

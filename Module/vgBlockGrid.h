@@ -118,6 +118,19 @@ public:
       this->Empty[id] = table.MaxUnitOpacity(c0, c1) > 0.0 ? 0 : 1;
     }
     this->ComputeEmptyDistance();
+    this->ComputeSurface();
+  }
+
+  /**
+   * The non-empty blocks with an empty or missing block among their 26 neighbours (after
+   * Classify). The first non-empty block a line meets, coming from outside the grid, is one of
+   * them: the block it crossed just before is a 26-neighbour, and empty or outside. So a bound
+   * on where a ray can meet these blocks bounds where it can meet any non-empty block
+   * (TileEntryDistances).
+   */
+  const std::vector<std::int64_t>& GetSurfaceBlocks() const
+  {
+    return this->Surface;
   }
 
   /// Chessboard distance (in blocks) from block id to the nearest non-empty block, 0 for a
@@ -214,11 +227,47 @@ private:
     pass(-1);
   }
 
+  void ComputeSurface()
+  {
+    this->Surface.clear();
+    const std::int64_t nx = this->Dims[0], ny = this->Dims[1], nz = this->Dims[2];
+    for (std::int64_t z = 0; z < nz; ++z)
+    {
+      for (std::int64_t y = 0; y < ny; ++y)
+      {
+        for (std::int64_t x = 0; x < nx; ++x)
+        {
+          const std::int64_t id = this->Id(x, y, z);
+          if (this->Empty[id])
+          {
+            continue;
+          }
+          bool surface = x == 0 || y == 0 || z == 0 || x == nx - 1 || y == ny - 1 || z == nz - 1;
+          for (int dz = -1; dz <= 1 && !surface; ++dz)
+          {
+            for (int dy = -1; dy <= 1 && !surface; ++dy)
+            {
+              for (int dx = -1; dx <= 1 && !surface; ++dx)
+              {
+                surface = this->Empty[this->Id(x + dx, y + dy, z + dz)] != 0;
+              }
+            }
+          }
+          if (surface)
+          {
+            this->Surface.push_back(id);
+          }
+        }
+      }
+    }
+  }
+
   std::int64_t VoxelDims[3] = { 0, 0, 0 };
   std::int64_t Dims[3] = { 0, 0, 0 };
   std::vector<double> Min, Max;
   std::vector<unsigned char> Empty;
   std::vector<unsigned char> Distance;
+  std::vector<std::int64_t> Surface;
 };
 
 /**

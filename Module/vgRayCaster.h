@@ -287,15 +287,21 @@ public:
    * Casts one ray given in world space (unit direction, t in world units) within the clipping
    * interval `clip`. Returns the pixel's premultiplied RGBA and adds the number of samples taken
    * to `samples`.
+   *
+   * `start` (TileEntryDistances) promises that no point of the ray before it lies within a
+   * voxel of a non-empty block. Front-to-back compositing with space leaping then starts at
+   * the lattice sample before it, and a composite ray that ends before it is empty at once:
+   * the lattice stays anchored at the entry point, so the pixels are the same.
    */
-  RGBA Cast(
-    const Ray& worldRay, const Interval& clip, std::int64_t& samples, RayScratch& scratch) const
+  RGBA Cast(const Ray& worldRay, const Interval& clip, std::int64_t& samples, RayScratch& scratch,
+    double start = -std::numeric_limits<double>::infinity()) const
   {
     Ray ray;
     const Interval inside = RayInterval(this->Geometry, worldRay, clip, ray);
     const RGBA empty{ 0.f, 0.f, 0.f, 0.f };
     scratch.HitT = std::numeric_limits<double>::quiet_NaN();
-    if (inside.IsEmpty())
+    if (inside.IsEmpty() ||
+      (this->Blocks && this->Settings.Mode == BlendMode::Composite && !(start <= inside.Far)))
     {
       return empty;
     }
@@ -328,7 +334,7 @@ public:
     switch (this->Settings.Mode)
     {
       case BlendMode::Composite:
-        return this->Settings.FrontToBack ? this->FrontToBack(segment, samples, scratch)
+        return this->Settings.FrontToBack ? this->FrontToBack(segment, samples, scratch, start)
                                           : this->BackToFront(segment, samples, scratch);
       case BlendMode::MaximumIntensity:
       case BlendMode::MinimumIntensity:
@@ -395,13 +401,16 @@ private:
   /// Walk with skip = "the block is empty" (BlockGrid::IsEmpty): runs of empty blocks are then
   /// crossed in jumps through the cubes of the empty-distance field, not block by block. The
   /// ranges passed to visit are the same as Walk's with that predicate.
+  /// Steps before `first` are neither walked nor visited (the caller knows they contribute
+  /// nothing).
   template <class Visit>
-  void WalkNonEmpty(const RaySegment& s, Visit visit) const
+  void WalkNonEmpty(const RaySegment& s, std::int64_t first, Visit visit) const
   {
     this->WalkRanges<true>(
       s, [this](std::int64_t id) { return this->Blocks->IsEmpty(id); },
       [&](std::int64_t k0, std::int64_t k1, bool skippable)
-      { return skippable ? true : visit(k0, k1); });
+      { return skippable ? true : visit(k0, k1); },
+      first);
   }
 
   /// As Walk, but every range is visited, with a flag telling whether skip() said its block
@@ -410,19 +419,22 @@ private:
   /// then ends its range where the ray leaves the cube of blocks within d - 1 of it, all of
   /// which are empty, and the walk restarts there.
   template <bool JumpEmpty = false, class Skip, class Visit>
-  void WalkRanges(const RaySegment& s, Skip skip, Visit visit) const
+  void WalkRanges(const RaySegment& s, Skip skip, Visit visit, std::int64_t first = 0) const
   {
     if (!this->Blocks)
     {
-      visit(std::int64_t(0), s.Count, false);
+      visit(first, s.Count, false);
       return;
     }
-    BlockWalker walker(*this->Blocks, s.IndexRay, s.Inside.Near, s.Inside.Far);
+    // A walk from step `first` starts at that step's start: the ranges end where the walk from
+    // the entry would end them.
+    BlockWalker walker(
+      *this->Blocks, s.IndexRay, first > 0 ? s.Lattice.Start(first) : s.Inside.Near, s.Inside.Far);
     const double ds = this->Settings.SampleDistance;
     // The last, partial step is sampled before its lattice position when Offset > 0, possibly
     // in the block before the one the lattice assigns: it is always visited, never skipped.
     const std::int64_t lastAssigned = s.Lattice.Offset > 0 ? s.Count - 1 : s.Count;
-    std::int64_t k = 0;
+    std::int64_t k = first;
     std::int64_t id;
     double tExit;
     const double perStep = 1.0 / ds; // the walk only rounds with it; samples stay on Start(k)
@@ -590,24 +602,33 @@ private:
     rgba.B = shade(rgba.B, diffuse.z, specular.z);
   }
 
-  RGBA FrontToBack(const RaySegment& s, std::int64_t& samples, RayScratch& scratch) const
+  RGBA FrontToBack(
+    const RaySegment& s, std::int64_t& samples, RayScratch& scratch, double start) const
   {
     AccumulatedRGBA pixel;
     const double threshold = this->Settings.TerminationOpacity;
+    // The first step to composite: the one before the first whose sample lies at or beyond
+    // start (one early, against rounding); every sample before it contributes nothing.
+    std::int64_t k0 = 0;
+    if (this->Blocks && start > s.Inside.Near)
+    {
+      const double x = (start - s.Lattice.Near) * this->PerStep - s.Lattice.Offset;
+      k0 = x >= 1.0 ? std::min(static_cast<std::int64_t>(x) - 1, s.Count - 1) : 0;
+    }
     if (this->DirectComposite && this->Blocks)
     {
       // Every full step in the leaping direct loop; the last, partial one through Classify
       // unless its own sample position lies in an empty block (it may lie before its lattice
       // position, so the block is looked up from the position, as the loop does).
       const std::int64_t last = s.Count - 1;
-      if (!this->CompositeLeaping(s, last, pixel, threshold, samples, scratch) &&
+      if (!this->CompositeLeaping(s, k0, last, pixel, threshold, samples, scratch) &&
         !this->InEmptyBlock(s.IndexRay.Origin + this->SampleT(s, last) * s.IndexRay.Direction))
       {
         this->CompositeSample(s, last, pixel, threshold, samples, scratch);
       }
       return pixel.ToFloat();
     }
-    this->WalkNonEmpty(s,
+    this->WalkNonEmpty(s, k0,
       [&](std::int64_t k0, std::int64_t k1)
       {
         std::int64_t k = k0;
@@ -784,7 +805,7 @@ private:
   }
 
   /**
-   * CompositeDirect over the full steps [0, k1) with space leaping but without a block walk.
+   * CompositeDirect over the full steps [k0, k1) with space leaping but without a block walk.
    * From a sample whose position lies in a non-empty block it composites (CompositeDirect with
    * StopAtEmpty) up to the first sample whose cell lies in an empty block. From a sample whose
    * position lies in an empty block at empty distance d it skips every sample before the ray
@@ -794,8 +815,8 @@ private:
    * those of the plain path bit for bit. Returns true when the pixel reached the termination
    * threshold.
    */
-  bool CompositeLeaping(const RaySegment& s, std::int64_t k1, AccumulatedRGBA& pixel,
-    double threshold, std::int64_t& samples, RayScratch& scratch) const
+  bool CompositeLeaping(const RaySegment& s, std::int64_t k0, std::int64_t k1,
+    AccumulatedRGBA& pixel, double threshold, std::int64_t& samples, RayScratch& scratch) const
   {
     const BlockGrid& blocks = *this->Blocks;
     constexpr double size = BlockGrid::BlockSize;
@@ -812,7 +833,7 @@ private:
     }
     const double near = s.Lattice.Near, step = s.Lattice.Step, offset = s.Lattice.Offset;
     const double perStep = this->PerStep; // only rounds ranges; samples stay on Start(k)
-    std::int64_t k = 0;
+    std::int64_t k = k0;
     while (k < k1)
     {
       // The sample's position exactly as CompositeDirect computes it.
@@ -858,7 +879,7 @@ private:
   RGBA BackToFront(const RaySegment& s, std::int64_t& samples, RayScratch& scratch) const
   {
     scratch.Ranges.clear();
-    this->WalkNonEmpty(s,
+    this->WalkNonEmpty(s, 0,
       [&](std::int64_t k0, std::int64_t k1)
       {
         scratch.Ranges.emplace_back(k0, k1);
@@ -1280,7 +1301,7 @@ private:
   {
     double sum = 0, compensation = 0;
     const double perUnit = 1.0 / this->Settings.UnitDistance;
-    this->WalkNonEmpty(s,
+    this->WalkNonEmpty(s, 0,
       [&](std::int64_t k0, std::int64_t k1)
       {
         for (std::int64_t k = k0; k < k1; ++k)

@@ -6,6 +6,7 @@
 #include "vgBlockGrid.h"
 #include "vgRayCaster.h"
 #include "vgRayGeneration.h"
+#include "vgTileEntry.h"
 #include "vgTransferTable.h"
 #include "vgVolumeSampler.h"
 
@@ -67,6 +68,9 @@ struct FrameSetup
   const vg::TransferTable* Table = nullptr;
   const vg::BlockGrid* Blocks = nullptr;
   const float* DepthLimit = nullptr; ///< window depth per pixel of opaque geometry, or null
+  /// Per tile: no ray of the tile meets a non-empty block before this distance
+  /// (vg::TileEntryDistances); empty when not computed.
+  std::vector<double> TileStart;
 };
 
 /// The per-ray kernel for a voxel layout: scalars (vg::RayCaster) or dependent RGBA.
@@ -81,9 +85,9 @@ struct ScalarKernel
   {
   }
   vg::RGBA Cast(const vg::Ray& ray, const vg::Interval& clip, std::int64_t& samples,
-    vg::RayScratch& scratch) const
+    vg::RayScratch& scratch, double start) const
   {
-    return this->Caster.Cast(ray, clip, samples, scratch);
+    return this->Caster.Cast(ray, clip, samples, scratch, start);
   }
 };
 
@@ -98,7 +102,7 @@ struct RGBAKernel
   {
   }
   vg::RGBA Cast(const vg::Ray& ray, const vg::Interval& clip, std::int64_t& samples,
-    vg::RayScratch& scratch) const
+    vg::RayScratch& scratch, double /*start: no blocks for RGBA input*/) const
   {
     return this->Caster.Cast(ray, clip, samples, scratch);
   }
@@ -127,6 +131,8 @@ struct TileCaster
     {
       const int x0 = static_cast<int>(tile % this->TilesX) * TileSize;
       const int y0 = static_cast<int>(tile / this->TilesX) * TileSize;
+      const double start = f.TileStart.empty() ? -std::numeric_limits<double>::infinity()
+                                               : f.TileStart[static_cast<std::size_t>(tile)];
       for (int j = y0; j < std::min(y0 + TileSize, height); ++j)
       {
         for (int i = x0; i < std::min(x0 + TileSize, width); ++i)
@@ -142,7 +148,7 @@ struct TileCaster
               clip.Far = std::min(clip.Far, f.Rays.DistanceAtDepth(i, j, d));
             }
           }
-          const vg::RGBA pixel = kernel.Cast(ray, clip, samples, scratch);
+          const vg::RGBA pixel = kernel.Cast(ray, clip, samples, scratch, start);
           const std::size_t index = static_cast<std::size_t>(j) * width + i;
           float* out = this->Image + 4 * index;
           out[0] = pixel.R;
@@ -509,6 +515,12 @@ bool vtkVGRayCastMapper::CastRays(vtkRenderer* ren, vtkVolume* vol, int width, i
   frame.Rays =
     vg::RayGenerator::FromInverseViewProjection(glm::inverse(ToGlm(viewProjection)), width, height);
   frame.DepthLimit = depthLimit;
+  if (frame.Blocks && settings.Mode == vg::BlendMode::Composite && settings.FrontToBack)
+  {
+    // Where each tile's rays can first meet a non-empty block: compositing starts there
+    // instead of leaping through the empty space in front of the data (lossless).
+    vg::TileEntryDistances(frame.Rays, indexToWorldG, *frame.Blocks, TileSize, frame.TileStart);
+  }
 
   std::atomic<vtkIdType> samples{ 0 };
   if (rgbaInput)

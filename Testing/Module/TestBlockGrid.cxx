@@ -3,10 +3,14 @@
 // the plain paths, ray by ray, bit for bit; and the exact maximum / minimum intensity search
 // (cell by cell, with and without blocks) against a dense search of the reconstruction.
 #include "vgBlockGrid.h"
+#include "vgRayBox.h"
 #include "vgRayCaster.h"
+#include "vgRayGeneration.h"
+#include "vgTileEntry.h"
 #include "vgTransferTable.h"
 #include "vgVolumeSampler.h"
 
+#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -537,3 +541,137 @@ TEST(RayCaster, ExactExtremumIsTheExtremeOfTheReconstruction)
 }
 
 } // namespace
+
+TEST(TileEntry, BoundsEveryRayAndChangesNoPixel)
+{
+  // Guards the per-tile entry distances against a bound beyond where a ray of the tile meets a
+  // non-empty block (a projection rectangle too small, the wrong distance, a missed block: the
+  // caster would then drop samples that contribute) and the caster's start step against
+  // changing any pixel; checks that the bound skips most of the empty space in front of the
+  // data, and that a near plane through the volume turns it off. Anisotropic spacing, a
+  // rotation and a distant origin; orthographic and perspective cameras from several sides;
+  // tiles that do not divide the image.
+  std::mt19937 rng(23);
+  const std::int64_t dims[3] = { 90, 70, 83 };
+  for (bool cores : { false, true })
+  {
+    const std::vector<unsigned char> v = cores ? BlockCoreVolume(dims, rng) : BlobVolume(dims, rng);
+    const vg::VolumeSampler<unsigned char> volume(v.data(), dims);
+    vg::BlockGrid grid = BuildBlocks(v, dims);
+    const vg::TransferTable table = RampTable(100.0, 1.3);
+    grid.Classify(table);
+    ASSERT_FALSE(grid.GetSurfaceBlocks().empty());
+    const glm::dmat4 indexToWorld =
+      glm::translate(glm::dmat4(1.0), vg::Vec3(1000.0, -500.0, 250.0)) *
+      glm::rotate(glm::dmat4(1.0), 0.4, glm::normalize(vg::Vec3(1.0, 2.0, 0.5))) *
+      glm::scale(glm::dmat4(1.0), vg::Vec3(0.9, 1.3, 2.1));
+    vg::RayCastGeometry geometry = WholeVolume(dims);
+    geometry.WorldToIndex = glm::inverse(indexToWorld);
+    geometry.WorldToIndexLinear = glm::dmat3(geometry.WorldToIndex);
+    vg::RayCastGeometry general = geometry; // cropping with every region visible: no direct loop
+    general.CropRegions = true;
+    general.CropPlanes[1] = general.CropPlanes[3] = general.CropPlanes[5] = 1e6;
+    general.CropFlags = (1 << 27) - 1;
+    vg::RayCastSettings settings;
+    settings.SampleDistance = 1.3;
+    settings.TerminationOpacity = 0.95;
+    const vg::RayCaster<unsigned char> direct(volume, table, &grid, settings, geometry);
+    const vg::RayCaster<unsigned char> walking(volume, table, &grid, settings, general);
+
+    const vg::Vec3 centre(indexToWorld *
+      glm::dvec4(0.5 * (dims[0] - 1), 0.5 * (dims[1] - 1), 0.5 * (dims[2] - 1), 1.0));
+    const double radius = 0.5 * glm::length(vg::Vec3(0.9 * dims[0], 1.3 * dims[1], 2.1 * dims[2]));
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (int c = 0; c < 8; ++c)
+    {
+      vg::CameraParameters camera;
+      camera.Parallel = c % 2 == 0;
+      const vg::Vec3 view = glm::normalize(vg::Vec3(u(rng), u(rng), u(rng)));
+      const double distance = 3.0 * radius;
+      camera.FocalPoint = centre + 0.2 * radius * vg::Vec3(u(rng), u(rng), u(rng));
+      camera.Position = camera.FocalPoint - distance * view;
+      camera.ViewUp = glm::normalize(glm::cross(view, vg::Vec3(u(rng), u(rng), u(rng))));
+      camera.ViewAngleDegrees = 30;
+      camera.ParallelScale = 1.1 * radius;
+      camera.NearClip = distance - 1.5 * radius;
+      camera.FarClip = distance + 1.5 * radius;
+      const int width = 90, height = 70, tile = 16;
+      const vg::RayGenerator rays = vg::RayGenerator::FromCamera(camera, width, height);
+      std::vector<double> start;
+      ASSERT_TRUE(vg::TileEntryDistances(rays, indexToWorld, grid, tile, start)) << "camera " << c;
+      const int tilesX = (width + tile - 1) / tile;
+      ASSERT_EQ(start.size(), static_cast<std::size_t>(tilesX * ((height + tile - 1) / tile)));
+      double skipped = 0, empty = 0; // over rays that meet a non-empty block
+      for (int j = 0; j < height; ++j)
+      {
+        for (int i = 0; i < width; ++i)
+        {
+          vg::Interval clip;
+          const vg::Ray ray = rays.PixelRay(i, j, &clip);
+          const double bound = start[static_cast<std::size_t>((j / tile) * tilesX + i / tile)];
+          const vg::Ray indexRay{ vg::Vec3(geometry.WorldToIndex * glm::dvec4(ray.Origin, 1.0)),
+            geometry.WorldToIndexLinear * ray.Direction };
+          double first = std::numeric_limits<double>::infinity();
+          const std::int64_t* n = grid.GetDims();
+          for (std::int64_t id = 0; id < static_cast<std::int64_t>(grid.GetNumberOfBlocks()); ++id)
+          {
+            if (grid.IsEmpty(id))
+            {
+              continue;
+            }
+            const std::int64_t b[3] = { id % n[0], (id / n[0]) % n[1], id / (n[0] * n[1]) };
+            const vg::Vec3 lo(8.0 * b[0], 8.0 * b[1], 8.0 * b[2]);
+            const vg::Interval hit = vg::IntersectRayBox(indexRay, lo, lo + 8.0, 0.0, 1e300);
+            if (!hit.IsEmpty())
+            {
+              first = std::min(first, hit.Near);
+            }
+          }
+          ASSERT_LE(bound, first) << "camera " << c << " pixel " << i << "," << j;
+          if (std::isfinite(first))
+          {
+            skipped += std::max(bound, 0.0);
+            empty += first;
+          }
+          for (const vg::RayCaster<unsigned char>* caster : { &direct, &walking })
+          {
+            vg::RayScratch sa, sb;
+            std::int64_t na = 0, nb = 0;
+            const vg::RGBA a = caster->Cast(ray, clip, na, sa, bound);
+            const vg::RGBA b = caster->Cast(ray, clip, nb, sb);
+            ASSERT_EQ(a.R, b.R) << "camera " << c << " pixel " << i << "," << j;
+            ASSERT_EQ(a.G, b.G);
+            ASSERT_EQ(a.B, b.B);
+            ASSERT_EQ(a.A, b.A);
+            ASSERT_TRUE((std::isnan(sa.HitT) && std::isnan(sb.HitT)) || sa.HitT == sb.HitT);
+            ASSERT_LE(na, nb);
+            if (!std::isnan(sb.HitT))
+            {
+              // The tightest start that changes nothing: the first contributing sample itself
+              // (every sample before it adds zero). Guards the caster's first step.
+              const vg::RGBA tight = caster->Cast(ray, clip, na, sa, sb.HitT);
+              ASSERT_EQ(tight.R, b.R) << "camera " << c << " pixel " << i << "," << j;
+              ASSERT_EQ(tight.A, b.A);
+              ASSERT_EQ(sa.HitT, sb.HitT);
+            }
+          }
+        }
+      }
+      // Orthographic bounds are exact up to the grown blocks and the tiles' rectangles; the
+      // perspective ones lose the cosine of the ray angle as well.
+      EXPECT_GT(skipped, 0.5 * empty) << "camera " << c << ": the bound skips too little";
+    }
+
+    // A near plane through the volume: no bound.
+    vg::CameraParameters inside;
+    inside.Position = centre - vg::Vec3(0, 0, 3.0 * radius);
+    inside.FocalPoint = centre;
+    inside.ViewUp = vg::Vec3(0, 1, 0);
+    inside.NearClip = 3.0 * radius;
+    inside.FarClip = 5.0 * radius;
+    std::vector<double> start{ 1.0 };
+    EXPECT_FALSE(vg::TileEntryDistances(
+      vg::RayGenerator::FromCamera(inside, 40, 30), indexToWorld, grid, 16, start));
+    EXPECT_TRUE(start.empty());
+  }
+}

@@ -1,0 +1,136 @@
+#include "vgTileEntry.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace vg
+{
+
+bool TileEntryDistances(const RayGenerator& rays, const glm::dmat4& indexToWorld,
+  const BlockGrid& blocks, int tileSize, std::vector<double>& start)
+{
+  start.clear();
+  const int width = rays.GetWidth(), height = rays.GetHeight();
+  if (width <= 0 || height <= 0 || tileSize <= 0)
+  {
+    return false;
+  }
+  // The near plane through three of its corners, its unit normal towards the far plane.
+  const glm::dmat4& inverse = rays.GetInverseViewProjection();
+  auto unproject = [&](double x, double y, double z)
+  {
+    const glm::dvec4 h = inverse * glm::dvec4(x, y, z, 1.0);
+    return Vec3(h) / h.w;
+  };
+  const Vec3 p0 = unproject(-1, -1, -1);
+  Vec3 normal = glm::cross(unproject(1, -1, -1) - p0, unproject(-1, 1, -1) - p0);
+  if (glm::dot(normal, unproject(0, 0, 1) - p0) < 0)
+  {
+    normal = -normal;
+  }
+  const double length = glm::length(normal);
+  if (!(length > 0) || !std::isfinite(length))
+  {
+    return false;
+  }
+  normal /= length;
+  // Distance from the near plane and clip coordinates, both affine in index coordinates.
+  const glm::dmat4 indexToClip = rays.GetViewProjection() * indexToWorld;
+  const glm::dmat3 linear(indexToWorld);
+  const Vec3 depthGradient = glm::transpose(linear) * normal;
+  const double depthOffset = glm::dot(Vec3(indexToWorld[3]) - p0, normal);
+  auto depth = [&](const Vec3& c)
+  {
+    return glm::dot(depthGradient, c) + depthOffset;
+  };
+
+  constexpr int B = BlockGrid::BlockSize;
+  const std::int64_t* n = blocks.GetDims();
+  // The grown box of the whole grid must lie beyond the near plane.
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    Vec3 c;
+    for (int a = 0; a < 3; ++a)
+    {
+      c[a] = (corner >> a) & 1 ? static_cast<double>(n[a] * B + 1) : -1.0;
+    }
+    if (!(depth(c) > 0))
+    {
+      return false;
+    }
+  }
+
+  const int tilesX = (width + tileSize - 1) / tileSize;
+  const int tilesY = (height + tileSize - 1) / tileSize;
+  start.assign(static_cast<std::size_t>(tilesX) * tilesY, std::numeric_limits<double>::infinity());
+  const std::int64_t nx = n[0], nxy = n[0] * n[1];
+  for (const std::int64_t id : blocks.GetSurfaceBlocks())
+  {
+    const std::int64_t b[3] = { id % nx, (id / nx) % n[1], id / nxy };
+    double nearest = std::numeric_limits<double>::infinity();
+    double lo[2] = { std::numeric_limits<double>::infinity(),
+      std::numeric_limits<double>::infinity() };
+    double hi[2] = { -std::numeric_limits<double>::infinity(),
+      -std::numeric_limits<double>::infinity() };
+    bool behind = false;
+    for (int corner = 0; corner < 8; ++corner)
+    {
+      Vec3 c;
+      for (int a = 0; a < 3; ++a)
+      {
+        // The block owns [bB, (b + 1)B]; one voxel more on each side.
+        c[a] = static_cast<double>(((corner >> a) & 1 ? (b[a] + 1) * B + 1 : b[a] * B - 1));
+      }
+      nearest = std::min(nearest, depth(c));
+      const glm::dvec4 clip = indexToClip * glm::dvec4(c, 1.0);
+      if (!(clip.w > 0))
+      {
+        behind = true;
+        break;
+      }
+      // Pixel coordinates: the centre of pixel i is at NDC 2 (i + 0.5) / width - 1.
+      const double px = 0.5 * (clip.x / clip.w + 1.0) * width - 0.5;
+      const double py = 0.5 * (clip.y / clip.w + 1.0) * height - 0.5;
+      lo[0] = std::min(lo[0], px);
+      hi[0] = std::max(hi[0], px);
+      lo[1] = std::min(lo[1], py);
+      hi[1] = std::max(hi[1], py);
+    }
+    if (behind || !std::isfinite(nearest) || !std::isfinite(lo[0] + lo[1] + hi[0] + hi[1]))
+    {
+      start.clear();
+      return false;
+    }
+    // The pixels whose centres can lie in the projection (one pixel of slack each way).
+    const int size[2] = { width, height };
+    int first[2], last[2];
+    bool visible = true;
+    for (int a = 0; a < 2; ++a)
+    {
+      const double f = std::floor(lo[a]) - 1.0, l = std::ceil(hi[a]) + 1.0;
+      if (l < 0.0 || f > size[a] - 1.0)
+      {
+        visible = false;
+        break;
+      }
+      first[a] = static_cast<int>(std::max(f, 0.0)) / tileSize;
+      last[a] = static_cast<int>(std::min(l, size[a] - 1.0)) / tileSize;
+    }
+    if (!visible)
+    {
+      continue;
+    }
+    for (int ty = first[1]; ty <= last[1]; ++ty)
+    {
+      double* row = start.data() + static_cast<std::size_t>(ty) * tilesX;
+      for (int tx = first[0]; tx <= last[0]; ++tx)
+      {
+        row[tx] = std::min(row[tx], nearest);
+      }
+    }
+  }
+  return true;
+}
+
+} // namespace vg

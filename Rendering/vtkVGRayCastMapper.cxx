@@ -133,6 +133,24 @@ struct TileCaster
       const int y0 = static_cast<int>(tile / this->TilesX) * TileSize;
       const double start = f.TileStart.empty() ? -std::numeric_limits<double>::infinity()
                                                : f.TileStart[static_cast<std::size_t>(tile)];
+      if (start == std::numeric_limits<double>::infinity())
+      {
+        // No ray of the tile meets a non-empty block: every pixel is what Cast would return
+        // for it (transparent, no contributing sample), without generating the rays.
+        for (int j = y0; j < std::min(y0 + TileSize, height); ++j)
+        {
+          for (int i = x0; i < std::min(x0 + TileSize, width); ++i)
+          {
+            const std::size_t index = static_cast<std::size_t>(j) * width + i;
+            std::fill(this->Image + 4 * index, this->Image + 4 * index + 4, 0.0f);
+            if (this->Depth)
+            {
+              this->Depth[index] = 1.0f;
+            }
+          }
+        }
+        continue;
+      }
       for (int j = y0; j < std::min(y0 + TileSize, height); ++j)
       {
         for (int i = x0; i < std::min(x0 + TileSize, width); ++i)

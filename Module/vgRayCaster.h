@@ -401,16 +401,13 @@ private:
   /// Walk with skip = "the block is empty" (BlockGrid::IsEmpty): runs of empty blocks are then
   /// crossed in jumps through the cubes of the empty-distance field, not block by block. The
   /// ranges passed to visit are the same as Walk's with that predicate.
-  /// Steps before `first` are neither walked nor visited (the caller knows they contribute
-  /// nothing).
   template <class Visit>
-  void WalkNonEmpty(const RaySegment& s, std::int64_t first, Visit visit) const
+  void WalkNonEmpty(const RaySegment& s, Visit visit) const
   {
     this->WalkRanges<true>(
       s, [this](std::int64_t id) { return this->Blocks->IsEmpty(id); },
       [&](std::int64_t k0, std::int64_t k1, bool skippable)
-      { return skippable ? true : visit(k0, k1); },
-      first);
+      { return skippable ? true : visit(k0, k1); });
   }
 
   /// As Walk, but every range is visited, with a flag telling whether skip() said its block
@@ -419,22 +416,19 @@ private:
   /// then ends its range where the ray leaves the cube of blocks within d - 1 of it, all of
   /// which are empty, and the walk restarts there.
   template <bool JumpEmpty = false, class Skip, class Visit>
-  void WalkRanges(const RaySegment& s, Skip skip, Visit visit, std::int64_t first = 0) const
+  void WalkRanges(const RaySegment& s, Skip skip, Visit visit) const
   {
     if (!this->Blocks)
     {
-      visit(first, s.Count, false);
+      visit(std::int64_t(0), s.Count, false);
       return;
     }
-    // A walk from step `first` starts at that step's start: the ranges end where the walk from
-    // the entry would end them.
-    BlockWalker walker(
-      *this->Blocks, s.IndexRay, first > 0 ? s.Lattice.Start(first) : s.Inside.Near, s.Inside.Far);
+    BlockWalker walker(*this->Blocks, s.IndexRay, s.Inside.Near, s.Inside.Far);
     const double ds = this->Settings.SampleDistance;
     // The last, partial step is sampled before its lattice position when Offset > 0, possibly
     // in the block before the one the lattice assigns: it is always visited, never skipped.
     const std::int64_t lastAssigned = s.Lattice.Offset > 0 ? s.Count - 1 : s.Count;
-    std::int64_t k = first;
+    std::int64_t k = 0;
     std::int64_t id;
     double tExit;
     const double perStep = 1.0 / ds; // the walk only rounds with it; samples stay on Start(k)
@@ -615,11 +609,11 @@ private:
       const double x = (start - s.Lattice.Near) * this->PerStep - s.Lattice.Offset;
       k0 = x >= 1.0 ? std::min(static_cast<std::int64_t>(x) - 1, s.Count - 1) : 0;
     }
-    if (this->DirectComposite && this->Blocks)
+    if (this->Blocks)
     {
-      // Every full step in the leaping direct loop; the last, partial one through Classify
-      // unless its own sample position lies in an empty block (it may lie before its lattice
-      // position, so the block is looked up from the position, as the loop does).
+      // Every full step in the leaping loop; the last, partial one through Classify unless its
+      // own sample position lies in an empty block (it may lie before its lattice position, so
+      // the block is looked up from the position, as the loop does).
       const std::int64_t last = s.Count - 1;
       if (!this->CompositeLeaping(s, k0, last, pixel, threshold, samples, scratch) &&
         !this->InEmptyBlock(s.IndexRay.Origin + this->SampleT(s, last) * s.IndexRay.Direction))
@@ -628,7 +622,8 @@ private:
       }
       return pixel.ToFloat();
     }
-    this->WalkNonEmpty(s, k0,
+    // No blocks: every step.
+    this->WalkNonEmpty(s,
       [&](std::int64_t k0, std::int64_t k1)
       {
         std::int64_t k = k0;
@@ -782,6 +777,29 @@ private:
     return k1;
   }
 
+  /**
+   * The general path's CompositeDirect<true>: composites the full steps from k0 through
+   * CompositeSample (shading, gradient opacity, pre-classification, cropping) and stops,
+   * before compositing it, at the first sample whose position lies in an empty block. Returns
+   * Terminated or the step where it stopped (k1 when it did not).
+   */
+  std::int64_t CompositeUntilEmpty(const RaySegment& s, std::int64_t k0, std::int64_t k1,
+    AccumulatedRGBA& pixel, double threshold, std::int64_t& samples, RayScratch& scratch) const
+  {
+    for (std::int64_t k = k0; k < k1; ++k)
+    {
+      if (this->InEmptyBlock(s.IndexRay.Origin + this->SampleT(s, k) * s.IndexRay.Direction))
+      {
+        return k;
+      }
+      if (this->CompositeSample(s, k, pixel, threshold, samples, scratch))
+      {
+        return Terminated;
+      }
+    }
+    return k1;
+  }
+
   /// The block that holds index-space point p (clamped into the grid): the point's value lies
   /// in that block's range.
   VG_ALWAYS_INLINE void BlockOf(double x, double y, double z, std::int64_t b[3]) const
@@ -805,9 +823,10 @@ private:
   }
 
   /**
-   * CompositeDirect over the full steps [k0, k1) with space leaping but without a block walk.
-   * From a sample whose position lies in a non-empty block it composites (CompositeDirect with
-   * StopAtEmpty) up to the first sample whose cell lies in an empty block. From a sample whose
+   * Front-to-back compositing of the full steps [k0, k1) with space leaping but without a block
+   * walk. From a sample whose position lies in a non-empty block it composites (CompositeDirect
+   * with StopAtEmpty, or CompositeUntilEmpty on the general path) up to the first sample whose
+   * cell (position) lies in an empty block. From a sample whose
    * position lies in an empty block at empty distance d it skips every sample before the ray
    * leaves the cube of blocks within d - 1 of it (all empty; just the block itself for d <= 1).
    * Only samples that contribute nothing are skipped (a skipped sample's position or cell is in
@@ -843,8 +862,9 @@ private:
       const std::int64_t id = blocks.Id(b[0], b[1], b[2]);
       if (!blocks.IsEmpty(id))
       {
-        const std::int64_t stop =
-          this->CompositeDirect<true>(s, k, k1, pixel, threshold, samples, scratch);
+        const std::int64_t stop = this->DirectComposite
+          ? this->CompositeDirect<true>(s, k, k1, pixel, threshold, samples, scratch)
+          : this->CompositeUntilEmpty(s, k, k1, pixel, threshold, samples, scratch);
         if (stop == Terminated)
         {
           return true;
@@ -879,7 +899,7 @@ private:
   RGBA BackToFront(const RaySegment& s, std::int64_t& samples, RayScratch& scratch) const
   {
     scratch.Ranges.clear();
-    this->WalkNonEmpty(s, 0,
+    this->WalkNonEmpty(s,
       [&](std::int64_t k0, std::int64_t k1)
       {
         scratch.Ranges.emplace_back(k0, k1);
@@ -1301,7 +1321,7 @@ private:
   {
     double sum = 0, compensation = 0;
     const double perUnit = 1.0 / this->Settings.UnitDistance;
-    this->WalkNonEmpty(s, 0,
+    this->WalkNonEmpty(s,
       [&](std::int64_t k0, std::int64_t k1)
       {
         for (std::int64_t k = k0; k < k1; ++k)

@@ -325,12 +325,15 @@ public:
     const std::vector<double> distances = this->Opt.Smoke
       ? std::vector<double>{ 1.0, 0.5 }
       : std::vector<double>{ 2.0, 1.0, 0.5, 0.25, 0.125 };
-    // Ours also at 4 and 3 voxels: its midpoint rule and exact opacity keep the error of a
-    // coarse step low, and the comparison is at equal error, not at equal step.
+    // Ours also at 4, 3, 2.5 and 1.5 voxels: its midpoint rule and exact opacity keep the
+    // error of a coarse step low, and the comparison is at equal error, not at equal step, so
+    // the steps between VTK's find the fastest of ours that reaches each VTK error.
     if (!this->Opt.Smoke)
     {
       configs.push_back(CasterConfig{ "sd 4", 4.0 });
       configs.push_back(CasterConfig{ "sd 3", 3.0 });
+      configs.push_back(CasterConfig{ "sd 2.5", 2.5 });
+      configs.push_back(CasterConfig{ "sd 1.5", 1.5 });
     }
     for (double d : distances)
     {
@@ -346,6 +349,8 @@ public:
       configs.push_back(CasterConfig{ "sd 0.5 ert 1", 0.5, 1.0 });
       configs.push_back(CasterConfig{ "sd 0.25 ert 1", 0.25, 1.0 });
       configs.push_back(CasterConfig{ "sd 0.5 ert 0.95", 0.5, 0.95 });
+      configs.push_back(CasterConfig{ "sd 1 ert 0.95", 1.0, 0.95 });
+      configs.push_back(CasterConfig{ "sd 2 ert 0.95", 2.0, 0.95 });
       configs.push_back(CasterConfig{ "sd 0.5 pre", 0.5, 0.99, false, true });
     }
     configs.push_back(CasterConfig{ "sd 0.5 no leaping", 0.5, 0.99, false, false, false, false });

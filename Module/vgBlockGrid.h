@@ -144,6 +144,11 @@ public:
   {
     return this->Dims;
   }
+  /// The volume's dimensions in voxels (what Resize was given).
+  const std::int64_t* GetVoxelDims() const
+  {
+    return this->VoxelDims;
+  }
   std::int64_t Id(std::int64_t bx, std::int64_t by, std::int64_t bz) const
   {
     return bx + this->Dims[0] * (by + this->Dims[1] * bz);

@@ -47,13 +47,16 @@ bool TileEntryDistances(const RayGenerator& rays, const glm::dmat4& indexToWorld
 
   constexpr int B = BlockGrid::BlockSize;
   const std::int64_t* n = blocks.GetDims();
-  // The grown box of the whole grid must lie beyond the near plane.
+  // Every ray must start outside the volume's index box [0, dims - 1], grown by a voxel against
+  // rounding: a ray then enters the box through a block on the grid's boundary, and reaches any
+  // other non-empty block only after crossing a surface block (BlockGrid::GetSurfaceBlocks).
+  const std::int64_t* voxels = blocks.GetVoxelDims();
   for (int corner = 0; corner < 8; ++corner)
   {
     Vec3 c;
     for (int a = 0; a < 3; ++a)
     {
-      c[a] = (corner >> a) & 1 ? static_cast<double>(n[a] * B + 1) : -1.0;
+      c[a] = (corner >> a) & 1 ? static_cast<double>(voxels[a]) : -1.0;
     }
     if (!(depth(c) > 0))
     {

@@ -32,8 +32,8 @@ namespace vg
  * one-voxel overlap, so skipping the samples before t is lossless.
  *
  * Returns false (and clears `start`) when the bound does not hold: the near plane meets the
- * grown box of the whole grid (a ray could start inside a non-empty block, which is then not
- * necessarily entered through a surface block), or the matrices are not finite.
+ * volume's index box grown by a voxel (a ray could start inside a non-empty block, which is
+ * then not necessarily entered through a surface block), or the matrices are not finite.
  */
 bool TileEntryDistances(const RayGenerator& rays, const glm::dmat4& indexToWorld,
   const BlockGrid& blocks, int tileSize, std::vector<double>& start);

@@ -171,6 +171,30 @@ void RenderInViewport(vtkObject* mapper, vtkRayCastImageDisplayHelper* helper, v
   const std::function<bool(const int size[2], const int origin[2], float* rgba)>& render,
   double& seconds)
 {
+  RenderBytesInViewport(
+    mapper, helper, ren, vol, display,
+    [&](const int size[2], const int origin[2], unsigned char* rgba8)
+    {
+      const std::size_t values = 4 * static_cast<std::size_t>(size[0]) * size[1];
+      image.assign(values, 0.0f);
+      if (!render(size, origin, image.data()))
+      {
+        return false;
+      }
+      for (std::size_t v = 0; v < values; ++v)
+      {
+        rgba8[v] = ToDisplayByte(image[v]);
+      }
+      return true;
+    },
+    seconds);
+}
+
+void RenderBytesInViewport(vtkObject* mapper, vtkRayCastImageDisplayHelper* helper,
+  vtkRenderer* ren, vtkVolume* vol, std::vector<unsigned char>& display,
+  const std::function<bool(const int size[2], const int origin[2], unsigned char* rgba8)>& render,
+  double& seconds)
+{
   if (!helper)
   {
     vtkErrorWithObjectMacro(mapper,
@@ -184,15 +208,15 @@ void RenderInViewport(vtkObject* mapper, vtkRayCastImageDisplayHelper* helper, v
   {
     return;
   }
-  image.assign(4 * static_cast<std::size_t>(size[0]) * size[1], 0.0f);
+  display.resize(4 * static_cast<std::size_t>(size[0]) * size[1]);
   vtkNew<vtkTimerLog> timer;
   timer->StartTimer();
-  const bool ok = render(size, origin, image.data());
+  const bool ok = render(size, origin, display.data());
   timer->StopTimer();
   seconds = timer->GetElapsedTime();
   if (ok)
   {
-    DisplayImage(helper, ren, vol, size, image, display);
+    DrawDisplay(helper, ren, vol, size, display);
   }
 }
 
@@ -214,17 +238,9 @@ std::vector<glm::dvec4> ClipPlanes(vtkPlaneCollection* planes)
   return result;
 }
 
-void DisplayImage(vtkRayCastImageDisplayHelper* helper, vtkRenderer* ren, vtkVolume* vol,
-  const int size[2], const std::vector<float>& image, std::vector<unsigned char>& display)
+void DrawDisplay(vtkRayCastImageDisplayHelper* helper, vtkRenderer* ren, vtkVolume* vol,
+  const int size[2], std::vector<unsigned char>& display)
 {
-  const std::size_t pixels = static_cast<std::size_t>(size[0]) * size[1];
-  display.resize(4 * pixels);
-  for (std::size_t p = 0; p < 4 * pixels; ++p)
-  {
-    // Premultiplied [0,1] → 8 bits, rounded to nearest.
-    const float v = std::min(std::max(image[p], 0.0f), 1.0f);
-    display[p] = static_cast<unsigned char>(v * 255.0f + 0.5f);
-  }
   int inUse[2] = { size[0], size[1] };
   int imageSize[2] = { size[0], size[1] };
   int imageOrigin[2] = { 0, 0 };

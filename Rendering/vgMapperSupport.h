@@ -66,25 +66,42 @@ int RenderToImage(vtkObject* mapper, vtkImageData* out, int width, int height,
 /**
  * What every mapper's Render() does around its own renderer: the display helper must exist
  * (else an error on `mapper`), the image covers the renderer's tiled viewport, render(size,
- * origin, rgba) fills it (timed into `seconds`), and a successful frame is drawn with
- * DisplayImage; a failed one draws nothing rather than a partial volume.
+ * origin, rgba) fills it (a zeroed float image; timed into `seconds`), and a successful frame is
+ * converted (ToDisplayByte) and drawn with DrawDisplay; a failed one draws nothing rather than a
+ * partial volume.
  */
 void RenderInViewport(vtkObject* mapper, vtkRayCastImageDisplayHelper* helper, vtkRenderer* ren,
   vtkVolume* vol, std::vector<float>& image, std::vector<unsigned char>& display,
   const std::function<bool(const int size[2], const int origin[2], float* rgba)>& render,
   double& seconds);
 
+/**
+ * RenderInViewport for a renderer that writes the 8-bit display bytes itself (every pixel, with
+ * ToDisplayByte): no float image is kept or converted.
+ */
+void RenderBytesInViewport(vtkObject* mapper, vtkRayCastImageDisplayHelper* helper,
+  vtkRenderer* ren, vtkVolume* vol, std::vector<unsigned char>& display,
+  const std::function<bool(const int size[2], const int origin[2], unsigned char* rgba8)>& render,
+  double& seconds);
+
+/// A premultiplied channel in [0, 1] (clamped) as the display's 8 bits, rounded to nearest.
+inline unsigned char ToDisplayByte(float v)
+{
+  const float clamped = v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; // NaN → 0
+  return static_cast<unsigned char>(clamped * 255.0f + 0.5f);
+}
+
 /// The mapper's clipping planes as (n, d), keeping the half-space n·x + d >= 0, i.e.
 /// normal·(x - origin) >= 0 as for VTK's mappers. Empty for no collection.
 std::vector<glm::dvec4> ClipPlanes(vtkPlaneCollection* planes);
 
 /**
- * Draws a premultiplied float RGBA image of size[0] x size[1] (rounded to 8 bits into display)
- * over the renderer's viewport through the display helper, at the depth of the volume's nearest
- * bounding-box corner (so that opaque geometry inside or behind the volume does not hide it).
+ * Draws premultiplied 8-bit RGBA display bytes of size[0] x size[1] over the renderer's
+ * viewport through the display helper, at the depth of the volume's nearest bounding-box corner
+ * (so that opaque geometry inside or behind the volume does not hide it).
  */
-void DisplayImage(vtkRayCastImageDisplayHelper* helper, vtkRenderer* ren, vtkVolume* vol,
-  const int size[2], const std::vector<float>& image, std::vector<unsigned char>& display);
+void DrawDisplay(vtkRayCastImageDisplayHelper* helper, vtkRenderer* ren, vtkVolume* vol,
+  const int size[2], std::vector<unsigned char>& display);
 
 /**
  * The renderer's switched-on lights as directional lights in world space, colours times

@@ -114,8 +114,9 @@ struct TileCaster
 {
   const FrameSetup* Frame;
   const T* Data;
-  float* Image;
-  float* Depth; // optional, one float per pixel
+  float* Image;           // premultiplied float RGBA, or null when Display is written instead
+  unsigned char* Display; // 8-bit RGBA (vgmapper::ToDisplayByte), or null
+  float* Depth;           // optional, one float per pixel
   int TilesX;
   std::atomic<vtkIdType>* Samples;
 
@@ -142,7 +143,7 @@ struct TileCaster
           for (int i = x0; i < std::min(x0 + TileSize, width); ++i)
           {
             const std::size_t index = static_cast<std::size_t>(j) * width + i;
-            std::fill(this->Image + 4 * index, this->Image + 4 * index + 4, 0.0f);
+            this->Write(index, vg::RGBA{ 0.f, 0.f, 0.f, 0.f });
             if (this->Depth)
             {
               this->Depth[index] = 1.0f;
@@ -168,11 +169,7 @@ struct TileCaster
           }
           const vg::RGBA pixel = kernel.Cast(ray, clip, samples, scratch, start);
           const std::size_t index = static_cast<std::size_t>(j) * width + i;
-          float* out = this->Image + 4 * index;
-          out[0] = pixel.R;
-          out[1] = pixel.G;
-          out[2] = pixel.B;
-          out[3] = pixel.A;
+          this->Write(index, pixel);
           if (this->Depth)
           {
             // Window depth of the first contributing sample (1: nothing on this ray).
@@ -185,6 +182,26 @@ struct TileCaster
     }
     *this->Samples += static_cast<vtkIdType>(samples);
   }
+
+  void Write(std::size_t index, const vg::RGBA& pixel) const
+  {
+    if (this->Image)
+    {
+      float* out = this->Image + 4 * index;
+      out[0] = pixel.R;
+      out[1] = pixel.G;
+      out[2] = pixel.B;
+      out[3] = pixel.A;
+    }
+    else
+    {
+      unsigned char* out = this->Display + 4 * index;
+      out[0] = vgmapper::ToDisplayByte(pixel.R);
+      out[1] = vgmapper::ToDisplayByte(pixel.G);
+      out[2] = vgmapper::ToDisplayByte(pixel.B);
+      out[3] = vgmapper::ToDisplayByte(pixel.A);
+    }
+  }
 };
 
 using RGBAArrays =
@@ -195,14 +212,15 @@ template <template <typename> class Kernel>
 struct CastWorker
 {
   template <typename ArrayT>
-  void operator()(ArrayT* array, const FrameSetup& frame, float* image, float* depth,
-    std::atomic<vtkIdType>& samples, int threads)
+  void operator()(ArrayT* array, const FrameSetup& frame, float* image, unsigned char* display,
+    float* depth, std::atomic<vtkIdType>& samples, int threads)
   {
     using T = typename ArrayT::ValueType;
     const int width = frame.Rays.GetWidth();
     const int height = frame.Rays.GetHeight();
     const int tilesX = (width + TileSize - 1) / TileSize;
-    TileCaster<T, Kernel> caster{ &frame, array->GetPointer(0), image, depth, tilesX, &samples };
+    TileCaster<T, Kernel> caster{ &frame, array->GetPointer(0), image, display, depth, tilesX,
+      &samples };
     const vtkIdType tiles = static_cast<vtkIdType>(tilesX) * ((height + TileSize - 1) / TileSize);
     // ParaView's VTK defaults to the Sequential SMP backend: ask for threads explicitly.
     vtkSMPTools::LocalScope(vtkSMPTools::Config{ threads, "STDThread", false },
@@ -245,9 +263,8 @@ struct vtkVGRayCastMapper::Internals
   // Shading's x^p table (ShadingSettings::SpecularTable), rebuilt when the power changes.
   std::vector<float> SpecularTable;
   double SpecularTablePower = std::numeric_limits<double>::quiet_NaN();
-  std::vector<unsigned char> Display; // RGBA8 copy of the image for the display helper
-  std::vector<float> Image;
-  std::vector<float> DepthBuffer; // the window's depth buffer over the viewport (Render path)
+  std::vector<unsigned char> Display; // the window path's RGBA8 image for the display helper
+  std::vector<float> DepthBuffer;     // the window's depth buffer over the viewport (Render path)
 };
 
 //------------------------------------------------------------------------------
@@ -272,7 +289,7 @@ vtkVGRayCastMapper::~vtkVGRayCastMapper()
 
 //------------------------------------------------------------------------------
 bool vtkVGRayCastMapper::CastRays(vtkRenderer* ren, vtkVolume* vol, int width, int height,
-  double aspect, float* rgba, float* depth, const float* depthLimit)
+  double aspect, float* rgba, float* depth, const float* depthLimit, unsigned char* display)
 {
   vtkImageData* input = nullptr;
   vtkDataArray* scalars = nullptr;
@@ -545,7 +562,7 @@ bool vtkVGRayCastMapper::CastRays(vtkRenderer* ren, vtkVolume* vol, int width, i
   {
     CastWorker<RGBAKernel> worker;
     const bool dispatched = vtkArrayDispatch::DispatchByArray<RGBAArrays>::Execute(
-      scalars, worker, frame, rgba, depth, samples, this->NumberOfThreads);
+      scalars, worker, frame, rgba, display, depth, samples, this->NumberOfThreads);
     this->LastSampleCount = samples;
     if (!dispatched)
     {
@@ -555,7 +572,7 @@ bool vtkVGRayCastMapper::CastRays(vtkRenderer* ren, vtkVolume* vol, int width, i
   }
   CastWorker<ScalarKernel> worker;
   if (!vtkArrayDispatch::DispatchByArray<AOSArrays>::Execute(
-        scalars, worker, frame, rgba, depth, samples, this->NumberOfThreads))
+        scalars, worker, frame, rgba, display, depth, samples, this->NumberOfThreads))
   {
     vtkErrorMacro("Unsupported scalar array " << scalars->GetClassName()
                                               << " (contiguous arrays of numeric types only).");
@@ -625,9 +642,10 @@ void vtkVGRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 {
   this->LastSampleCount = 0;
   Internals& in = *this->Internal;
-  vgmapper::RenderInViewport(
-    this, this->ImageDisplayHelper, ren, vol, in.Image, in.Display,
-    [&](const int size[2], const int origin[2], float* rgba)
+  // The tiles write the display bytes directly: the window path keeps no float image.
+  vgmapper::RenderBytesInViewport(
+    this, this->ImageDisplayHelper, ren, vol, in.Display,
+    [&](const int size[2], const int origin[2], unsigned char* rgba8)
     {
       // Opaque geometry is drawn before volumes: its depth buffer stops the rays (intermixing).
       in.DepthBuffer.resize(static_cast<std::size_t>(size[0]) * size[1]);
@@ -638,8 +656,8 @@ void vtkVGRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       {
         depthLimit = in.DepthBuffer.data();
       }
-      return this->CastRays(
-        ren, vol, size[0], size[1], ren->GetTiledAspectRatio(), rgba, nullptr, depthLimit);
+      return this->CastRays(ren, vol, size[0], size[1], ren->GetTiledAspectRatio(), nullptr,
+        nullptr, depthLimit, rgba8);
     },
     this->LastRenderTimeInSeconds);
 }

@@ -240,11 +240,12 @@ private:
   bool UpdateAlphaTable(vtkVolumeProperty* property, vtkDataArray* scalars, const double range[2]);
 
   // Casts width x height rays with the given aspect into a premultiplied float RGBA buffer
-  // (4 floats per pixel, already sized). Returns false after reporting an error.
-  // depth (optional) receives each ray's first-contribution window depth; depthLimit
-  // (optional) is the window depth of opaque geometry per pixel, where rays stop.
+  // (4 floats per pixel, already sized), or with rgba null into 8-bit display bytes (the window
+  // path: no float image is kept). Returns false after reporting an error. depth (optional)
+  // receives each ray's first-contribution window depth; depthLimit (optional) is the window
+  // depth of opaque geometry per pixel, where rays stop.
   bool CastRays(vtkRenderer* ren, vtkVolume* vol, int width, int height, double aspect, float* rgba,
-    float* depth, const float* depthLimit);
+    float* depth, const float* depthLimit, unsigned char* display = nullptr);
 };
 
 #endif

@@ -601,20 +601,20 @@ private:
   {
     AccumulatedRGBA pixel;
     const double threshold = this->Settings.TerminationOpacity;
-    // The first step to composite: the one before the first whose sample lies at or beyond
-    // start (one early, against rounding); every sample before it contributes nothing.
-    std::int64_t k0 = 0;
-    if (this->Blocks && start > s.Inside.Near)
-    {
-      const double x = (start - s.Lattice.Near) * this->PerStep - s.Lattice.Offset;
-      k0 = x >= 1.0 ? std::min(static_cast<std::int64_t>(x) - 1, s.Count - 1) : 0;
-    }
+    const std::int64_t last = s.Count - 1;
     if (this->Blocks)
     {
+      // The first step to composite: the one before the first whose sample lies at or beyond
+      // start (one early, against rounding); every sample before it contributes nothing.
+      std::int64_t k0 = 0;
+      if (start > s.Inside.Near)
+      {
+        const double x = (start - s.Lattice.Near) * this->PerStep - s.Lattice.Offset;
+        k0 = x >= 1.0 ? std::min(static_cast<std::int64_t>(x) - 1, last) : 0;
+      }
       // Every full step in the leaping loop; the last, partial one through Classify unless its
       // own sample position lies in an empty block (it may lie before its lattice position, so
       // the block is looked up from the position, as the loop does).
-      const std::int64_t last = s.Count - 1;
       if (!this->CompositeLeaping(s, k0, last, pixel, threshold, samples, scratch) &&
         !this->InEmptyBlock(s.IndexRay.Origin + this->SampleT(s, last) * s.IndexRay.Direction))
       {
@@ -622,32 +622,25 @@ private:
       }
       return pixel.ToFloat();
     }
-    // No blocks: every step.
-    this->WalkNonEmpty(s,
-      [&](std::int64_t k0, std::int64_t k1)
+    // No blocks: every step; the full ones through the direct loop where it applies, the last,
+    // partial one through Classify.
+    std::int64_t k = 0;
+    if (this->DirectComposite)
+    {
+      if (last > 0 &&
+        this->CompositeDirect<false>(s, 0, last, pixel, threshold, samples, scratch) == Terminated)
       {
-        std::int64_t k = k0;
-        if (this->DirectComposite)
-        {
-          // Every full step; the last, partial one goes through Classify below.
-          const std::int64_t full = std::min(k1, s.Count - 1);
-          if (k < full &&
-            this->CompositeDirect<false>(s, k, full, pixel, threshold, samples, scratch) ==
-              Terminated)
-          {
-            return false;
-          }
-          k = std::max(k, full);
-        }
-        for (; k < k1; ++k)
-        {
-          if (this->CompositeSample(s, k, pixel, threshold, samples, scratch))
-          {
-            return false;
-          }
-        }
-        return true;
-      });
+        return pixel.ToFloat();
+      }
+      k = last;
+    }
+    for (; k < s.Count; ++k)
+    {
+      if (this->CompositeSample(s, k, pixel, threshold, samples, scratch))
+      {
+        break;
+      }
+    }
     return pixel.ToFloat();
   }
 
@@ -826,9 +819,9 @@ private:
    * Front-to-back compositing of the full steps [k0, k1) with space leaping but without a block
    * walk. From a sample whose position lies in a non-empty block it composites (CompositeDirect
    * with StopAtEmpty, or CompositeUntilEmpty on the general path) up to the first sample whose
-   * cell (position) lies in an empty block. From a sample whose
-   * position lies in an empty block at empty distance d it skips every sample before the ray
-   * leaves the cube of blocks within d - 1 of it (all empty; just the block itself for d <= 1).
+   * cell (position) lies in an empty block. From a sample whose position lies in an empty block
+   * at empty distance d it skips every sample before the ray leaves the cube of blocks within
+   * d - 1 of it (all empty; just the block itself for d <= 1).
    * Only samples that contribute nothing are skipped (a skipped sample's position or cell is in
    * an empty block, and the blocks overlap by the interpolation support), so the pixels are
    * those of the plain path bit for bit. Returns true when the pixel reached the termination

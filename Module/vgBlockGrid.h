@@ -55,10 +55,22 @@ public:
     this->Max.assign(count, -std::numeric_limits<double>::infinity());
     this->Empty.assign(count, 0);
     this->Distance.assign(count, 0);
+    std::int64_t bricks = 1;
+    for (int a = 0; a < 3; ++a)
+    {
+      // Cells 0 … dims-2 (a single cell on a one-voxel axis), BrickCells per brick.
+      const std::int64_t cells = std::max<std::int64_t>(1, dims[a] - 1);
+      this->BrickDims[a] = (cells + BrickCells - 1) / BrickCells;
+      bricks *= this->BrickDims[a];
+    }
+    this->BrickLo.assign(bricks, 255);
+    this->BrickHi.assign(bricks, 0);
+    this->BrickFlags.assign(bricks, BrickTransparent | BrickInEmptyBlock);
   }
 
-  /// Computes the ranges of the blocks in slab z ∈ [bz0, bz1) (callers parallelise over slabs).
-  /// Non-finite voxels are left out: they reconstruct to non-finite samples, which are empty.
+  /// Computes the ranges of the blocks in slab z ∈ [bz0, bz1), and of the bricks inside them
+  /// (callers parallelise over slabs). Non-finite voxels are left out: they reconstruct to
+  /// non-finite samples, which are empty.
   template <typename T>
   void Build(const T* data, std::int64_t bz0, std::int64_t bz1)
   {
@@ -100,6 +112,7 @@ public:
         }
       }
     }
+    this->BuildBricks(data, bz0, bz1);
   }
 
   /// Marks as empty the blocks whose value range maps only to table entries of zero opacity
@@ -117,6 +130,7 @@ public:
       }
       this->Empty[id] = table.MaxUnitOpacity(c0, c1) > 0.0 ? 0 : 1;
     }
+    this->ClassifyBricks(table);
     this->ComputeEmptyDistance();
     this->ComputeSurface();
   }
@@ -157,6 +171,74 @@ public:
   {
     return this->Empty[id] != 0;
   }
+
+  /**
+   * Bricks: cubes of BrickCells³ trilinear cells inside the blocks, for a finer test than the
+   * blocks' without their walk. Brick q owns the cells [q·C, (q+1)·C) along each axis, so a
+   * cell's brick is its first voxel index shifted right by BrickShift; the cells' corners are
+   * the voxels [q·C, (q+1)·C] (clamped), over which its range is taken. Its flags (after
+   * Classify): BrickTransparent when that range maps only to table entries of zero opacity (a
+   * sample reconstructed from one of its cells — trilinear, nearest or pre-classified, all
+   * within the cell's corner range — contributes exactly nothing), and BrickInEmptyBlock when
+   * the block holding its cells is empty (so is the brick). The ray caster reads one flag byte
+   * per sample from the cell it already computes: a transparent sample in a non-empty block
+   * then costs no voxel loads, interpolation or classification.
+   *
+   * The range is kept in 2 bytes, quantized within the range of the block holding the brick
+   * (which covers the brick's voxels): the low end rounded down and the high end up, each one
+   * more step out, so the decoded range (BrickRange) always contains the true one; at most 2
+   * quantization steps (2/255 of the block's span) wider on each side, which only makes the
+   * flag more conservative. 3 bytes per 8 voxels in all.
+   */
+  static constexpr int BrickCells = 2;
+  static constexpr int BrickShift = 1;
+  static_assert((1 << BrickShift) == BrickCells, "BrickShift follows BrickCells");
+  static_assert(BlockSize % BrickCells == 0, "bricks tile the blocks");
+  static constexpr unsigned char BrickTransparent = 1;
+  static constexpr unsigned char BrickInEmptyBlock = 2;
+
+  const std::int64_t* GetBrickDims() const
+  {
+    return this->BrickDims;
+  }
+  std::int64_t BrickId(std::int64_t qx, std::int64_t qy, std::int64_t qz) const
+  {
+    return qx + this->BrickDims[0] * (qy + this->BrickDims[1] * qz);
+  }
+  /// The flags of every brick, indexed by BrickId.
+  const unsigned char* GetBrickFlags() const
+  {
+    return this->BrickFlags.data();
+  }
+  /// The decoded range of brick (qx, qy, qz): false when it has no finite voxel.
+  bool BrickRange(std::int64_t qx, std::int64_t qy, std::int64_t qz, double& lo, double& hi) const
+  {
+    const std::int64_t id = this->BrickId(qx, qy, qz);
+    if (this->BrickLo[id] > this->BrickHi[id])
+    {
+      return false;
+    }
+    const std::int64_t parent = this->BrickParent(qx, qy, qz);
+    const double bmin = this->Min[parent], bmax = this->Max[parent], span = bmax - bmin;
+    lo = bmin;
+    hi = bmax;
+    if (span > 0 && span <= std::numeric_limits<double>::max())
+    {
+      // Codes 0 and 255 are the block's own ends, exactly: decoding the top code could round
+      // below bmax when |bmin| dwarfs the span. Any other code is a whole step inside the
+      // encoded bound, far more than the rounding of the decode, and rounding is monotone.
+      const double quantum = span / 255.0;
+      if (this->BrickLo[id] > 0)
+      {
+        lo = std::max(bmin, bmin + this->BrickLo[id] * quantum);
+      }
+      if (this->BrickHi[id] < 255)
+      {
+        hi = std::min(bmax, bmin + this->BrickHi[id] * quantum);
+      }
+    }
+    return true;
+  }
   double GetMin(std::int64_t id) const
   {
     return this->Min[id];
@@ -175,6 +257,107 @@ public:
   }
 
 private:
+  /// The block that holds brick q's cells (and covers its voxels).
+  std::int64_t BrickParent(std::int64_t qx, std::int64_t qy, std::int64_t qz) const
+  {
+    constexpr std::int64_t perBlock = BlockSize / BrickCells;
+    return this->Id(qx / perBlock, qy / perBlock, qz / perBlock);
+  }
+
+  /// The quantized ranges of the bricks inside block slab z ∈ [bz0, bz1) (the blocks' ranges
+  /// are already built).
+  template <typename T>
+  void BuildBricks(const T* data, std::int64_t bz0, std::int64_t bz1)
+  {
+    constexpr std::int64_t perBlock = BlockSize / BrickCells;
+    const std::int64_t nx = this->VoxelDims[0], ny = this->VoxelDims[1];
+    const std::int64_t z0 = bz0 * perBlock, z1 = std::min(bz1 * perBlock, this->BrickDims[2]);
+    for (std::int64_t qz = z0; qz < z1; ++qz)
+    {
+      for (std::int64_t qy = 0; qy < this->BrickDims[1]; ++qy)
+      {
+        for (std::int64_t qx = 0; qx < this->BrickDims[0]; ++qx)
+        {
+          const std::int64_t q[3] = { qx, qy, qz };
+          std::int64_t lo[3], hi[3];
+          for (int a = 0; a < 3; ++a)
+          {
+            lo[a] = std::min<std::int64_t>(q[a] * BrickCells, this->VoxelDims[a] - 1);
+            hi[a] = std::min<std::int64_t>((q[a] + 1) * BrickCells, this->VoxelDims[a] - 1);
+          }
+          double mn = std::numeric_limits<double>::infinity();
+          double mx = -std::numeric_limits<double>::infinity();
+          for (std::int64_t k = lo[2]; k <= hi[2]; ++k)
+          {
+            for (std::int64_t j = lo[1]; j <= hi[1]; ++j)
+            {
+              const T* row = data + (k * ny + j) * nx;
+              for (std::int64_t i = lo[0]; i <= hi[0]; ++i)
+              {
+                const double v = static_cast<double>(row[i]);
+                if (std::isfinite(v))
+                {
+                  mn = v < mn ? v : mn;
+                  mx = v > mx ? v : mx;
+                }
+              }
+            }
+          }
+          const std::int64_t id = this->BrickId(qx, qy, qz);
+          const std::int64_t parent = this->BrickParent(qx, qy, qz);
+          const double bmin = this->Min[parent], span = this->Max[parent] - bmin;
+          if (!(mn <= mx))
+          {
+            this->BrickLo[id] = 255; // no finite voxel: lo > hi
+            this->BrickHi[id] = 0;
+          }
+          else if (!(span > 0) || !(span <= std::numeric_limits<double>::max()))
+          {
+            // A constant block (the brick's range is the block's) or a span that overflows:
+            // no finer information, the block's range.
+            this->BrickLo[id] = 0;
+            this->BrickHi[id] = 255;
+          }
+          else
+          {
+            // (mn - bmin) / span is within [0, 1] up to rounding; the extra step out absorbs
+            // that rounding and the decoding's, so the decoded range contains [mn, mx].
+            const double a = std::floor((mn - bmin) / span * 255.0) - 1.0;
+            const double b = std::ceil((mx - bmin) / span * 255.0) + 1.0;
+            this->BrickLo[id] = static_cast<unsigned char>(std::max(0.0, std::min(255.0, a)));
+            this->BrickHi[id] = static_cast<unsigned char>(std::max(0.0, std::min(255.0, b)));
+          }
+        }
+      }
+    }
+  }
+
+  /// The bricks' flags from their decoded ranges, with the test Classify applies to blocks.
+  void ClassifyBricks(const TransferTable& table)
+  {
+    const std::vector<std::uint32_t> counts = table.OpaqueCounts();
+    for (std::int64_t qz = 0; qz < this->BrickDims[2]; ++qz)
+    {
+      for (std::int64_t qy = 0; qy < this->BrickDims[1]; ++qy)
+      {
+        for (std::int64_t qx = 0; qx < this->BrickDims[0]; ++qx)
+        {
+          const std::int64_t id = this->BrickId(qx, qy, qz);
+          if (this->Empty[this->BrickParent(qx, qy, qz)])
+          {
+            this->BrickFlags[id] = BrickTransparent | BrickInEmptyBlock;
+            continue;
+          }
+          double lo, hi, c0, c1;
+          const bool transparent = !this->BrickRange(qx, qy, qz, lo, hi) ||
+            !table.Coordinate(lo, c0) || !table.Coordinate(hi, c1) ||
+            !table.AnyOpacity(counts, c0, c1);
+          this->BrickFlags[id] = transparent ? BrickTransparent : 0;
+        }
+      }
+    }
+  }
+
   /**
    * Two-pass chamfer transform with unit weights on all 26 neighbours, which is exact for the
    * chessboard metric: the forward pass (z, y, x ascending) propagates from the 13 neighbours
@@ -273,6 +456,8 @@ private:
   std::vector<unsigned char> Empty;
   std::vector<unsigned char> Distance;
   std::vector<std::int64_t> Surface;
+  std::int64_t BrickDims[3] = { 0, 0, 0 };
+  std::vector<unsigned char> BrickLo, BrickHi, BrickFlags;
 };
 
 /**

@@ -681,7 +681,11 @@ private:
    * returns that step; the caller leaps from there. One range then spans any number of
    * non-empty blocks for the price of a shift, a multiply-add and a byte load per sample,
    * instead of a range (face crossings, a call, a partial batch) per block: at 2–4 voxels per
-   * step a block holds only 2–4 samples.
+   * step a block holds only 2–4 samples. The byte is the flags of the cell's brick
+   * (BlockGrid::GetBrickFlags), which also tell a transparent brick inside a non-empty block:
+   * such a sample is not reconstructed or classified, and composited as nothing (adding
+   * (1 - a)·0 leaves the pixel as it was, so skipping it changes no bit). On ch2 at 2 voxels
+   * per step, 36 % (skin) and 54 % (bone) of the samples are skipped this way.
    *
    * Returns Terminated when the pixel reached the termination threshold, else the step where it
    * stopped (k1 when it did not).
@@ -696,8 +700,10 @@ private:
     const double near = s.Lattice.Near, step = s.Lattice.Step, offset = s.Lattice.Offset;
     const VolumeSampler<Scalar_t> volume = this->Volume;
     const BlockGrid* blocks = this->Blocks;
-    const std::int64_t blocksX = StopAtEmpty ? blocks->GetDims()[0] : 0;
-    const std::int64_t blocksXY = StopAtEmpty ? blocksX * blocks->GetDims()[1] : 0;
+    const unsigned char* brickFlags = StopAtEmpty ? blocks->GetBrickFlags() : nullptr;
+    const std::int64_t bricksX = StopAtEmpty ? blocks->GetBrickDims()[0] : 0;
+    const std::int64_t bricksXY = StopAtEmpty ? bricksX * blocks->GetBrickDims()[1] : 0;
+    constexpr int BrickShift = BlockGrid::BrickShift;
     double r = pixel.R, g = pixel.G, b = pixel.B, a = pixel.A;
     double hitT = scratch.HitT;
     // Batches: the reconstructions of a batch, then its classifications, are independent of
@@ -708,7 +714,7 @@ private:
     constexpr int Batch = CompositeBatch;
     double ts[Batch], values[Batch];
     RGBA rgba[Batch];
-    bool valid[Batch];
+    bool valid[Batch], skip[Batch];
     for (std::int64_t k = k0; k < k1; k += Batch)
     {
       int n = k1 - k < Batch ? static_cast<int>(k1 - k) : Batch;
@@ -719,20 +725,28 @@ private:
         const double t = (near + static_cast<double>(k + i) * step) + offset * step;
         ts[i] = t;
         std::int64_t cell[3];
-        values[i] = volume.TrilinearDirect(ox + t * dx, oy + t * dy, oz + t * dz, cell);
-        if (StopAtEmpty &&
-          blocks->IsEmpty((cell[0] >> BlockShift) + blocksX * (cell[1] >> BlockShift) +
-            blocksXY * (cell[2] >> BlockShift)))
+        double w[3];
+        const std::int64_t base = volume.CellOf(ox + t * dx, oy + t * dy, oz + t * dz, w, cell);
+        skip[i] = false;
+        if (StopAtEmpty)
         {
-          n = i;
-          stopped = true;
-          break;
+          const unsigned char flags = brickFlags[(cell[0] >> BrickShift) +
+            bricksX * (cell[1] >> BrickShift) + bricksXY * (cell[2] >> BrickShift)];
+          if (flags & BlockGrid::BrickInEmptyBlock)
+          {
+            n = i;
+            stopped = true;
+            break;
+          }
+          // A transparent brick: the sample contributes nothing, and its voxels are not loaded.
+          skip[i] = flags != 0;
         }
+        values[i] = skip[i] ? 0.0 : volume.CornersAt(base, w);
       }
       for (int i = 0; i < n; ++i)
       {
         double c;
-        valid[i] = this->Table.Coordinate(values[i], c);
+        valid[i] = !skip[i] && this->Table.Coordinate(values[i], c);
         rgba[i] = valid[i] ? this->Table.StepColor(c) : RGBA{ 0.f, 0.f, 0.f, 0.f };
       }
       samples += n;
@@ -773,17 +787,36 @@ private:
   /**
    * The general path's CompositeDirect<true>: composites the full steps from k0 through
    * CompositeSample (shading, gradient opacity, pre-classification, cropping) and stops,
-   * before compositing it, at the first sample whose position lies in an empty block. Returns
-   * Terminated or the step where it stopped (k1 when it did not).
+   * before compositing it, at the first sample whose trilinear cell lies in an empty block.
+   * Samples in a transparent brick are passed over unclassified, as in CompositeDirect (with
+   * pre-classification every corner is then transparent, and with nearest reconstruction the
+   * voxel is a corner of the cell). Returns Terminated or the step where it stopped (k1 when it
+   * did not).
    */
   std::int64_t CompositeUntilEmpty(const RaySegment& s, std::int64_t k0, std::int64_t k1,
     AccumulatedRGBA& pixel, double threshold, std::int64_t& samples, RayScratch& scratch) const
   {
+    const unsigned char* brickFlags = this->Blocks->GetBrickFlags();
+    const std::int64_t* bricks = this->Blocks->GetBrickDims();
+    const std::int64_t bricksXY = bricks[0] * bricks[1];
+    constexpr int shift = BlockGrid::BrickShift;
     for (std::int64_t k = k0; k < k1; ++k)
     {
-      if (this->InEmptyBlock(s.IndexRay.Origin + this->SampleT(s, k) * s.IndexRay.Direction))
+      // The brick of the sample's trilinear cell, which also holds its nearest voxel.
+      const Vec3 p = s.IndexRay.Origin + this->SampleT(s, k) * s.IndexRay.Direction;
+      std::int64_t cell[3];
+      double w[3];
+      this->Volume.CellOf(p.x, p.y, p.z, w, cell);
+      const unsigned char flags = brickFlags[(cell[0] >> shift) + bricks[0] * (cell[1] >> shift) +
+        bricksXY * (cell[2] >> shift)];
+      if (flags & BlockGrid::BrickInEmptyBlock)
       {
         return k;
+      }
+      if (flags != 0)
+      {
+        ++samples; // transparent: nothing to classify, shade or composite
+        continue;
       }
       if (this->CompositeSample(s, k, pixel, threshold, samples, scratch))
       {
@@ -819,7 +852,7 @@ private:
    * Front-to-back compositing of the full steps [k0, k1) with space leaping but without a block
    * walk. From a sample whose position lies in a non-empty block it composites (CompositeDirect
    * with StopAtEmpty, or CompositeUntilEmpty on the general path) up to the first sample whose
-   * cell (position) lies in an empty block. From a sample whose position lies in an empty block
+   * cell lies in an empty block. From a sample whose position lies in an empty block
    * at empty distance d it skips every sample before the ray leaves the cube of blocks within
    * d - 1 of it (all empty; just the block itself for d <= 1).
    * Only samples that contribute nothing are skipped (a skipped sample's position or cell is in

@@ -333,11 +333,8 @@ public:
   /// interpolation neighbours included. Space leaping uses it to call a block empty.
   double MaxUnitOpacity(double c0, double c1) const
   {
-    const std::size_t last = this->Entries.size() - 1;
-    std::size_t e0 = static_cast<std::size_t>(c0 > 0 ? c0 : 0);
-    std::size_t e1 = static_cast<std::size_t>(c1 > 0 ? c1 : 0) + 1;
-    e0 = e0 > last ? last : e0;
-    e1 = e1 > last ? last : e1;
+    std::size_t e0, e1;
+    this->EntrySpan(c0, c1, e0, e1);
     double m = 0;
     for (std::size_t e = e0; e <= e1; ++e)
     {
@@ -346,7 +343,40 @@ public:
     return m;
   }
 
+  /**
+   * For AnyOpacity: element e is the number of entries before e with a unit opacity above 0
+   * (size + 1 elements). Build it once per table, then ask about many ranges in O(1).
+   */
+  std::vector<std::uint32_t> OpaqueCounts() const
+  {
+    std::vector<std::uint32_t> counts(this->Entries.size() + 1, 0);
+    for (std::size_t e = 0; e < this->Entries.size(); ++e)
+    {
+      counts[e + 1] = counts[e] + (this->Entries[e].UnitOpacity > 0 ? 1 : 0);
+    }
+    return counts;
+  }
+
+  /// MaxUnitOpacity(c0, c1) > 0, from this table's OpaqueCounts: the same entries, in O(1).
+  bool AnyOpacity(const std::vector<std::uint32_t>& counts, double c0, double c1) const
+  {
+    std::size_t e0, e1;
+    this->EntrySpan(c0, c1, e0, e1);
+    return counts[e1 + 1] > counts[e0];
+  }
+
 private:
+  /// The entries a lookup at a coordinate in [c0, c1] can touch: floor(c0) … floor(c1) + 1,
+  /// clamped to the table.
+  void EntrySpan(double c0, double c1, std::size_t& e0, std::size_t& e1) const
+  {
+    const std::size_t last = this->Entries.size() - 1;
+    e0 = static_cast<std::size_t>(c0 > 0 ? c0 : 0);
+    e1 = static_cast<std::size_t>(c1 > 0 ? c1 : 0) + 1;
+    e0 = e0 > last ? last : e0;
+    e1 = e1 > last ? last : e1;
+  }
+
   struct Entry
   {
     float R = 0, G = 0, B = 0;

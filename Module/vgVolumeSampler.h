@@ -174,6 +174,27 @@ public:
     return Interpolate(c, w);
   }
 
+  /// The trilinear cell of (x, y, z): its first voxel per axis, its weights, and its offset
+  /// for CornersAt; TrilinearDirect is CornersAt(CellOf(...)).
+  VG_ALWAYS_INLINE std::int64_t CellOf(
+    double x, double y, double z, double w[3], std::int64_t cell[3]) const
+  {
+    const double p[3] = { x, y, z };
+    return this->CellBase(p, w, cell);
+  }
+
+  /// Trilinear interpolation of the cell at `base` (from CellBase) with weights w.
+  VG_ALWAYS_INLINE double CornersAt(std::int64_t base, const double w[3]) const
+  {
+    const T* v = this->Data + base;
+    double c[8];
+    for (int k = 0; k < 8; ++k)
+    {
+      c[k] = static_cast<double>(v[this->CornerOffset[k]]);
+    }
+    return Interpolate(c, w);
+  }
+
   const std::int64_t* GetLast() const
   {
     return this->Last;

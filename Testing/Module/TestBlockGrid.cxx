@@ -130,6 +130,36 @@ std::vector<unsigned char> BlockCoreVolume(const std::int64_t dims[3], std::mt19
   return v;
 }
 
+/// A smooth random field over [0, 255] (a product of sines a few voxels in period), so with a
+/// threshold inside that range most blocks are non-empty and hold both transparent and opaque
+/// bricks.
+template <typename T>
+std::vector<T> NoiseVolume(const std::int64_t dims[3], std::mt19937& rng)
+{
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  double f[3], phase[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    f[a] = 0.15 + 0.4 * u(rng);
+    phase[a] = 6.3 * u(rng);
+  }
+  std::vector<T> v(static_cast<std::size_t>(dims[0] * dims[1] * dims[2]));
+  for (std::int64_t k = 0; k < dims[2]; ++k)
+  {
+    for (std::int64_t j = 0; j < dims[1]; ++j)
+    {
+      for (std::int64_t i = 0; i < dims[0]; ++i)
+      {
+        const double s = std::sin(f[0] * i + phase[0]) * std::sin(f[1] * j + phase[1]) *
+          std::sin(f[2] * k + phase[2]);
+        v[static_cast<std::size_t>(i + dims[0] * (j + dims[1] * k))] =
+          static_cast<T>(std::floor(127.5 + 127.49 * s));
+      }
+    }
+  }
+  return v;
+}
+
 /// The block ranges of a volume, built in one slab range.
 template <typename T>
 vg::BlockGrid BuildBlocks(const std::vector<T>& v, const std::int64_t dims[3])
@@ -189,6 +219,143 @@ TEST(BlockGrid, AllEmptyAndNoneEmpty)
   }
 }
 
+/// Checks every brick of a built and classified grid against its voxels (see the test below);
+/// returns how many truly transparent bricks in non-empty blocks were flagged, of how many.
+template <typename T>
+void CheckBricks(const vg::BlockGrid& grid, const std::vector<T>& v, const std::int64_t dims[3],
+  const vg::TransferTable& table, std::int64_t& flagged, std::int64_t& transparent)
+{
+  const std::int64_t* q = grid.GetBrickDims();
+  const unsigned char* flags = grid.GetBrickFlags();
+  for (int a = 0; a < 3; ++a)
+  {
+    // Every cell's brick exists: the last cell's first voxel is dims - 2 (0 on a one-voxel axis).
+    ASSERT_EQ(q[a], std::max<std::int64_t>(0, dims[a] - 2) / 2 + 1) << "axis " << a;
+  }
+  for (std::int64_t z = 0; z < q[2]; ++z)
+  {
+    for (std::int64_t y = 0; y < q[1]; ++y)
+    {
+      for (std::int64_t x = 0; x < q[0]; ++x)
+      {
+        const std::int64_t b[3] = { x, y, z };
+        std::int64_t lo[3], hi[3];
+        for (int a = 0; a < 3; ++a)
+        {
+          lo[a] = std::min<std::int64_t>(2 * b[a], dims[a] - 1);
+          hi[a] = std::min<std::int64_t>(2 * b[a] + 2, dims[a] - 1);
+        }
+        double mn = std::numeric_limits<double>::infinity(), mx = -mn;
+        for (std::int64_t k = lo[2]; k <= hi[2]; ++k)
+        {
+          for (std::int64_t j = lo[1]; j <= hi[1]; ++j)
+          {
+            for (std::int64_t i = lo[0]; i <= hi[0]; ++i)
+            {
+              const double value =
+                static_cast<double>(v[static_cast<std::size_t>(i + dims[0] * (j + dims[1] * k))]);
+              if (std::isfinite(value))
+              {
+                mn = std::min(mn, value);
+                mx = std::max(mx, value);
+              }
+            }
+          }
+        }
+        const unsigned char f = flags[grid.BrickId(x, y, z)];
+        const bool blockEmpty = grid.IsEmpty(grid.Id(x / 4, y / 4, z / 4));
+        ASSERT_EQ((f & vg::BlockGrid::BrickInEmptyBlock) != 0, blockEmpty)
+          << "brick " << x << "," << y << "," << z;
+        double dlo, dhi;
+        const bool finite = grid.BrickRange(x, y, z, dlo, dhi);
+        ASSERT_EQ(finite, mn <= mx) << "brick " << x << "," << y << "," << z;
+        if (!finite)
+        {
+          ASSERT_TRUE(f & vg::BlockGrid::BrickTransparent);
+          continue;
+        }
+        ASSERT_LE(dlo, mn) << "brick " << x << "," << y << "," << z;
+        ASSERT_GE(dhi, mx) << "brick " << x << "," << y << "," << z;
+        double c0, c1;
+        ASSERT_TRUE(table.Coordinate(mn, c0) && table.Coordinate(mx, c1));
+        const bool reallyTransparent = !(table.MaxUnitOpacity(c0, c1) > 0.0);
+        if (f & vg::BlockGrid::BrickTransparent)
+        {
+          ASSERT_TRUE(reallyTransparent) << "brick " << x << "," << y << "," << z << " range " << mn
+                                         << " " << mx << " flagged transparent";
+        }
+        if (!blockEmpty && reallyTransparent)
+        {
+          ++transparent;
+          flagged += (f & vg::BlockGrid::BrickTransparent) ? 1 : 0;
+        }
+      }
+    }
+  }
+}
+
+TEST(BlockGrid, BricksBoundTheirVoxelsAndFlagOnlyTransparentOnes)
+{
+  // Guards against a brick range that misses one of its cells' corners (quantization rounding
+  // the wrong way, the wrong block as the base, the last brick of an odd axis, a one-voxel
+  // axis): a sample there would be skipped although it contributes. Also against flags wrong
+  // about the block, and against ranges so loose that the bricks skip little: most truly
+  // transparent bricks of non-empty blocks must be flagged. Volumes: smooth noise in 8 bits
+  // and in float, the float one with NaN, ±Inf and huge finite voxels (spans of 2e300 and one
+  // that overflows), and a constant one.
+  std::mt19937 rng(5);
+  const std::int64_t shapes[][3] = { { 37, 29, 18 }, { 2, 17, 9 }, { 1, 12, 21 }, { 16, 16, 16 },
+    { 64, 48, 40 } };
+  const vg::TransferTable table = RampTable(100.0, 1.0);
+  std::int64_t flagged = 0, transparent = 0;
+  for (const auto& dims : shapes)
+  {
+    const std::vector<unsigned char> bytes = NoiseVolume<unsigned char>(dims, rng);
+    vg::BlockGrid grid = BuildBlocks(bytes, dims);
+    grid.Classify(table);
+    CheckBricks(grid, bytes, dims, table, flagged, transparent);
+
+    std::vector<float> floats = NoiseVolume<float>(dims, rng);
+    std::uniform_int_distribution<std::size_t> voxel(0, floats.size() - 1);
+    const float special[] = { std::numeric_limits<float>::quiet_NaN(),
+      std::numeric_limits<float>::infinity(), -std::numeric_limits<float>::infinity(), 1e30f,
+      -1e30f, std::numeric_limits<float>::max(), -std::numeric_limits<float>::max() };
+    for (int n = 0; n < 40; ++n)
+    {
+      floats[voxel(rng)] = special[n % 7];
+    }
+    std::int64_t ignoredFlagged = 0, ignoredTransparent = 0;
+    vg::BlockGrid floatGrid = BuildBlocks(floats, dims);
+    floatGrid.Classify(table);
+    CheckBricks(floatGrid, floats, dims, table, ignoredFlagged, ignoredTransparent);
+    // Spans of 2e300 and an overflowing one, in double.
+    std::vector<double> doubles(floats.begin(), floats.end());
+    doubles[voxel(rng)] = 1e300;
+    doubles[voxel(rng)] = -1e300;
+    doubles[voxel(rng)] = std::numeric_limits<double>::max();
+    doubles[voxel(rng)] = -std::numeric_limits<double>::max();
+    vg::BlockGrid doubleGrid = BuildBlocks(doubles, dims);
+    doubleGrid.Classify(table);
+    CheckBricks(doubleGrid, doubles, dims, table, ignoredFlagged, ignoredTransparent);
+
+    const std::vector<unsigned char> constant(bytes.size(), 90);
+    vg::BlockGrid constantGrid = BuildBlocks(constant, dims);
+    constantGrid.Classify(RampTable(90.0, 1.0)); // opacity from 90 on: nothing transparent
+    CheckBricks(
+      constantGrid, constant, dims, RampTable(90.0, 1.0), ignoredFlagged, ignoredTransparent);
+    for (std::int64_t id = 0; id < constantGrid.GetBrickDims()[0] * constantGrid.GetBrickDims()[1] *
+           constantGrid.GetBrickDims()[2];
+         ++id)
+    {
+      ASSERT_EQ(constantGrid.GetBrickFlags()[id], 0);
+    }
+  }
+  std::printf("transparent bricks of non-empty blocks flagged: %lld of %lld\n",
+    static_cast<long long>(flagged), static_cast<long long>(transparent));
+  ASSERT_GT(transparent, 500);
+  EXPECT_GE(flagged, 0.9 * static_cast<double>(transparent));
+}
+
 /// Casts the same random rays with two casters and requires bit-identical pixels and hit
 /// distances; returns the two sample counts.
 void CompareCasters(const vg::RayCaster<unsigned char>& a, const vg::RayCaster<unsigned char>& b,
@@ -234,13 +401,18 @@ TEST(RayCaster, JumpsAndDirectCompositingChangeNoPixel)
   //
   // The blob volume has large empty regions around small non-empty ones (long jumps); the
   // block-core one has non-empty blocks among empty ones everywhere, so the direct loop often
-  // stops at an empty block and restarts a step or two later. Steps up to 7 voxels: at coarse
-  // steps a block holds one or two samples.
+  // stops at an empty block and restarts a step or two later; the noise one has transparent
+  // and opaque bricks side by side in non-empty blocks, so the loops pass over single samples
+  // (a brick's range too narrow by a voxel shows up here as a changed pixel). Steps up to 7
+  // voxels: at coarse steps a block holds one or two samples.
   std::mt19937 rng(11);
   const std::int64_t dims[3] = { 90, 70, 83 };
-  for (bool cores : { false, true })
+  for (int kind : { 0, 1, 2 })
   {
-    const std::vector<unsigned char> v = cores ? BlockCoreVolume(dims, rng) : BlobVolume(dims, rng);
+    const bool cores = kind == 1;
+    const std::vector<unsigned char> v = kind == 0 ? BlobVolume(dims, rng)
+      : cores                                      ? BlockCoreVolume(dims, rng)
+                                                   : NoiseVolume<unsigned char>(dims, rng);
     const vg::VolumeSampler<unsigned char> volume(v.data(), dims);
     vg::BlockGrid grid = BuildBlocks(v, dims);
     const vg::RayCastGeometry geometry = WholeVolume(dims);
@@ -268,7 +440,10 @@ TEST(RayCaster, JumpsAndDirectCompositingChangeNoPixel)
         const vg::RayCaster<unsigned char> direct(volume, table, &grid, plain, geometry);
         std::int64_t nRef = 0, nLeap = 0;
         CompareCasters(reference, leaping, dims, rng, nRef, nLeap);
-        EXPECT_LT(nLeap, cores ? nRef : nRef / 2) << "the jumps skip most samples of the blobs";
+        if (kind != 2) // the noise has hardly an empty block: nothing to leap over
+        {
+          EXPECT_LT(nLeap, cores ? nRef : nRef / 2) << "the jumps skip most samples of the blobs";
+        }
         CompareCasters(reference, leapingGeneral, dims, rng, nRef, nLeap);
         CompareCasters(reference, direct, dims, rng, nRef, nLeap);
       }

@@ -55,6 +55,7 @@ public:
     this->Max.assign(count, -std::numeric_limits<double>::infinity());
     this->Empty.assign(count, 0);
     this->Distance.assign(count, 0);
+    this->Quantum.assign(count, 0.0);
     std::int64_t bricks = 1;
     for (int a = 0; a < 3; ++a)
     {
@@ -109,6 +110,11 @@ public:
           const std::int64_t id = this->Id(bx, by, bz);
           this->Min[id] = mn;
           this->Max[id] = mx;
+          // The bricks' code step; 0 when their codes carry nothing finer than the block's
+          // range (a constant block, or a span that overflows).
+          const double span = mx - mn;
+          this->Quantum[id] =
+            span > 0 && span <= std::numeric_limits<double>::max() ? span / 255.0 : 0.0;
         }
       }
     }
@@ -214,30 +220,40 @@ public:
   bool BrickRange(std::int64_t qx, std::int64_t qy, std::int64_t qz, double& lo, double& hi) const
   {
     const std::int64_t id = this->BrickId(qx, qy, qz);
-    if (this->BrickLo[id] > this->BrickHi[id])
-    {
-      return false;
-    }
     const std::int64_t parent = this->BrickParent(qx, qy, qz);
-    const double bmin = this->Min[parent], bmax = this->Max[parent], span = bmax - bmin;
-    lo = bmin;
-    hi = bmax;
-    if (span > 0 && span <= std::numeric_limits<double>::max())
+    lo = this->BrickMin(id, parent);
+    hi = this->BrickMax(id, parent);
+    return lo <= hi;
+  }
+  /**
+   * Bounds of the values of brick id, whose cells lie in block `parent` (the block of the
+   * cells' first voxel index shifted right by the block shift): at most BrickMax, at least
+   * BrickMin; -infinity and +infinity when the brick has no finite voxel. Codes 0 and 255 are
+   * the block's own ends, exactly (decoding the top code could round below the block's max when
+   * |min| dwarfs the span); any other code lies a whole step outside the true bound, far more
+   * than the rounding of the decode, and rounding is monotone.
+   */
+  double BrickMax(std::int64_t id, std::int64_t parent) const
+  {
+    const unsigned char lo = this->BrickLo[id], hi = this->BrickHi[id];
+    if (lo > hi)
     {
-      // Codes 0 and 255 are the block's own ends, exactly: decoding the top code could round
-      // below bmax when |bmin| dwarfs the span. Any other code is a whole step inside the
-      // encoded bound, far more than the rounding of the decode, and rounding is monotone.
-      const double quantum = span / 255.0;
-      if (this->BrickLo[id] > 0)
-      {
-        lo = std::max(bmin, bmin + this->BrickLo[id] * quantum);
-      }
-      if (this->BrickHi[id] < 255)
-      {
-        hi = std::min(bmax, bmin + this->BrickHi[id] * quantum);
-      }
+      return -std::numeric_limits<double>::infinity();
     }
-    return true;
+    const double bmax = this->Max[parent];
+    const double decoded = this->Min[parent] + hi * this->Quantum[parent];
+    return hi == 255 || decoded > bmax ? bmax : decoded;
+  }
+  double BrickMin(std::int64_t id, std::int64_t parent) const
+  {
+    const unsigned char lo = this->BrickLo[id], hi = this->BrickHi[id];
+    if (lo > hi)
+    {
+      return std::numeric_limits<double>::infinity();
+    }
+    const double bmin = this->Min[parent];
+    const double decoded = bmin + lo * this->Quantum[parent];
+    return lo == 0 || decoded < bmin ? bmin : decoded;
   }
   double GetMin(std::int64_t id) const
   {
@@ -311,7 +327,7 @@ private:
             this->BrickLo[id] = 255; // no finite voxel: lo > hi
             this->BrickHi[id] = 0;
           }
-          else if (!(span > 0) || !(span <= std::numeric_limits<double>::max()))
+          else if (this->Quantum[parent] == 0.0)
           {
             // A constant block (the brick's range is the block's) or a span that overflows:
             // no finer information, the block's range.
@@ -453,6 +469,7 @@ private:
   std::int64_t VoxelDims[3] = { 0, 0, 0 };
   std::int64_t Dims[3] = { 0, 0, 0 };
   std::vector<double> Min, Max;
+  std::vector<double> Quantum; ///< per block: the step of its bricks' codes (BuildBricks)
   std::vector<unsigned char> Empty;
   std::vector<unsigned char> Distance;
   std::vector<std::int64_t> Surface;

@@ -275,8 +275,7 @@ public:
     , Geometry(geometry)
     , NeedsGradient(settings.Shading.Enabled || settings.GradientOpacity.Enabled)
     , PreClassify(settings.ClassifyBeforeInterpolation && settings.Linear)
-    , DirectComposite(
-        settings.Linear && !this->PreClassify && !this->NeedsGradient && !geometry.CropRegions)
+    , DirectComposite(settings.Linear && !this->PreClassify && !geometry.CropRegions)
   {
     const double span = settings.ScalarRange[1] - settings.ScalarRange[0];
     this->NormalisedScale = span > 0 ? 1.0 / span : 0.0;
@@ -565,7 +564,7 @@ private:
     // colour defaults to black, which would switch ambient off).
     Vec3 diffuse(shading.Ambient), specular(0.0);
     const bool hasNormal = magnitude >= shading.TinyGradient && magnitude > 0;
-    Vec3 n = hasNormal ? -g / magnitude : Vec3(0.0);
+    Vec3 n = hasNormal ? g * (-1.0 / magnitude) : Vec3(0.0);
     if (glm::dot(n, view) > 0)
     {
       n = -n; // two-sided: the normal faces the viewer
@@ -628,7 +627,8 @@ private:
     if (this->DirectComposite)
     {
       if (last > 0 &&
-        this->CompositeDirect<false>(s, 0, last, pixel, threshold, samples, scratch) == Terminated)
+        this->CompositeDirectAny<false>(s, 0, last, pixel, threshold, samples, scratch) ==
+          Terminated)
       {
         return pixel.ToFloat();
       }
@@ -668,12 +668,15 @@ private:
 
   /**
    * Front-to-back compositing of the full steps [k0, k1) of one range for the common case:
-   * trilinear, post-classified, unshaded, uncropped. It computes exactly what Classify and
+   * trilinear, post-classified, uncropped. It computes exactly what Classify and
    * CompositeFrontToBack compute (same positions, weights, table lookups and operation order,
    * so the same pixels bit for bit) but keeps the pixel, the ray and the sampler in locals and
    * writes only its own local arrays, so the compiler need not reload them after every store
    * (Classify writes the ray's cell cache, which it cannot prove distinct from them). About
-   * 10 % less time per sample than Classify in measurements on ch2.
+   * 10 % less time per sample than Classify in measurements on ch2. With Gradient (shading or
+   * gradient opacity on), Classify's ApplyGradientTerms is applied to each sample with opacity
+   * as it is composited, so no shading is spent past the termination (CompositeDirectAny picks
+   * the variant).
    *
    * With StopAtEmpty it stops, before compositing it, at the first sample whose trilinear cell
    * lies in an empty block (the cell's 8 corners are in that block, so its value, a convex
@@ -691,6 +694,15 @@ private:
    * stopped (k1 when it did not).
    */
   template <bool StopAtEmpty>
+  std::int64_t CompositeDirectAny(const RaySegment& s, std::int64_t k0, std::int64_t k1,
+    AccumulatedRGBA& pixel, double threshold, std::int64_t& samples, RayScratch& scratch) const
+  {
+    return this->NeedsGradient
+      ? this->CompositeDirect<StopAtEmpty, true>(s, k0, k1, pixel, threshold, samples, scratch)
+      : this->CompositeDirect<StopAtEmpty, false>(s, k0, k1, pixel, threshold, samples, scratch);
+  }
+
+  template <bool StopAtEmpty, bool Gradient>
   std::int64_t CompositeDirect(const RaySegment& s, std::int64_t k0, std::int64_t k1,
     AccumulatedRGBA& pixel, double threshold, std::int64_t& samples, RayScratch& scratch) const
   {
@@ -756,6 +768,13 @@ private:
         {
           continue;
         }
+        if (Gradient && rgba[i].A > 0.0f)
+        {
+          // Classify's gradient terms, at Classify's position, only for a sample that is
+          // composited (none past the termination).
+          const Vec3 p(ox + ts[i] * dx, oy + ts[i] * dy, oz + ts[i] * dz);
+          this->ApplyGradientTerms(rgba[i], p, values[i], s);
+        }
         if (a == 0.0 && rgba[i].A > 0.0f)
         {
           hitT = ts[i];
@@ -785,8 +804,8 @@ private:
   }
 
   /**
-   * The general path's CompositeDirect<true>: composites the full steps from k0 through
-   * CompositeSample (shading, gradient opacity, pre-classification, cropping) and stops,
+   * The general path's CompositeDirect<true, ...>: composites the full steps from k0 through
+   * CompositeSample (pre-classification, nearest reconstruction, cropping) and stops,
    * before compositing it, at the first sample whose trilinear cell lies in an empty block.
    * Samples in a transparent brick are passed over unclassified, as in CompositeDirect (with
    * pre-classification every corner is then transparent, and with nearest reconstruction the
@@ -889,7 +908,7 @@ private:
       if (!blocks.IsEmpty(id))
       {
         const std::int64_t stop = this->DirectComposite
-          ? this->CompositeDirect<true>(s, k, k1, pixel, threshold, samples, scratch)
+          ? this->CompositeDirectAny<true>(s, k, k1, pixel, threshold, samples, scratch)
           : this->CompositeUntilEmpty(s, k, k1, pixel, threshold, samples, scratch);
         if (stop == Terminated)
         {
@@ -1611,7 +1630,7 @@ private:
   bool NeedsGradient;
   bool PreClassify; ///< classify-then-interpolate (only differs from post for trilinear)
   /// FrontToBack's full steps go through CompositeDirect (trilinear, post-classified,
-  /// unshaded, uncropped).
+  /// uncropped; shaded or not).
   bool DirectComposite;
   /// Samples per batch of CompositeDirect (8 measured 2-16 % faster than 1 on ch2).
   static constexpr int CompositeBatch = 8;

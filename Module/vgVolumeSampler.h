@@ -302,9 +302,10 @@ private:
   }
 
   /**
-   * The same central differences, for a trilinear sample at least one cell away from every
-   * face: p ± e_a then lies in the neighbouring cell with the same weights, which shares a face
-   * (4 voxels) with p's own cell, so each of the 6 neighbour samples loads 4 voxels, not 8.
+   * The same central differences (up to rounding), for a trilinear sample at least one cell
+   * away from every face: p ± e_a then lies in the neighbouring cell with the same weights,
+   * which shares a face (4 voxels) with p's own cell, so each of the 6 neighbour samples loads
+   * 4 voxels, not 8, and each axis's pair is one interpolation of corner differences.
    * Returns false near the faces (the general path handles them).
    */
   bool InteriorGradient(const Vec3& p, Vec3& g) const
@@ -332,22 +333,18 @@ private:
     {
       const int bit = 1 << a;
       const std::int64_t step = this->Stride[a];
-      double up[8], down[8];
+      // Interpolation is linear in the corners, so the difference of the two neighbour
+      // samples is the interpolation of their corners' differences: one interpolation instead
+      // of two (the same value up to the rounding of 7 lerps).
+      double difference[8];
       for (int c = 0; c < 8; ++c)
       {
         const std::int64_t offset = this->CornerOffset[c & ~bit];
-        if (c & bit)
-        {
-          up[c] = static_cast<double>(v[offset + 2 * step]); // the new far face
-          down[c] = own[c & ~bit];                           // p's near face
-        }
-        else
-        {
-          up[c] = own[c | bit];                            // p's far face
-          down[c] = static_cast<double>(v[offset - step]); // the new near face
-        }
+        difference[c] = (c & bit)
+          ? static_cast<double>(v[offset + 2 * step]) - own[c & ~bit] // new far face - near face
+          : own[c | bit] - static_cast<double>(v[offset - step]);     // far face - new near face
       }
-      g[a] = 0.5 * (Interpolate(up, w) - Interpolate(down, w));
+      g[a] = 0.5 * Interpolate(difference, w);
     }
     return true;
   }

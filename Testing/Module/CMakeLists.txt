@@ -10,7 +10,8 @@ set(vg_core_tests
   TestRayBox
   TestRayGeneration
   TestSplatKernel
-  TestTransferTable)
+  TestTransferTable
+  TestVolumeSampler)
 
 foreach(test_name IN LISTS vg_core_tests)
   set(target "VGCore${test_name}")

@@ -416,16 +416,33 @@ TEST(RayCaster, JumpsAndDirectCompositingChangeNoPixel)
     const vg::VolumeSampler<unsigned char> volume(v.data(), dims);
     vg::BlockGrid grid = BuildBlocks(v, dims);
     const vg::RayCastGeometry geometry = WholeVolume(dims);
+    const vg::TransferTable gradientOpacity = RampTable(0.0, 1.0);
     for (double step : { 0.37, 1.0, 2.5, 4.5, 7.0 })
     {
-      for (bool exact : { true, false })
+      for (int variant : { 0, 1, 2 })
       {
+        // 0 and 1: exact and Taylor opacity; 2: exact, shaded by two lights, with gradient
+        // opacity (the direct loop then applies Classify's gradient terms itself).
+        const bool exact = variant != 1;
         const vg::TransferTable table = RampTable(100.0, step, exact);
         grid.Classify(table);
         vg::RayCastSettings settings;
         settings.SampleDistance = step;
         settings.ExactOpacity = exact;
         settings.TerminationOpacity = 0.95;
+        if (variant == 2)
+        {
+          vg::ShadingSettings& shading = settings.Shading;
+          shading.Enabled = true;
+          shading.Lights.push_back(vg::ShadingLight{
+            glm::normalize(vg::Vec3(0.3, -0.5, 0.8)), vg::Vec3(0.9, 0.8, 0.7), vg::Vec3(1.0) });
+          shading.Lights.push_back(vg::ShadingLight{
+            glm::normalize(vg::Vec3(-0.6, 0.2, 0.1)), vg::Vec3(0.3), vg::Vec3(0.2) });
+          shading.IndexGradientToWorld = glm::dmat3(0.9, 0.1, 0.0, -0.1, 1.1, 0.0, 0.0, 0.0, 0.7);
+          shading.BuildSpecularTable();
+          settings.GradientOpacity.Enabled = true;
+          settings.GradientOpacity.Table = &gradientOpacity;
+        }
         // Reference: no skipping, and cropping on with every region visible, which turns the
         // direct loop off without removing any sample.
         vg::RayCastGeometry general = geometry;

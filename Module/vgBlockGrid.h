@@ -20,6 +20,11 @@
  * it leaves that cube of (2d - 1)³ blocks instead of walking them one by one: empty space costs
  * a few jumps per ray instead of one step per block (BlockWalker::CubeExit). The jump skips
  * exactly the samples the block-by-block walk would have skipped.
+ *
+ * Inside the blocks, bricks of 2³ trilinear cells keep a coarse range of their own (2 bytes)
+ * and a flag byte (transparent; in an empty block), which the compositing loops read per sample
+ * from the sample's cell: a transparent sample in a non-empty block then costs no voxel loads
+ * (see GetBrickFlags).
  */
 #ifndef vgBlockGrid_h
 #define vgBlockGrid_h

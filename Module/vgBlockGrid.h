@@ -143,6 +143,7 @@ public:
     }
     this->ClassifyBricks(table);
     this->ComputeEmptyDistance();
+    this->MarkFarEmptyBricks();
     this->ComputeSurface();
   }
 
@@ -191,9 +192,13 @@ public:
    * Classify): BrickTransparent when that range maps only to table entries of zero opacity (a
    * sample reconstructed from one of its cells — trilinear, nearest or pre-classified, all
    * within the cell's corner range — contributes exactly nothing), and BrickInEmptyBlock when
-   * the block holding its cells is empty (so is the brick). The ray caster reads one flag byte
-   * per sample from the cell it already computes: a transparent sample in a non-empty block
-   * then costs no voxel loads, interpolation or classification.
+   * the block holding its cells is empty (so is the brick), BrickInFarEmptyBlock when that
+   * block is also at empty distance 2 or more. The ray caster reads one flag byte per sample
+   * from the cell it already computes: a transparent sample in a non-empty block then costs no
+   * voxel loads, interpolation or classification, and neither does one in a lone empty block
+   * (distance 1), which the compositing loop crosses sample by sample; it leaves the loop to
+   * leap only at a far empty block, whose cube of empty blocks a leap can jump (at a few
+   * samples per block, a leap and a restart cost more than the samples of one block).
    *
    * The range is kept in 2 bytes, quantized within the range of the block holding the brick
    * (which covers the brick's voxels): the low end rounded down and the high end up, each one
@@ -207,6 +212,7 @@ public:
   static_assert(BlockSize % BrickCells == 0, "bricks tile the blocks");
   static constexpr unsigned char BrickTransparent = 1;
   static constexpr unsigned char BrickInEmptyBlock = 2;
+  static constexpr unsigned char BrickInFarEmptyBlock = 4;
 
   const std::int64_t* GetBrickDims() const
   {
@@ -347,6 +353,25 @@ private:
             const double b = std::ceil((mx - bmin) / span * 255.0) + 1.0;
             this->BrickLo[id] = static_cast<unsigned char>(std::max(0.0, std::min(255.0, a)));
             this->BrickHi[id] = static_cast<unsigned char>(std::max(0.0, std::min(255.0, b)));
+          }
+        }
+      }
+    }
+  }
+
+  /// BrickInFarEmptyBlock on the bricks of blocks at empty distance 2 or more (after
+  /// ComputeEmptyDistance).
+  void MarkFarEmptyBricks()
+  {
+    for (std::int64_t qz = 0; qz < this->BrickDims[2]; ++qz)
+    {
+      for (std::int64_t qy = 0; qy < this->BrickDims[1]; ++qy)
+      {
+        for (std::int64_t qx = 0; qx < this->BrickDims[0]; ++qx)
+        {
+          if (this->Distance[this->BrickParent(qx, qy, qz)] >= 2)
+          {
+            this->BrickFlags[this->BrickId(qx, qy, qz)] |= BrickInFarEmptyBlock;
           }
         }
       }

@@ -679,10 +679,11 @@ private:
    * the variant).
    *
    * With StopAtEmpty it stops, before compositing it, at the first sample whose trilinear cell
-   * lies in an empty block (the cell's 8 corners are in that block, so its value, a convex
-   * combination of them, is within the block's range: the sample contributes nothing) and
-   * returns that step; the caller leaps from there. One range then spans any number of
-   * non-empty blocks for the price of a shift, a multiply-add and a byte load per sample,
+   * lies in an empty block at empty distance 2 or more (the cell's 8 corners are in that block,
+   * so its value, a convex combination of them, is within the block's range: the sample
+   * contributes nothing) and returns that step; the caller leaps from there. A sample in a lone
+   * empty block (distance 1) is passed over like a transparent one. One range then spans any number
+   * of non-empty blocks for the price of a shift, a multiply-add and a byte load per sample,
    * instead of a range (face crossings, a call, a partial batch) per block: at 2–4 voxels per
    * step a block holds only 2–4 samples. The byte is the flags of the cell's brick
    * (BlockGrid::GetBrickFlags), which also tell a transparent brick inside a non-empty block:
@@ -744,7 +745,7 @@ private:
         {
           const unsigned char flags = brickFlags[(cell[0] >> BrickShift) +
             bricksX * (cell[1] >> BrickShift) + bricksXY * (cell[2] >> BrickShift)];
-          if (flags & BlockGrid::BrickInEmptyBlock)
+          if (flags & BlockGrid::BrickInFarEmptyBlock)
           {
             n = i;
             stopped = true;
@@ -806,8 +807,9 @@ private:
   /**
    * The general path's CompositeDirect<true, ...>: composites the full steps from k0 through
    * CompositeSample (pre-classification, nearest reconstruction, cropping) and stops,
-   * before compositing it, at the first sample whose trilinear cell lies in an empty block.
-   * Samples in a transparent brick are passed over unclassified, as in CompositeDirect (with
+   * before compositing it, at the first sample whose trilinear cell lies in an empty block at
+   * empty distance 2 or more. Samples in a transparent brick (a lone empty block's included)
+   * are passed over unclassified, as in CompositeDirect (with
    * pre-classification every corner is then transparent, and with nearest reconstruction the
    * voxel is a corner of the cell). Returns Terminated or the step where it stopped (k1 when it
    * did not).
@@ -828,7 +830,7 @@ private:
       this->Volume.CellOf(p.x, p.y, p.z, w, cell);
       const unsigned char flags = brickFlags[(cell[0] >> shift) + bricks[0] * (cell[1] >> shift) +
         bricksXY * (cell[2] >> shift)];
-      if (flags & BlockGrid::BrickInEmptyBlock)
+      if (flags & BlockGrid::BrickInFarEmptyBlock)
       {
         return k;
       }
@@ -871,7 +873,8 @@ private:
    * Front-to-back compositing of the full steps [k0, k1) with space leaping but without a block
    * walk. From a sample whose position lies in a non-empty block it composites (CompositeDirect
    * with StopAtEmpty, or CompositeUntilEmpty on the general path) up to the first sample whose
-   * cell lies in an empty block. From a sample whose position lies in an empty block
+   * cell lies in an empty block at empty distance 2 or more. From a sample whose position lies
+   * in an empty block
    * at empty distance d it skips every sample before the ray leaves the cube of blocks within
    * d - 1 of it (all empty; just the block itself for d <= 1).
    * Only samples that contribute nothing are skipped (a skipped sample's position or cell is in

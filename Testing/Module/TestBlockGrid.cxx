@@ -266,6 +266,9 @@ void CheckBricks(const vg::BlockGrid& grid, const std::vector<T>& v, const std::
         const bool blockEmpty = grid.IsEmpty(grid.Id(x / 4, y / 4, z / 4));
         ASSERT_EQ((f & vg::BlockGrid::BrickInEmptyBlock) != 0, blockEmpty)
           << "brick " << x << "," << y << "," << z;
+        ASSERT_EQ((f & vg::BlockGrid::BrickInFarEmptyBlock) != 0,
+          grid.GetEmptyDistance(grid.Id(x / 4, y / 4, z / 4)) >= 2)
+          << "brick " << x << "," << y << "," << z;
         double dlo, dhi;
         const bool finite = grid.BrickRange(x, y, z, dlo, dhi);
         ASSERT_EQ(finite, mn <= mx) << "brick " << x << "," << y << "," << z;
@@ -314,6 +317,13 @@ TEST(BlockGrid, BricksBoundTheirVoxelsAndFlagOnlyTransparentOnes)
     vg::BlockGrid grid = BuildBlocks(bytes, dims);
     grid.Classify(table);
     CheckBricks(grid, bytes, dims, table, flagged, transparent);
+
+    // Blobs among large empty regions: blocks at every empty distance.
+    const std::vector<unsigned char> blobs = BlobVolume(dims, rng);
+    vg::BlockGrid blobGrid = BuildBlocks(blobs, dims);
+    blobGrid.Classify(table);
+    std::int64_t blobFlagged = 0, blobTransparent = 0;
+    CheckBricks(blobGrid, blobs, dims, table, blobFlagged, blobTransparent);
 
     std::vector<float> floats = NoiseVolume<float>(dims, rng);
     std::uniform_int_distribution<std::size_t> voxel(0, floats.size() - 1);

@@ -22,7 +22,7 @@
  * exactly the samples the block-by-block walk would have skipped.
  *
  * Inside the blocks, bricks of 2³ trilinear cells keep a coarse range of their own (2 bytes)
- * and a flag byte (transparent; in an empty block), which the compositing loops read per sample
+ * and a flag byte (transparent; in an empty block; in a far one), which the loops read per sample
  * from the sample's cell: a transparent sample in a non-empty block then costs no voxel loads
  * (see GetBrickFlags).
  */

@@ -60,7 +60,6 @@ public:
     this->Max.assign(count, -std::numeric_limits<double>::infinity());
     this->Empty.assign(count, 0);
     this->Distance.assign(count, 0);
-    this->Quantum.assign(count, 0.0);
     std::int64_t bricks = 1;
     for (int a = 0; a < 3; ++a)
     {
@@ -80,7 +79,6 @@ public:
   template <typename T>
   void Build(const T* data, std::int64_t bz0, std::int64_t bz1)
   {
-    const std::int64_t nx = this->VoxelDims[0], ny = this->VoxelDims[1];
     for (std::int64_t bz = bz0; bz < bz1; ++bz)
     {
       for (std::int64_t by = 0; by < this->Dims[1]; ++by)
@@ -94,32 +92,11 @@ public:
             lo[a] = std::max<std::int64_t>(0, b[a] * BlockSize - 1);
             hi[a] = std::min<std::int64_t>(this->VoxelDims[a] - 1, (b[a] + 1) * BlockSize + 1);
           }
-          double mn = std::numeric_limits<double>::infinity();
-          double mx = -std::numeric_limits<double>::infinity();
-          for (std::int64_t k = lo[2]; k <= hi[2]; ++k)
-          {
-            for (std::int64_t j = lo[1]; j <= hi[1]; ++j)
-            {
-              const T* row = data + (k * ny + j) * nx;
-              for (std::int64_t i = lo[0]; i <= hi[0]; ++i)
-              {
-                const double v = static_cast<double>(row[i]);
-                if (std::isfinite(v))
-                {
-                  mn = v < mn ? v : mn;
-                  mx = v > mx ? v : mx;
-                }
-              }
-            }
-          }
+          double mn, mx;
+          this->FiniteRange(data, lo, hi, mn, mx);
           const std::int64_t id = this->Id(bx, by, bz);
           this->Min[id] = mn;
           this->Max[id] = mx;
-          // The bricks' code step; 0 when their codes carry nothing finer than the block's
-          // range (a constant block, or a span that overflows).
-          const double span = mx - mn;
-          this->Quantum[id] =
-            span > 0 && span <= std::numeric_limits<double>::max() ? span / 255.0 : 0.0;
         }
       }
     }
@@ -141,9 +118,8 @@ public:
       }
       this->Empty[id] = table.MaxUnitOpacity(c0, c1) > 0.0 ? 0 : 1;
     }
-    this->ClassifyBricks(table);
     this->ComputeEmptyDistance();
-    this->MarkFarEmptyBricks();
+    this->ClassifyBricks(table);
     this->ComputeSurface();
   }
 
@@ -227,44 +203,27 @@ public:
   {
     return this->BrickFlags.data();
   }
-  /// The decoded range of brick (qx, qy, qz): false when it has no finite voxel.
+  /**
+   * The decoded range of brick (qx, qy, qz); false when it has no finite voxel. Codes 0 and 255
+   * are the block's own ends, exactly (decoding the top code could round below the block's max
+   * when |min| dwarfs the span); any other code lies a whole step outside the true bound, far
+   * more than the rounding of the decode, and rounding is monotone.
+   */
   bool BrickRange(std::int64_t qx, std::int64_t qy, std::int64_t qz, double& lo, double& hi) const
   {
     const std::int64_t id = this->BrickId(qx, qy, qz);
+    const unsigned char codeLo = this->BrickLo[id], codeHi = this->BrickHi[id];
+    if (codeLo > codeHi)
+    {
+      return false;
+    }
     const std::int64_t parent = this->BrickParent(qx, qy, qz);
-    lo = this->BrickMin(id, parent);
-    hi = this->BrickMax(id, parent);
-    return lo <= hi;
-  }
-  /**
-   * Bounds of the values of brick id, whose cells lie in block `parent` (the block of the
-   * cells' first voxel index shifted right by the block shift): at most BrickMax, at least
-   * BrickMin; -infinity and +infinity when the brick has no finite voxel. Codes 0 and 255 are
-   * the block's own ends, exactly (decoding the top code could round below the block's max when
-   * |min| dwarfs the span); any other code lies a whole step outside the true bound, far more
-   * than the rounding of the decode, and rounding is monotone.
-   */
-  double BrickMax(std::int64_t id, std::int64_t parent) const
-  {
-    const unsigned char lo = this->BrickLo[id], hi = this->BrickHi[id];
-    if (lo > hi)
-    {
-      return -std::numeric_limits<double>::infinity();
-    }
-    const double bmax = this->Max[parent];
-    const double decoded = this->Min[parent] + hi * this->Quantum[parent];
-    return hi == 255 || decoded > bmax ? bmax : decoded;
-  }
-  double BrickMin(std::int64_t id, std::int64_t parent) const
-  {
-    const unsigned char lo = this->BrickLo[id], hi = this->BrickHi[id];
-    if (lo > hi)
-    {
-      return std::numeric_limits<double>::infinity();
-    }
-    const double bmin = this->Min[parent];
-    const double decoded = bmin + lo * this->Quantum[parent];
-    return lo == 0 || decoded < bmin ? bmin : decoded;
+    const double bmin = this->Min[parent], bmax = this->Max[parent];
+    const double step = this->CodeStep(parent);
+    const double decodedLo = bmin + codeLo * step, decodedHi = bmin + codeHi * step;
+    lo = codeLo == 0 || decodedLo < bmin ? bmin : decodedLo;
+    hi = codeHi == 255 || decodedHi > bmax ? bmax : decodedHi;
+    return true;
   }
   double GetMin(std::int64_t id) const
   {
@@ -284,6 +243,40 @@ public:
   }
 
 private:
+  /// The range of the finite voxels in the box [lo, hi] (inclusive; mn > mx when none is).
+  template <typename T>
+  void FiniteRange(
+    const T* data, const std::int64_t lo[3], const std::int64_t hi[3], double& mn, double& mx) const
+  {
+    const std::int64_t nx = this->VoxelDims[0], ny = this->VoxelDims[1];
+    mn = std::numeric_limits<double>::infinity();
+    mx = -std::numeric_limits<double>::infinity();
+    for (std::int64_t k = lo[2]; k <= hi[2]; ++k)
+    {
+      for (std::int64_t j = lo[1]; j <= hi[1]; ++j)
+      {
+        const T* row = data + (k * ny + j) * nx;
+        for (std::int64_t i = lo[0]; i <= hi[0]; ++i)
+        {
+          const double v = static_cast<double>(row[i]);
+          if (std::isfinite(v))
+          {
+            mn = v < mn ? v : mn;
+            mx = v > mx ? v : mx;
+          }
+        }
+      }
+    }
+  }
+
+  /// The step of the brick codes of block `id`: its span / 255, or 0 when the codes carry
+  /// nothing finer than the block's own range (a constant block, or a span that overflows).
+  double CodeStep(std::int64_t id) const
+  {
+    const double span = this->Max[id] - this->Min[id];
+    return span > 0 && span <= std::numeric_limits<double>::max() ? span / 255.0 : 0.0;
+  }
+
   /// The block that holds brick q's cells (and covers its voxels).
   std::int64_t BrickParent(std::int64_t qx, std::int64_t qy, std::int64_t qz) const
   {
@@ -297,7 +290,6 @@ private:
   void BuildBricks(const T* data, std::int64_t bz0, std::int64_t bz1)
   {
     constexpr std::int64_t perBlock = BlockSize / BrickCells;
-    const std::int64_t nx = this->VoxelDims[0], ny = this->VoxelDims[1];
     const std::int64_t z0 = bz0 * perBlock, z1 = std::min(bz1 * perBlock, this->BrickDims[2]);
     for (std::int64_t qz = z0; qz < z1; ++qz)
     {
@@ -312,24 +304,8 @@ private:
             lo[a] = std::min<std::int64_t>(q[a] * BrickCells, this->VoxelDims[a] - 1);
             hi[a] = std::min<std::int64_t>((q[a] + 1) * BrickCells, this->VoxelDims[a] - 1);
           }
-          double mn = std::numeric_limits<double>::infinity();
-          double mx = -std::numeric_limits<double>::infinity();
-          for (std::int64_t k = lo[2]; k <= hi[2]; ++k)
-          {
-            for (std::int64_t j = lo[1]; j <= hi[1]; ++j)
-            {
-              const T* row = data + (k * ny + j) * nx;
-              for (std::int64_t i = lo[0]; i <= hi[0]; ++i)
-              {
-                const double v = static_cast<double>(row[i]);
-                if (std::isfinite(v))
-                {
-                  mn = v < mn ? v : mn;
-                  mx = v > mx ? v : mx;
-                }
-              }
-            }
-          }
+          double mn, mx;
+          this->FiniteRange(data, lo, hi, mn, mx);
           const std::int64_t id = this->BrickId(qx, qy, qz);
           const std::int64_t parent = this->BrickParent(qx, qy, qz);
           const double bmin = this->Min[parent], span = this->Max[parent] - bmin;
@@ -338,7 +314,7 @@ private:
             this->BrickLo[id] = 255; // no finite voxel: lo > hi
             this->BrickHi[id] = 0;
           }
-          else if (this->Quantum[parent] == 0.0)
+          else if (this->CodeStep(parent) == 0.0)
           {
             // A constant block (the brick's range is the block's) or a span that overflows:
             // no finer information, the block's range.
@@ -359,26 +335,8 @@ private:
     }
   }
 
-  /// BrickInFarEmptyBlock on the bricks of blocks at empty distance 2 or more (after
-  /// ComputeEmptyDistance).
-  void MarkFarEmptyBricks()
-  {
-    for (std::int64_t qz = 0; qz < this->BrickDims[2]; ++qz)
-    {
-      for (std::int64_t qy = 0; qy < this->BrickDims[1]; ++qy)
-      {
-        for (std::int64_t qx = 0; qx < this->BrickDims[0]; ++qx)
-        {
-          if (this->Distance[this->BrickParent(qx, qy, qz)] >= 2)
-          {
-            this->BrickFlags[this->BrickId(qx, qy, qz)] |= BrickInFarEmptyBlock;
-          }
-        }
-      }
-    }
-  }
-
-  /// The bricks' flags from their decoded ranges, with the test Classify applies to blocks.
+  /// The bricks' flags (after the blocks' empty flags and distances): transparent from their
+  /// decoded ranges, with the test Classify applies to blocks.
   void ClassifyBricks(const TransferTable& table)
   {
     const std::vector<std::uint32_t> counts = table.OpaqueCounts();
@@ -389,9 +347,11 @@ private:
         for (std::int64_t qx = 0; qx < this->BrickDims[0]; ++qx)
         {
           const std::int64_t id = this->BrickId(qx, qy, qz);
-          if (this->Empty[this->BrickParent(qx, qy, qz)])
+          const std::int64_t parent = this->BrickParent(qx, qy, qz);
+          if (this->Empty[parent])
           {
-            this->BrickFlags[id] = BrickTransparent | BrickInEmptyBlock;
+            this->BrickFlags[id] = BrickTransparent | BrickInEmptyBlock |
+              (this->Distance[parent] >= 2 ? BrickInFarEmptyBlock : 0);
             continue;
           }
           double lo, hi, c0, c1;
@@ -499,7 +459,6 @@ private:
   std::int64_t VoxelDims[3] = { 0, 0, 0 };
   std::int64_t Dims[3] = { 0, 0, 0 };
   std::vector<double> Min, Max;
-  std::vector<double> Quantum; ///< per block: the step of its bricks' codes (BuildBricks)
   std::vector<unsigned char> Empty;
   std::vector<unsigned char> Distance;
   std::vector<std::int64_t> Surface;

@@ -682,8 +682,8 @@ private:
    * lies in an empty block at empty distance 2 or more (the cell's 8 corners are in that block,
    * so its value, a convex combination of them, is within the block's range: the sample
    * contributes nothing) and returns that step; the caller leaps from there. A sample in a lone
-   * empty block (distance 1) is passed over like a transparent one. One range then spans any number
-   * of non-empty blocks for the price of a shift, a multiply-add and a byte load per sample,
+   * empty block (distance 1) is passed over like a transparent one. One range then spans any
+   * number of non-empty blocks for the price of a shift, a multiply-add and a byte load per sample,
    * instead of a range (face crossings, a call, a partial batch) per block: at 2–4 voxels per
    * step a block holds only 2–4 samples. The byte is the flags of the cell's brick
    * (BlockGrid::GetBrickFlags), which also tell a transparent brick inside a non-empty block:
@@ -809,10 +809,9 @@ private:
    * CompositeSample (pre-classification, nearest reconstruction, cropping) and stops,
    * before compositing it, at the first sample whose trilinear cell lies in an empty block at
    * empty distance 2 or more. Samples in a transparent brick (a lone empty block's included)
-   * are passed over unclassified, as in CompositeDirect (with
-   * pre-classification every corner is then transparent, and with nearest reconstruction the
-   * voxel is a corner of the cell). Returns Terminated or the step where it stopped (k1 when it
-   * did not).
+   * are passed over unclassified, as in CompositeDirect (with pre-classification every corner
+   * is then transparent, and with nearest reconstruction the voxel is a corner of the cell).
+   * Returns Terminated or the step where it stopped (k1 when it did not).
    */
   std::int64_t CompositeUntilEmpty(const RaySegment& s, std::int64_t k0, std::int64_t k1,
     AccumulatedRGBA& pixel, double threshold, std::int64_t& samples, RayScratch& scratch) const
@@ -874,9 +873,8 @@ private:
    * walk. From a sample whose position lies in a non-empty block it composites (CompositeDirect
    * with StopAtEmpty, or CompositeUntilEmpty on the general path) up to the first sample whose
    * cell lies in an empty block at empty distance 2 or more. From a sample whose position lies
-   * in an empty block
-   * at empty distance d it skips every sample before the ray leaves the cube of blocks within
-   * d - 1 of it (all empty; just the block itself for d <= 1).
+   * in an empty block at empty distance d it skips every sample before the ray leaves the cube
+   * of blocks within d - 1 of it (all empty; just the block itself for d <= 1).
    * Only samples that contribute nothing are skipped (a skipped sample's position or cell is in
    * an empty block, and the blocks overlap by the interpolation support), so the pixels are
    * those of the plain path bit for bit. Returns true when the pixel reached the termination

@@ -148,42 +148,21 @@ public:
   }
 
   /**
-   * Trilinear(p) without a cell cache: the same weights, loads and arithmetic (so the same
-   * value, bit for bit), but nothing is stored. In a loop that writes only its own locals the
-   * compiler can then keep a local copy's fields in registers instead of reloading them after
-   * every store into a cache it cannot prove distinct from them.
+   * Trilinear(p) without a cell cache, in two steps: CellOf finds the cell of (x, y, z) (its
+   * first voxel per axis, each in [0, LastCell]), p's weights in it and the cell's offset;
+   * CornersAt interpolates the cell's 8 corners. The same weights, loads and arithmetic as
+   * Trilinear (so the same value, bit for bit), but nothing is stored: in a loop that writes
+   * only its own locals the compiler can keep a local copy's fields in registers instead of
+   * reloading them after every store into a cache it cannot prove distinct from them. Between
+   * the two steps a caller can decide from the cell alone that the sample is not needed (its
+   * value is a convex combination of the cell's corners) and skip the loads.
    */
-  VG_ALWAYS_INLINE double TrilinearDirect(double x, double y, double z) const
-  {
-    std::int64_t cell[3];
-    return this->TrilinearDirect(x, y, z, cell);
-  }
-
-  /// TrilinearDirect(x, y, z) that also returns the cell it read (its first voxel per axis,
-  /// each in [0, LastCell]): the value is a convex combination of that cell's 8 corners.
-  VG_ALWAYS_INLINE double TrilinearDirect(double x, double y, double z, std::int64_t cell[3]) const
-  {
-    const double p[3] = { x, y, z };
-    double w[3];
-    const T* v = this->Data + this->CellBase(p, w, cell);
-    double c[8];
-    for (int k = 0; k < 8; ++k)
-    {
-      c[k] = static_cast<double>(v[this->CornerOffset[k]]);
-    }
-    return Interpolate(c, w);
-  }
-
-  /// The trilinear cell of (x, y, z): its first voxel per axis, its weights, and its offset
-  /// for CornersAt; TrilinearDirect is CornersAt(CellOf(...)).
   VG_ALWAYS_INLINE std::int64_t CellOf(
     double x, double y, double z, double w[3], std::int64_t cell[3]) const
   {
     const double p[3] = { x, y, z };
     return this->CellBase(p, w, cell);
   }
-
-  /// Trilinear interpolation of the cell at `base` (from CellBase) with weights w.
   VG_ALWAYS_INLINE double CornersAt(std::int64_t base, const double w[3]) const
   {
     const T* v = this->Data + base;

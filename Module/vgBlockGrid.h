@@ -58,6 +58,8 @@ public:
     }
     this->Min.assign(count, std::numeric_limits<double>::infinity());
     this->Max.assign(count, -std::numeric_limits<double>::infinity());
+    this->CellMin.assign(count, std::numeric_limits<double>::infinity());
+    this->CellMax.assign(count, -std::numeric_limits<double>::infinity());
     this->Empty.assign(count, 0);
     this->Distance.assign(count, 0);
     std::int64_t bricks = 1;
@@ -233,6 +235,20 @@ public:
   {
     return this->Max[id];
   }
+  /**
+   * The range of the finite voxels of block id's own trilinear cells (the corners of cells
+   * [8b, 8b + 8) per axis, without the extra voxel GetMin/GetMax cover on each side for
+   * gradients): tighter, for the modes that read no gradient (the exact extreme). Infinity and
+   * -infinity (min > max) when none is finite.
+   */
+  double GetCellMin(std::int64_t id) const
+  {
+    return this->CellMin[id];
+  }
+  double GetCellMax(std::int64_t id) const
+  {
+    return this->CellMax[id];
+  }
   std::size_t GetNumberOfBlocks() const
   {
     return this->Min.size();
@@ -308,6 +324,9 @@ private:
           this->FiniteRange(data, lo, hi, mn, mx);
           const std::int64_t id = this->BrickId(qx, qy, qz);
           const std::int64_t parent = this->BrickParent(qx, qy, qz);
+          // The parent lies in this slab of blocks, which no other thread builds.
+          this->CellMin[parent] = std::min(this->CellMin[parent], mn);
+          this->CellMax[parent] = std::max(this->CellMax[parent], mx);
           const double bmin = this->Min[parent], span = this->Max[parent] - bmin;
           if (!(mn <= mx))
           {
@@ -459,6 +478,7 @@ private:
   std::int64_t VoxelDims[3] = { 0, 0, 0 };
   std::int64_t Dims[3] = { 0, 0, 0 };
   std::vector<double> Min, Max;
+  std::vector<double> CellMin, CellMax; ///< the range over the block's own cells (GetCellMax)
   std::vector<unsigned char> Empty;
   std::vector<unsigned char> Distance;
   std::vector<std::int64_t> Surface;

@@ -260,6 +260,16 @@ struct RayScratch
   /// that contributed (composite: first non-zero opacity; iso-surface: first hit; maximum /
   /// minimum intensity: the extreme sample), NaN if none.
   double HitT = std::numeric_limits<double>::quiet_NaN();
+  /**
+   * Before Cast, for the exact extreme (ExactExtremum): a world point where a nearby ray found
+   * its extreme (NaN: none), typically the neighbouring pixel's. The field is evaluated where
+   * this ray passes closest to it; that value is attained on this ray, so it is a lossless
+   * start for the running extreme and lets the blocks and cells that cannot beat it be passed
+   * over from the first one. The caller sets it in an order that does not depend on the
+   * threads, so the image does not either.
+   */
+  Vec3 Seed[2]{ Vec3(std::numeric_limits<double>::quiet_NaN()),
+    Vec3(std::numeric_limits<double>::quiet_NaN()) };
 };
 
 template <typename Scalar_t>
@@ -322,6 +332,16 @@ public:
     segment.Count = n;
     segment.Lattice = lattice;
     segment.ViewDirection = worldRay.Direction;
+    for (int q = 0; q < 2; ++q)
+    {
+      segment.SeedT[q] = std::numeric_limits<double>::quiet_NaN();
+      const double dd = glm::dot(worldRay.Direction, worldRay.Direction);
+      if (this->Settings.ExactExtremum && std::isfinite(scratch.Seed[q].x) && dd > 0)
+      {
+        // The ray parameter of the point of the ray closest to the seed.
+        segment.SeedT[q] = glm::dot(scratch.Seed[q] - worldRay.Origin, worldRay.Direction) / dd;
+      }
+    }
     if (this->Settings.Shading.Enabled)
     {
       const auto& lights = this->Settings.Shading.Lights;
@@ -362,6 +382,7 @@ private:
     std::int64_t Count; ///< number of lattice samples
     SampleLattice Lattice;
     Vec3 ViewDirection; ///< unit world direction of the ray (for shading)
+    double SeedT[2];    ///< RayScratch::Seed's closest points on the ray, NaN if none
     /// Blinn half vectors normalize(L - V) of the first 8 lights, per ray, not per sample; set
     /// (and read) only when shading is on.
     Vec3 Half[8];
@@ -1042,9 +1063,15 @@ private:
    * cubic over the chord is the best of its ends and the zeros of its derivative inside
    * (CellExtreme). Every candidate is the reconstruction at a point of the chord (clamped into
    * the cell), so the result never beats the true extreme by more than rounding, and no sample
-   * on the ray beats it. With blocks, a block whose range cannot beat the running extreme is
-   * left in one jump to its exit face. Cells with a non-finite corner are empty, as the samples
-   * in them are for Extremum. Each cell examined counts as a sample.
+   * on the ray beats it. With blocks the walk has two levels: a DDA over the blocks passes
+   * over every block whose cells' range (BlockGrid::GetCellMax, without the gradient margin)
+   * cannot beat the running extreme, touching none of its cells, and the cell DDA starts only
+   * in the others. The running extreme starts from the seeds (RayScratch::Seed): values of the
+   * reconstruction at points of this ray, so it is lossless, and, as neighbouring pixels' maxima
+   * are close, most blocks and cells are then passed over from the first one (ch2 at 512²: 7.4
+   * million cells examined per frame without seeds and gradient margin, 4.1 million with).
+   * Cells with a non-finite corner are empty, as the samples in them are for Extremum. Each
+   * cell examined counts as a sample.
    */
   template <bool Maximum>
   RGBA ExactExtremum(const RaySegment& s, std::int64_t& samples, RayScratch& scratch) const
@@ -1105,76 +1132,22 @@ private:
         tNext[a] = faceAhead(a);
       }
     };
-    const BlockGrid* blocks = this->Blocks;
-    std::int64_t block = -1;
-    bool blockSkippable = false;
-    double t0 = s.Inside.Near;
-    enter(t0);
-    faces();
-    for (;;)
+    for (double seedT : s.SeedT)
     {
-      const double t1 = std::min(far, std::min(tNext[0], std::min(tNext[1], tNext[2])));
-      if (blocks)
+      if (!std::isfinite(seedT))
       {
-        constexpr std::int64_t size = BlockGrid::BlockSize;
-        const std::int64_t* dims = blocks->GetDims();
-        std::int64_t b[3];
-        for (int a = 0; a < 3; ++a)
-        {
-          // cell >= 0: the shift is the floor division by the (power-of-two) block size.
-          static_assert((size & (size - 1)) == 0, "the block size is a power of two");
-          b[a] = std::min(cell[a] >> BlockShift, dims[a] - 1);
-        }
-        const std::int64_t id = blocks->Id(b[0], b[1], b[2]);
-        if (id != block)
-        {
-          block = id;
-          blockSkippable =
-            found && (maximum ? blocks->GetMax(id) <= best : blocks->GetMin(id) >= best);
-        }
-        if (blockSkippable)
-        {
-          // Leave the block: the nearest of its faces ahead (cells [b·B, (b+1)·B) are inside).
-          double tExit = far;
-          int axis = -1;
-          for (int a = 0; a < 3; ++a)
-          {
-            if (inverse[a] != 0.0)
-            {
-              const double face = static_cast<double>((b[a] + (d[a] > 0 ? 1 : 0)) * size);
-              const double ta = (face - o[a]) * inverse[a];
-              if (ta < tExit)
-              {
-                tExit = ta;
-                axis = a;
-              }
-            }
-          }
-          if (axis < 0 || !(tExit < far))
-          {
-            break;
-          }
-          t0 = std::max(t0, tExit);
-          enter(t0);
-          // Across the exit face even if rounding put the point back inside the block.
-          cell[axis] = d[axis] > 0 ? std::max(cell[axis], (b[axis] + 1) * size)
-                                   : std::min(cell[axis], b[axis] * size - 1);
-          if (cell[axis] < 0 || cell[axis] > lastCell[axis])
-          {
-            break;
-          }
-          faces();
-          continue;
-        }
+        continue;
       }
-      ++samples;
+      // The seed: the reconstruction at a point of the ray, so a value the true extreme is at
+      // least (up to rounding), offered like any candidate. Its cell must be finite, as every
+      // examined cell must.
+      const double t = std::min(far, std::max(s.Inside.Near, seedT));
+      double w[3];
+      std::int64_t seedCell[3];
+      const std::int64_t seedBase =
+        this->Volume.CellOf(o.x + t * d.x, o.y + t * d.y, o.z + t * d.z, w, seedCell);
       double c[8];
-      this->Volume.CellCorners(cell, c);
-      double extreme = c[0];
-      for (int q = 1; q < 8; ++q)
-      {
-        extreme = maximum ? (c[q] > extreme ? c[q] : extreme) : (c[q] < extreme ? c[q] : extreme);
-      }
+      this->Volume.CornersFrom(seedBase, c);
       bool finite = true;
       if (!std::is_integral<Scalar_t>::value)
       {
@@ -1183,25 +1156,153 @@ private:
           finite = finite && std::abs(c[q]) <= std::numeric_limits<double>::max();
         }
       }
-      if (beats(extreme) && finite)
+      if (finite)
       {
-        this->CellExtreme(c, cell, o, d, t0, std::max(t0, t1), maximum, offer);
+        offer(VolumeSampler<Scalar_t>::Interpolate(c, w), t);
       }
-      if (!(t1 < far))
+    }
+    const BlockGrid* blocks = this->Blocks;
+    const std::int64_t* stride = this->Volume.GetStride();
+    std::int64_t strideStep[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      strideStep[a] = d[a] > 0 ? stride[a] : -stride[a];
+    }
+    constexpr std::int64_t size = BlockGrid::BlockSize;
+    static_assert((size & (size - 1)) == 0, "the block size is a power of two");
+    const std::int64_t noBlocks[3] = { 1, 1, 1 };
+    const std::int64_t* blockDims = blocks ? blocks->GetDims() : noBlocks;
+    // A block can be passed over when its cells' range cannot beat the running extreme (before
+    // the first finite value best is -/+infinity, which only a block without a finite voxel
+    // cannot beat, and all of its cells are empty anyway). Without blocks, one block holds all.
+    auto skippable = [&](const std::int64_t bc[3])
+    {
+      if (!blocks)
+      {
+        return false;
+      }
+      const std::int64_t id = blocks->Id(bc[0], bc[1], bc[2]);
+      return maximum ? blocks->GetCellMax(id) <= best : blocks->GetCellMin(id) >= best;
+    };
+    // Where the ray crosses the face ahead of block coordinate bc on axis a.
+    auto blockFace = [&](int a, std::int64_t bc)
+    {
+      return inverse[a] == 0.0
+        ? std::numeric_limits<double>::infinity()
+        : (static_cast<double>((bc + (d[a] > 0 ? 1 : 0)) * size) - o[a]) * inverse[a];
+    };
+    double t0 = s.Inside.Near;
+    enter(t0);
+    bool entered = true; // cell (and t0) hold the ray's current cell
+    for (;;)
+    {
+      // Block level: the walk's own DDA over the blocks, passing over those that cannot beat
+      // the running extreme without touching their cells.
+      std::int64_t bc[3];
+      for (int a = 0; a < 3; ++a)
+      {
+        // cell >= 0: the shift is the floor division by the (power-of-two) block size.
+        bc[a] = blocks ? std::min(cell[a] >> BlockShift, blockDims[a] - 1) : 0;
+      }
+      if (skippable(bc))
+      {
+        double tb[3] = { blockFace(0, bc[0]), blockFace(1, bc[1]), blockFace(2, bc[2]) };
+        bool inside = true;
+        do
+        {
+          int axis = 0;
+          axis = tb[1] < tb[axis] ? 1 : axis;
+          axis = tb[2] < tb[axis] ? 2 : axis;
+          if (!(tb[axis] < far))
+          {
+            inside = false;
+            break;
+          }
+          t0 = std::max(t0, tb[axis]);
+          bc[axis] += d[axis] > 0 ? 1 : -1;
+          if (bc[axis] < 0 || bc[axis] >= blockDims[axis])
+          {
+            inside = false;
+            break;
+          }
+          tb[axis] = blockFace(axis, bc[axis]);
+        } while (skippable(bc));
+        if (!inside)
+        {
+          break;
+        }
+        // Into block bc at t0: its cells, even where rounding puts the point just outside.
+        enter(t0);
+        for (int a = 0; a < 3; ++a)
+        {
+          const std::int64_t lo = bc[a] * size;
+          const std::int64_t hi = std::min(lo + size - 1, lastCell[a]);
+          cell[a] = std::min(hi, std::max(lo, cell[a]));
+        }
+        entered = true;
+      }
+      if (entered)
+      {
+        faces();
+        entered = false;
+      }
+      // Cell level, inside block bc until the ray leaves it.
+      std::int64_t base = 0;
+      for (int a = 0; a < 3; ++a)
+      {
+        base += cell[a] * stride[a];
+      }
+      bool done = false;
+      for (;;)
+      {
+        const double t1 = std::min(far, std::min(tNext[0], std::min(tNext[1], tNext[2])));
+        ++samples;
+        double c[8];
+        this->Volume.CornersFrom(base, c);
+        double extreme = c[0];
+        for (int q = 1; q < 8; ++q)
+        {
+          extreme = maximum ? (c[q] > extreme ? c[q] : extreme) : (c[q] < extreme ? c[q] : extreme);
+        }
+        bool finite = true;
+        if (!std::is_integral<Scalar_t>::value)
+        {
+          for (int q = 0; q < 8; ++q)
+          {
+            finite = finite && std::abs(c[q]) <= std::numeric_limits<double>::max();
+          }
+        }
+        if (beats(extreme) && finite)
+        {
+          this->CellExtreme(c, cell, o, d, t0, std::max(t0, t1), maximum, offer);
+        }
+        if (!(t1 < far))
+        {
+          done = true;
+          break;
+        }
+        // Next cell: across the nearest face (ties: the lowest axis first, the others follow).
+        int axis = 0;
+        axis = tNext[1] < tNext[axis] ? 1 : axis;
+        axis = tNext[2] < tNext[axis] ? 2 : axis;
+        cell[axis] += d[axis] > 0 ? 1 : -1;
+        if (cell[axis] < 0 || cell[axis] > lastCell[axis])
+        {
+          done = true; // left the volume (only through rounding at the exit face)
+          break;
+        }
+        base += strideStep[axis];
+        tNext[axis] = faceAhead(axis);
+        t0 = std::max(t0, t1);
+        if (blocks && std::min(cell[axis] >> BlockShift, blockDims[axis] - 1) != bc[axis])
+        {
+          break; // into the next block: the block level decides whether to look at its cells
+        }
+      }
+      if (done)
       {
         break;
       }
-      // Next cell: across the nearest face (ties: the lowest axis first, the others follow).
-      int axis = 0;
-      axis = tNext[1] < tNext[axis] ? 1 : axis;
-      axis = tNext[2] < tNext[axis] ? 2 : axis;
-      cell[axis] += d[axis] > 0 ? 1 : -1;
-      if (cell[axis] < 0 || cell[axis] > lastCell[axis])
-      {
-        break; // left the volume (only through rounding at the exit face)
-      }
-      tNext[axis] = faceAhead(axis);
-      t0 = std::max(t0, t1);
     }
     return this->ExtremeColor(found, best, bestT, scratch);
   }

@@ -196,6 +196,21 @@ public:
     }
   }
 
+  /// The eight corners of the cell whose first voxel has linear index `base` (as CellCorners).
+  VG_ALWAYS_INLINE void CornersFrom(std::int64_t base, double c[8]) const
+  {
+    const T* v = this->Data + base;
+    for (int k = 0; k < 8; ++k)
+    {
+      c[k] = static_cast<double>(v[this->CornerOffset[k]]);
+    }
+  }
+  /// Linear-index step between neighbouring voxels along each axis.
+  const std::int64_t* GetStride() const
+  {
+    return this->Stride;
+  }
+
   /// Trilinear interpolation of corners c (corner k = dx + 2dy + 4dz) at weights w in [0, 1].
   VG_ALWAYS_INLINE static double Interpolate(const double c[8], const double w[3])
   {

@@ -152,10 +152,18 @@ struct TileCaster
         }
         continue;
       }
+      // Each ray's extreme seeds the next one's (RayScratch::Seed): along the row, and from the
+      // row's first pixel to the next row's. A tile starts unseeded, so the seeds do not depend
+      // on which thread casts it.
+      const vg::Vec3 none(std::numeric_limits<double>::quiet_NaN());
+      vg::Vec3 above[TileSize];
+      std::fill(above, above + TileSize, none);
       for (int j = y0; j < std::min(y0 + TileSize, height); ++j)
       {
+        scratch.Seed[0] = none;
         for (int i = x0; i < std::min(x0 + TileSize, width); ++i)
         {
+          scratch.Seed[1] = above[i - x0];
           vg::Interval clip;
           const vg::Ray ray = f.Rays.PixelRay(i, j, &clip);
           if (f.DepthLimit)
@@ -168,6 +176,9 @@ struct TileCaster
             }
           }
           const vg::RGBA pixel = kernel.Cast(ray, clip, samples, scratch, start);
+          scratch.Seed[0] =
+            std::isnan(scratch.HitT) ? none : ray.Origin + scratch.HitT * ray.Direction;
+          above[i - x0] = scratch.Seed[0];
           const std::size_t index = static_cast<std::size_t>(j) * width + i;
           this->Write(index, pixel);
           if (this->Depth)

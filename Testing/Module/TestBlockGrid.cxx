@@ -295,6 +295,51 @@ void CheckBricks(const vg::BlockGrid& grid, const std::vector<T>& v, const std::
       }
     }
   }
+  // The blocks' cell ranges (GetCellMin / GetCellMax, which the exact extreme skips blocks
+  // by): exactly the range of the finite corners of each block's own cells, and within the
+  // block's wider range.
+  const std::int64_t* n = grid.GetDims();
+  for (std::int64_t z = 0; z < n[2]; ++z)
+  {
+    for (std::int64_t y = 0; y < n[1]; ++y)
+    {
+      for (std::int64_t x = 0; x < n[0]; ++x)
+      {
+        const std::int64_t b[3] = { x, y, z };
+        std::int64_t lo[3], hi[3];
+        for (int a = 0; a < 3; ++a)
+        {
+          lo[a] = std::min<std::int64_t>(8 * b[a], dims[a] - 1);
+          hi[a] = std::min<std::int64_t>(8 * b[a] + 8, dims[a] - 1);
+        }
+        double mn = std::numeric_limits<double>::infinity(), mx = -mn;
+        for (std::int64_t k = lo[2]; k <= hi[2]; ++k)
+        {
+          for (std::int64_t j = lo[1]; j <= hi[1]; ++j)
+          {
+            for (std::int64_t i = lo[0]; i <= hi[0]; ++i)
+            {
+              const double value =
+                static_cast<double>(v[static_cast<std::size_t>(i + dims[0] * (j + dims[1] * k))]);
+              if (std::isfinite(value))
+              {
+                mn = std::min(mn, value);
+                mx = std::max(mx, value);
+              }
+            }
+          }
+        }
+        const std::int64_t id = grid.Id(x, y, z);
+        ASSERT_EQ(grid.GetCellMin(id), mn) << "block " << x << "," << y << "," << z;
+        ASSERT_EQ(grid.GetCellMax(id), mx) << "block " << x << "," << y << "," << z;
+        if (mn <= mx)
+        {
+          ASSERT_LE(grid.GetMin(id), mn) << "block " << x << "," << y << "," << z;
+          ASSERT_GE(grid.GetMax(id), mx) << "block " << x << "," << y << "," << z;
+        }
+      }
+    }
+  }
 }
 
 TEST(BlockGrid, BricksBoundTheirVoxelsAndFlagOnlyTransparentOnes)
@@ -599,6 +644,8 @@ int CheckExactExtremum(const vg::VolumeSampler<T>& volume, const vg::RayCaster<T
   const vg::Vec3 boxMax(dims[0] - 1, dims[1] - 1, dims[2] - 1);
   const bool flat = dims[2] == 1;
   int beaten = 0;
+  vg::Vec3 previousHit(std::numeric_limits<double>::quiet_NaN());
+  std::int64_t seededCells = 0, unseededCells = 0;
   for (int r = 0; r < 400; ++r)
   {
     vg::Vec3 target = centre + vg::Vec3(u(rng) * centre.x, u(rng) * centre.y, u(rng) * centre.z);
@@ -616,6 +663,38 @@ int CheckExactExtremum(const vg::VolumeSampler<T>& volume, const vg::RayCaster<T
     exact.Cast(ray, clip, samples, se);
     exactPlain.Cast(ray, clip, samples, sp);
     sampled.Cast(ray, clip, samples, ss);
+    // Seeded (RayScratch::Seed), as the mapper seeds each ray with its neighbour's extreme:
+    // the previous random ray's, and a random point (possibly far from this ray, or outside
+    // the volume). The seeds may only save work, never change the extreme.
+    vg::RayScratch seeded, seededPlain;
+    const vg::Vec3 randomPoint(
+      u(rng) * 2.0 * dims[0], u(rng) * 2.0 * dims[1], u(rng) * 2.0 * dims[2]);
+    for (vg::RayScratch* sc : { &seeded, &seededPlain })
+    {
+      sc->Seed[0] = previousHit;
+      sc->Seed[1] = r % 3 == 0 ? vg::Vec3(std::numeric_limits<double>::quiet_NaN()) : randomPoint;
+    }
+    std::int64_t seededSamples = 0, unseededSamples = 0;
+    exact.Cast(ray, clip, seededSamples, seeded);
+    exactPlain.Cast(ray, clip, samples, seededPlain);
+    {
+      vg::RayScratch again;
+      exact.Cast(ray, clip, unseededSamples, again);
+    }
+    seededCells += seededSamples;
+    unseededCells += unseededSamples;
+    previousHit = std::isnan(se.HitT) ? vg::Vec3(std::numeric_limits<double>::quiet_NaN())
+                                      : ray.Origin + se.HitT * ray.Direction;
+    EXPECT_EQ(std::isnan(seeded.HitT), std::isnan(se.HitT)) << "ray " << r << ": seeded";
+    EXPECT_EQ(std::isnan(seededPlain.HitT), std::isnan(se.HitT)) << "ray " << r << ": seeded";
+    if (!std::isnan(se.HitT) && !std::isnan(seeded.HitT) && !std::isnan(seededPlain.HitT))
+    {
+      const double reference = ValueAt(volume, ray, se.HitT);
+      EXPECT_NEAR(ValueAt(volume, ray, seeded.HitT), reference, 1e-9)
+        << "ray " << r << ": the seeds changed the extreme";
+      EXPECT_NEAR(ValueAt(volume, ray, seededPlain.HitT), reference, 1e-9)
+        << "ray " << r << ": the seeds changed the extreme without blocks";
+    }
     double dense = 0;
     const bool any = !inside.IsEmpty() && DenseExtreme(volume, ray, inside, maximum, dense);
     EXPECT_EQ(std::isnan(se.HitT), !any) << "ray " << r << ": found by one search only";
@@ -639,6 +718,11 @@ int CheckExactExtremum(const vg::VolumeSampler<T>& volume, const vg::RayCaster<T
       beaten += sign * (value - sampledValue) > margin ? 1 : 0;
     }
   }
+  // The random rays are far apart, so the previous ray's extreme is a poor seed; still the
+  // seeds must save cells, never cost any.
+  EXPECT_LT(seededCells, unseededCells) << "the seeds saved no cell";
+  std::printf("cells examined: %lld seeded, %lld unseeded\n", static_cast<long long>(seededCells),
+    static_cast<long long>(unseededCells));
   return beaten;
 }
 

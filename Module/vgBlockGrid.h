@@ -227,6 +227,73 @@ public:
     hi = codeHi == 255 || decodedHi > bmax ? bmax : decodedHi;
     return true;
   }
+  /**
+   * For the bricks of block id: the largest code whose decoded upper bound (BrickRange's hi) is
+   * at most v, -1 when there is none. A brick of the block whose high code is at most that has
+   * no finite voxel above v. (Decoding is monotone in the code, so one threshold per block
+   * replaces a decode per brick.)
+   */
+  int HighCodeAtMost(std::int64_t id, double v) const
+  {
+    const double bmin = this->Min[id], bmax = this->Max[id];
+    if (bmax <= v)
+    {
+      return 255;
+    }
+    const double step = this->CodeStep(id);
+    if (step == 0.0)
+    {
+      return -1; // the codes carry the block's range only, and its max is above v
+    }
+    // Below 255 a code decodes to bmin + code·step (clamped to bmax, which is above v).
+    const double x = (v - bmin) / step;
+    int c = x < 0.0 ? -1 : (x >= 254.0 ? 254 : static_cast<int>(x));
+    while (c >= 0 && bmin + c * step > v)
+    {
+      --c; // the quotient rounded up
+    }
+    while (c < 254 && bmin + (c + 1) * step <= v)
+    {
+      ++c; // the quotient rounded down
+    }
+    return c;
+  }
+  /// As HighCodeAtMost for the low codes: the smallest code whose decoded lower bound is at
+  /// least v, 256 when there is none.
+  int LowCodeAtLeast(std::int64_t id, double v) const
+  {
+    const double bmin = this->Min[id], bmax = this->Max[id];
+    if (bmin >= v)
+    {
+      return 0;
+    }
+    const double step = this->CodeStep(id);
+    if (step == 0.0)
+    {
+      return 256;
+    }
+    // Above 0 a code decodes to bmin + code·step (clamped to bmin, which is below v).
+    const double x = (v - bmin) / step;
+    int c = x > 255.0 ? 256 : static_cast<int>(std::ceil(x));
+    c = c < 1 ? 1 : c;
+    while (c <= 255 && bmin + c * step < v)
+    {
+      ++c;
+    }
+    while (c > 1 && bmin + (c - 1) * step >= v)
+    {
+      --c;
+    }
+    return c;
+  }
+  const unsigned char* GetBrickLowCodes() const
+  {
+    return this->BrickLo.data();
+  }
+  const unsigned char* GetBrickHighCodes() const
+  {
+    return this->BrickHi.data();
+  }
   double GetMin(std::int64_t id) const
   {
     return this->Min[id];

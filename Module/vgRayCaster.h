@@ -1070,8 +1070,10 @@ private:
    * reconstruction at points of this ray, so it is lossless, and, as neighbouring pixels' maxima
    * are close, most blocks and cells are then passed over from the first one (ch2 at 512²: 7.4
    * million cells examined per frame without seeds and gradient margin, 4.1 million with).
-   * Cells with a non-finite corner are empty, as the samples in them are for Extremum. Each
-   * cell examined counts as a sample.
+   * Inside a block, a cell whose brick's coarse range (one byte, against a threshold code taken
+   * once per block) cannot beat the running extreme is stepped over without loading its
+   * corners (1.6 million cells then loaded). Cells with a non-finite corner are empty, as the
+   * samples in them are for Extremum. Each cell loaded counts as a sample.
    */
   template <bool Maximum>
   RGBA ExactExtremum(const RaySegment& s, std::int64_t& samples, RayScratch& scratch) const
@@ -1170,6 +1172,10 @@ private:
     }
     constexpr std::int64_t size = BlockGrid::BlockSize;
     static_assert((size & (size - 1)) == 0, "the block size is a power of two");
+    const unsigned char* brickCodes =
+      blocks ? (maximum ? blocks->GetBrickHighCodes() : blocks->GetBrickLowCodes()) : nullptr;
+    const std::int64_t bricksX = blocks ? blocks->GetBrickDims()[0] : 0;
+    const std::int64_t bricksXY = blocks ? bricksX * blocks->GetBrickDims()[1] : 0;
     const std::int64_t noBlocks[3] = { 1, 1, 1 };
     const std::int64_t* blockDims = blocks ? blocks->GetDims() : noBlocks;
     // A block can be passed over when its cells' range cannot beat the running extreme (before
@@ -1246,7 +1252,15 @@ private:
         faces();
         entered = false;
       }
-      // Cell level, inside block bc until the ray leaves it.
+      // Cell level, inside block bc until the ray leaves it. A cell whose brick's coarse range
+      // cannot beat the extreme the block started with is passed over without loading it.
+      int brickThreshold = -1;
+      if (blocks)
+      {
+        const std::int64_t id = blocks->Id(bc[0], bc[1], bc[2]);
+        brickThreshold =
+          maximum ? blocks->HighCodeAtMost(id, best) : blocks->LowCodeAtLeast(id, best);
+      }
       std::int64_t base = 0;
       for (int a = 0; a < 3; ++a)
       {
@@ -1256,25 +1270,37 @@ private:
       for (;;)
       {
         const double t1 = std::min(far, std::min(tNext[0], std::min(tNext[1], tNext[2])));
-        ++samples;
-        double c[8];
-        this->Volume.CornersFrom(base, c);
-        double extreme = c[0];
-        for (int q = 1; q < 8; ++q)
+        bool brickSkip = false;
+        if (blocks)
         {
-          extreme = maximum ? (c[q] > extreme ? c[q] : extreme) : (c[q] < extreme ? c[q] : extreme);
+          const std::int64_t q =
+            (cell[0] >> 1) + bricksX * (cell[1] >> 1) + bricksXY * (cell[2] >> 1);
+          brickSkip = maximum ? static_cast<int>(brickCodes[q]) <= brickThreshold
+                              : static_cast<int>(brickCodes[q]) >= brickThreshold;
         }
-        bool finite = true;
-        if (!std::is_integral<Scalar_t>::value)
+        if (!brickSkip)
         {
-          for (int q = 0; q < 8; ++q)
+          ++samples;
+          double c[8];
+          this->Volume.CornersFrom(base, c);
+          double extreme = c[0];
+          for (int q = 1; q < 8; ++q)
           {
-            finite = finite && std::abs(c[q]) <= std::numeric_limits<double>::max();
+            extreme =
+              maximum ? (c[q] > extreme ? c[q] : extreme) : (c[q] < extreme ? c[q] : extreme);
           }
-        }
-        if (beats(extreme) && finite)
-        {
-          this->CellExtreme(c, cell, o, d, t0, std::max(t0, t1), maximum, offer);
+          bool finite = true;
+          if (!std::is_integral<Scalar_t>::value)
+          {
+            for (int q = 0; q < 8; ++q)
+            {
+              finite = finite && std::abs(c[q]) <= std::numeric_limits<double>::max();
+            }
+          }
+          if (beats(extreme) && finite)
+          {
+            this->CellExtreme(c, cell, o, d, t0, std::max(t0, t1), maximum, offer);
+          }
         }
         if (!(t1 < far))
         {

@@ -279,6 +279,20 @@ void CheckBricks(const vg::BlockGrid& grid, const std::vector<T>& v, const std::
         }
         ASSERT_LE(dlo, mn) << "brick " << x << "," << y << "," << z;
         ASSERT_GE(dhi, mx) << "brick " << x << "," << y << "," << z;
+        // The per-block code thresholds (HighCodeAtMost / LowCodeAtLeast) agree with the
+        // decoded ranges: a brick passes the threshold exactly when its decoded bound does.
+        const std::int64_t parent = grid.Id(x / 4, y / 4, z / 4);
+        const std::int64_t brick = grid.BrickId(x, y, z);
+        const double span = grid.GetMax(parent) - grid.GetMin(parent);
+        const double nudge = std::isfinite(span) && span > 0 ? span * 1e-9 : 1e-9;
+        for (double v : { dhi, dhi - nudge, dhi + nudge, dlo, dlo - nudge, dlo + nudge, mn, mx,
+               grid.GetMin(parent), grid.GetMax(parent), 0.5 * (mn + mx) })
+        {
+          ASSERT_EQ(grid.GetBrickHighCodes()[brick] <= grid.HighCodeAtMost(parent, v), dhi <= v)
+            << "brick " << x << "," << y << "," << z << " v " << v;
+          ASSERT_EQ(grid.GetBrickLowCodes()[brick] >= grid.LowCodeAtLeast(parent, v), dlo >= v)
+            << "brick " << x << "," << y << "," << z << " v " << v;
+        }
         double c0, c1;
         ASSERT_TRUE(table.Coordinate(mn, c0) && table.Coordinate(mx, c1));
         const bool reallyTransparent = !(table.MaxUnitOpacity(c0, c1) > 0.0);

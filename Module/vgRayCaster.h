@@ -261,12 +261,12 @@ struct RayScratch
   /// minimum intensity: the extreme sample), NaN if none.
   double HitT = std::numeric_limits<double>::quiet_NaN();
   /**
-   * Before Cast, for the exact extreme (ExactExtremum): a world point where a nearby ray found
-   * its extreme (NaN: none), typically the neighbouring pixel's. The field is evaluated where
-   * this ray passes closest to it; that value is attained on this ray, so it is a lossless
-   * start for the running extreme and lets the blocks and cells that cannot beat it be passed
-   * over from the first one. The caller sets it in an order that does not depend on the
-   * threads, so the image does not either.
+   * Before Cast, for the exact extreme (ExactExtremum): world points where nearby rays found
+   * their extremes (NaN: none), typically the neighbouring pixels'. The field is evaluated
+   * where this ray passes closest to each; those values are attained on this ray, so its
+   * extreme is at least the best of them, and the blocks and cells that cannot reach that bar
+   * are passed over from the first one. The bar is not a candidate: the extreme and its
+   * position are those found without seeds, bit for bit.
    */
   Vec3 Seed[2]{ Vec3(std::numeric_limits<double>::quiet_NaN()),
     Vec3(std::numeric_limits<double>::quiet_NaN()) };
@@ -1066,13 +1066,14 @@ private:
    * on the ray beats it. With blocks the walk has two levels: a DDA over the blocks passes
    * over every block whose cells' range (BlockGrid::GetCellMax, without the gradient margin)
    * cannot beat the running extreme, touching none of its cells, and the cell DDA starts only
-   * in the others. The running extreme starts from the seeds (RayScratch::Seed): values of the
-   * reconstruction at points of this ray, so it is lossless, and, as neighbouring pixels' maxima
-   * are close, most blocks and cells are then passed over from the first one (ch2 at 512²: 7.4
-   * million cells examined per frame without seeds and gradient margin, 4.1 million with).
-   * Inside a block, a cell whose brick's coarse range (one byte, against a threshold code taken
-   * once per block) cannot beat the running extreme is stepped over without loading its
-   * corners (1.6 million cells then loaded). Cells with a non-finite corner are empty, as the
+   * in the others. Blocks, bricks and cells must also reach the seeds' bar (RayScratch::Seed):
+   * values of the reconstruction at points of this ray, so nothing below the bar can be its
+   * extreme, and, as neighbouring pixels' maxima are close, most blocks and cells are then
+   * passed over from the first one (ch2 at 512²: 7.4 million cells examined per frame without
+   * seeds and gradient margin, 4.1 million with). Inside a block, a cell whose brick's coarse
+   * range (one byte, against a threshold code taken once per block) cannot beat the running
+   * extreme or reach the bar is stepped over without loading its corners (1.9 million cells
+   * then loaded). Cells with a non-finite corner are empty, as the
    * samples in them are for Extremum. Each cell loaded counts as a sample.
    */
   template <bool Maximum>
@@ -1099,6 +1100,11 @@ private:
     {
       return !found || (maximum ? v > best : v < best);
     };
+    // What a block, brick or cell must beat to be looked at: the running extreme, and the
+    // seeds' bar (prune is just below the bar, so a cell that only reaches the bar is still
+    // looked at: the first point that attains the extreme wins, with or without seeds).
+    double bar = best;
+    double prune = best;
     auto offer = [&](double v, double t)
     {
       if (beats(v))
@@ -1106,6 +1112,7 @@ private:
         best = v;
         bestT = t;
         found = true;
+        prune = maximum ? std::max(prune, v) : std::min(prune, v);
       }
     };
     std::int64_t cell[3];
@@ -1140,8 +1147,10 @@ private:
       {
         continue;
       }
-      // The seed: the reconstruction at a point of the ray, so a value the true extreme is at
-      // least (up to rounding), offered like any candidate. Its cell must be finite, as every
+      // The seed: the reconstruction at a point of the ray, so a value the true extreme reaches
+      // (up to rounding), and nothing below it can be the extreme. It is a bar, not a
+      // candidate: the candidates are those the walk finds, in its order, so the seeds change
+      // neither the extreme nor where it is reported. Its cell must be finite, as every
       // examined cell must.
       const double t = std::min(far, std::max(s.Inside.Near, seedT));
       double w[3];
@@ -1160,9 +1169,11 @@ private:
       }
       if (finite)
       {
-        offer(VolumeSampler<Scalar_t>::Interpolate(c, w), t);
+        const double v = VolumeSampler<Scalar_t>::Interpolate(c, w);
+        bar = maximum ? std::max(bar, v) : std::min(bar, v);
       }
     }
+    prune = std::nextafter(bar, best); // best is still -/+infinity here
     const BlockGrid* blocks = this->Blocks;
     const std::int64_t* stride = this->Volume.GetStride();
     std::int64_t strideStep[3];
@@ -1188,7 +1199,7 @@ private:
         return false;
       }
       const std::int64_t id = blocks->Id(bc[0], bc[1], bc[2]);
-      return maximum ? blocks->GetCellMax(id) <= best : blocks->GetCellMin(id) >= best;
+      return maximum ? blocks->GetCellMax(id) <= prune : blocks->GetCellMin(id) >= prune;
     };
     // Where the ray crosses the face ahead of block coordinate bc on axis a.
     auto blockFace = [&](int a, std::int64_t bc)
@@ -1259,7 +1270,7 @@ private:
       {
         const std::int64_t id = blocks->Id(bc[0], bc[1], bc[2]);
         brickThreshold =
-          maximum ? blocks->HighCodeAtMost(id, best) : blocks->LowCodeAtLeast(id, best);
+          maximum ? blocks->HighCodeAtMost(id, prune) : blocks->LowCodeAtLeast(id, prune);
       }
       std::int64_t base = 0;
       for (int a = 0; a < 3; ++a)
@@ -1297,7 +1308,7 @@ private:
               finite = finite && std::abs(c[q]) <= std::numeric_limits<double>::max();
             }
           }
-          if (beats(extreme) && finite)
+          if ((maximum ? extreme > prune : extreme < prune) && finite)
           {
             this->CellExtreme(c, cell, o, d, t0, std::max(t0, t1), maximum, offer);
           }

@@ -645,6 +645,12 @@ double ValueAt(const vg::VolumeSampler<T>& volume, const vg::Ray& ray, double t)
   return std::numeric_limits<double>::quiet_NaN();
 }
 
+/// Equal, or both NaN.
+bool SameBits(double a, double b)
+{
+  return (std::isnan(a) && std::isnan(b)) || a == b;
+}
+
 /// Checks the exact search of `exact` against the dense search and against the sampled search
 /// of `sampled` on random rays (in the plane z = 0 for a one-voxel-thick volume); returns the
 /// number of rays on which the exact extreme beats the sampled one by more than `margin`.
@@ -679,7 +685,7 @@ int CheckExactExtremum(const vg::VolumeSampler<T>& volume, const vg::RayCaster<T
     sampled.Cast(ray, clip, samples, ss);
     // Seeded (RayScratch::Seed), as the mapper seeds each ray with its neighbour's extreme:
     // the previous random ray's, and a random point (possibly far from this ray, or outside
-    // the volume). The seeds may only save work, never change the extreme.
+    // the volume). The seeds may only save work, never change the extreme or its position.
     vg::RayScratch seeded, seededPlain;
     const vg::Vec3 randomPoint(
       u(rng) * 2.0 * dims[0], u(rng) * 2.0 * dims[1], u(rng) * 2.0 * dims[2]);
@@ -699,16 +705,10 @@ int CheckExactExtremum(const vg::VolumeSampler<T>& volume, const vg::RayCaster<T
     unseededCells += unseededSamples;
     previousHit = std::isnan(se.HitT) ? vg::Vec3(std::numeric_limits<double>::quiet_NaN())
                                       : ray.Origin + se.HitT * ray.Direction;
-    EXPECT_EQ(std::isnan(seeded.HitT), std::isnan(se.HitT)) << "ray " << r << ": seeded";
-    EXPECT_EQ(std::isnan(seededPlain.HitT), std::isnan(se.HitT)) << "ray " << r << ": seeded";
-    if (!std::isnan(se.HitT) && !std::isnan(seeded.HitT) && !std::isnan(seededPlain.HitT))
-    {
-      const double reference = ValueAt(volume, ray, se.HitT);
-      EXPECT_NEAR(ValueAt(volume, ray, seeded.HitT), reference, 1e-9)
-        << "ray " << r << ": the seeds changed the extreme";
-      EXPECT_NEAR(ValueAt(volume, ray, seededPlain.HitT), reference, 1e-9)
-        << "ray " << r << ": the seeds changed the extreme without blocks";
-    }
+    // The seeds are a bar, not candidates: the same extreme at the same position, bit for bit.
+    EXPECT_TRUE(SameBits(seeded.HitT, se.HitT)) << "ray " << r << ": the seeds moved the extreme";
+    EXPECT_TRUE(SameBits(seededPlain.HitT, sp.HitT))
+      << "ray " << r << ": the seeds moved the extreme without blocks";
     double dense = 0;
     const bool any = !inside.IsEmpty() && DenseExtreme(volume, ray, inside, maximum, dense);
     EXPECT_EQ(std::isnan(se.HitT), !any) << "ray " << r << ": found by one search only";

@@ -262,7 +262,7 @@ public:
   /// least v, 256 when there is none.
   int LowCodeAtLeast(std::int64_t id, double v) const
   {
-    const double bmin = this->Min[id], bmax = this->Max[id];
+    const double bmin = this->Min[id];
     if (bmin >= v)
     {
       return 0;

@@ -1127,12 +1127,21 @@ private:
         cell[a] = ClampedCell(o[a] + t * d[a], lastCell[a]);
       }
     };
-    // Where the ray crosses the face ahead of cell[a] (infinity on an axis it does not cross).
+    // Where the ray crosses the face ahead of cell index c on axis a (infinity on an axis it
+    // does not cross), and of cell[a].
+    double faceOffset[3]; // (d > 0 ? 1 : 0) - o: the face ahead of cell c is at c + this
+    for (int a = 0; a < 3; ++a)
+    {
+      faceOffset[a] = (d[a] > 0 ? 1.0 : 0.0) - o[a];
+    }
+    auto faceOf = [&](int a, std::int64_t c)
+    {
+      return inverse[a] == 0.0 ? std::numeric_limits<double>::infinity()
+                               : (static_cast<double>(c) + faceOffset[a]) * inverse[a];
+    };
     auto faceAhead = [&](int a)
     {
-      return inverse[a] == 0.0
-        ? std::numeric_limits<double>::infinity()
-        : (static_cast<double>(cell[a] + (d[a] > 0 ? 1 : 0)) - o[a]) * inverse[a];
+      return faceOf(a, cell[a]);
     };
     auto faces = [&]()
     {
@@ -1176,10 +1185,11 @@ private:
     prune = std::nextafter(bar, best); // best is still -/+infinity here
     const BlockGrid* blocks = this->Blocks;
     const std::int64_t* stride = this->Volume.GetStride();
-    std::int64_t strideStep[3];
+    std::int64_t strideStep[3], cellStep[3];
     for (int a = 0; a < 3; ++a)
     {
       strideStep[a] = d[a] > 0 ? stride[a] : -stride[a];
+      cellStep[a] = d[a] > 0 ? 1 : -1;
     }
     constexpr std::int64_t size = BlockGrid::BlockSize;
     static_assert((size & (size - 1)) == 0, "the block size is a power of two");
@@ -1277,15 +1287,35 @@ private:
       {
         base += cell[a] * stride[a];
       }
+      // The walk's state in scalars, so that the step below is free of stores and loads
+      // indexed by the axis (their latency chained one step to the next). Per axis, the face
+      // ahead and the one after it, each from its cell index as faceAhead computes it (not
+      // accumulated, so a chord does not depend on how the walk reached its cell): a step
+      // takes the next face from the second, and the new second is computed off the chain.
+      std::int64_t cx = cell[0], cy = cell[1], cz = cell[2];
+      double tx = tNext[0], ty = tNext[1], tz = tNext[2];
+      double ux = faceOf(0, cx + cellStep[0]), uy = faceOf(1, cy + cellStep[1]),
+             uz = faceOf(2, cz + cellStep[2]);
+      const std::int64_t sx = cellStep[0], sy = cellStep[1], sz = cellStep[2];
+      const double fx = faceOffset[0], fy = faceOffset[1], fz = faceOffset[2];
+      const double ix = inverse[0], iy = inverse[1], iz = inverse[2];
+      // The cell index on each axis where the ray enters the next block (-2: never).
+      std::int64_t limit[3] = { -2, -2, -2 };
+      if (blocks)
+      {
+        for (int a = 0; a < 3; ++a)
+        {
+          limit[a] = d[a] > 0 ? (bc[a] + 1) * size : bc[a] * size - 1;
+        }
+      }
       bool done = false;
       for (;;)
       {
-        const double t1 = std::min(far, std::min(tNext[0], std::min(tNext[1], tNext[2])));
+        const double t1 = std::min(far, std::min(tx, std::min(ty, tz)));
         bool brickSkip = false;
         if (blocks)
         {
-          const std::int64_t q =
-            (cell[0] >> 1) + bricksX * (cell[1] >> 1) + bricksXY * (cell[2] >> 1);
+          const std::int64_t q = (cx >> 1) + bricksX * (cy >> 1) + bricksXY * (cz >> 1);
           brickSkip = maximum ? static_cast<int>(brickCodes[q]) <= brickThreshold
                               : static_cast<int>(brickCodes[q]) >= brickThreshold;
         }
@@ -1310,7 +1340,8 @@ private:
           }
           if ((maximum ? extreme > prune : extreme < prune) && finite)
           {
-            this->CellExtreme(c, cell, o, d, t0, std::max(t0, t1), maximum, offer);
+            const std::int64_t here[3] = { cx, cy, cz };
+            this->CellExtreme(c, here, o, d, t0, std::max(t0, t1), maximum, offer);
           }
         }
         if (!(t1 < far))
@@ -1319,23 +1350,39 @@ private:
           break;
         }
         // Next cell: across the nearest face (ties: the lowest axis first, the others follow).
-        int axis = 0;
-        axis = tNext[1] < tNext[axis] ? 1 : axis;
-        axis = tNext[2] < tNext[axis] ? 2 : axis;
-        cell[axis] += d[axis] > 0 ? 1 : -1;
-        if (cell[axis] < 0 || cell[axis] > lastCell[axis])
+        const bool stepX = tx <= ty && tx <= tz;
+        const bool stepY = !stepX && ty <= tz;
+        const bool stepZ = !stepX && !stepY;
+        cx += stepX ? sx : 0;
+        cy += stepY ? sy : 0;
+        cz += stepZ ? sz : 0;
+        base += stepX ? strideStep[0] : (stepY ? strideStep[1] : strideStep[2]);
+        tx = stepX ? ux : tx;
+        ty = stepY ? uy : ty;
+        tz = stepZ ? uz : tz;
+        // faceOf without its test: an axis the ray does not cross is never stepped.
+        ux = stepX ? (static_cast<double>(cx + sx) + fx) * ix : ux;
+        uy = stepY ? (static_cast<double>(cy + sy) + fy) * iy : uy;
+        uz = stepZ ? (static_cast<double>(cz + sz) + fz) * iz : uz;
+        t0 = std::max(t0, t1);
+        if ((static_cast<std::uint64_t>(cx) > static_cast<std::uint64_t>(lastCell[0])) |
+          (static_cast<std::uint64_t>(cy) > static_cast<std::uint64_t>(lastCell[1])) |
+          (static_cast<std::uint64_t>(cz) > static_cast<std::uint64_t>(lastCell[2])))
         {
           done = true; // left the volume (only through rounding at the exit face)
           break;
         }
-        base += strideStep[axis];
-        tNext[axis] = faceAhead(axis);
-        t0 = std::max(t0, t1);
-        if (blocks && std::min(cell[axis] >> BlockShift, blockDims[axis] - 1) != bc[axis])
+        if ((cx == limit[0]) | (cy == limit[1]) | (cz == limit[2]))
         {
           break; // into the next block: the block level decides whether to look at its cells
         }
       }
+      cell[0] = cx;
+      cell[1] = cy;
+      cell[2] = cz;
+      tNext[0] = tx;
+      tNext[1] = ty;
+      tNext[2] = tz;
       if (done)
       {
         break;

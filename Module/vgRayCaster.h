@@ -1233,31 +1233,55 @@ private:
       }
       if (skippable(bc))
       {
-        double tb[3] = { blockFace(0, bc[0]), blockFace(1, bc[1]), blockFace(2, bc[2]) };
+        // As the cell walk: scalars, a branch-free step, the block id stepped with the block.
+        // The faces ahead are accumulated (t += B / |d|): they only say where the walk
+        // re-enters the cells, whose chords then follow from the cell indices again.
+        double tbx = blockFace(0, bc[0]), tby = blockFace(1, bc[1]), tbz = blockFace(2, bc[2]);
+        const double dbx = size * std::abs(inverse[0]), dby = size * std::abs(inverse[1]),
+                     dbz = size * std::abs(inverse[2]);
+        const std::int64_t sx = d[0] > 0 ? 1 : -1, sy = d[1] > 0 ? 1 : -1, sz = d[2] > 0 ? 1 : -1;
+        const std::int64_t nx = blockDims[0], nxy = blockDims[0] * blockDims[1];
+        std::int64_t bx = bc[0], by = bc[1], bz = bc[2];
+        std::int64_t id = bx + nx * by + nxy * bz;
         bool inside = true;
-        do
+        for (;;)
         {
-          int axis = 0;
-          axis = tb[1] < tb[axis] ? 1 : axis;
-          axis = tb[2] < tb[axis] ? 2 : axis;
-          if (!(tb[axis] < far))
+          const bool stepX = tbx <= tby && tbx <= tbz;
+          const bool stepY = !stepX && tby <= tbz;
+          const bool stepZ = !stepX && !stepY;
+          const double tExit = stepX ? tbx : (stepY ? tby : tbz);
+          if (!(tExit < far))
           {
             inside = false;
             break;
           }
-          t0 = std::max(t0, tb[axis]);
-          bc[axis] += d[axis] > 0 ? 1 : -1;
-          if (bc[axis] < 0 || bc[axis] >= blockDims[axis])
+          t0 = std::max(t0, tExit);
+          bx += stepX ? sx : 0;
+          by += stepY ? sy : 0;
+          bz += stepZ ? sz : 0;
+          id += stepX ? sx : (stepY ? sy * nx : sz * nxy);
+          if ((static_cast<std::uint64_t>(bx) >= static_cast<std::uint64_t>(blockDims[0])) |
+            (static_cast<std::uint64_t>(by) >= static_cast<std::uint64_t>(blockDims[1])) |
+            (static_cast<std::uint64_t>(bz) >= static_cast<std::uint64_t>(blockDims[2])))
           {
             inside = false;
             break;
           }
-          tb[axis] = blockFace(axis, bc[axis]);
-        } while (skippable(bc));
+          tbx = stepX ? tbx + dbx : tbx;
+          tby = stepY ? tby + dby : tby;
+          tbz = stepZ ? tbz + dbz : tbz;
+          if (!(maximum ? blocks->GetCellMax(id) <= prune : blocks->GetCellMin(id) >= prune))
+          {
+            break;
+          }
+        }
         if (!inside)
         {
           break;
         }
+        bc[0] = bx;
+        bc[1] = by;
+        bc[2] = bz;
         // Into block bc at t0: its cells, even where rounding puts the point just outside.
         enter(t0);
         for (int a = 0; a < 3; ++a)

@@ -1224,7 +1224,7 @@ private:
     for (;;)
     {
       // Block level: the walk's own DDA over the blocks, passing over those that cannot beat
-      // the running extreme without touching their cells.
+      // the running extreme or reach the bar without touching their cells.
       std::int64_t bc[3];
       for (int a = 0; a < 3; ++a)
       {
@@ -1298,7 +1298,8 @@ private:
         entered = false;
       }
       // Cell level, inside block bc until the ray leaves it. A cell whose brick's coarse range
-      // cannot beat the extreme the block started with is passed over without loading it.
+      // cannot beat the running extreme as it stood when the walk entered the block, or
+      // reach the bar, is passed over without loading it.
       int brickThreshold = -1;
       if (blocks)
       {

@@ -387,6 +387,46 @@ int main()
     Expect(exactBrightest <= largest + 1e-4,
       "exact MIP brightest " + std::to_string(exactBrightest) + " <= largest voxel");
     Expect(sameImage, "exact MIP: the same image at sample distance 0.37 and 3");
+
+    // Each ray of the exact search is seeded by its neighbours' extremes, reset per tile: the
+    // colour and the depth of the extreme must not depend on the threads. On a plateau (a box
+    // of voxels 1 in the noise) every ray through it has its maximum along a whole segment, a
+    // tie, so a seed that took part in the choice would move the depth. Guards against seeds
+    // that flow across tiles (then across threads) and win ties. 100 × 90 pixels: tiles of 16
+    // that do not divide the image.
+    vtkNew<vtkImageData> plateau;
+    plateau->DeepCopy(noise);
+    auto* pv = vtkFloatArray::SafeDownCast(plateau->GetPointData()->GetScalars());
+    for (int k = 4; k <= 12; ++k)
+    {
+      for (int j = 4; j <= 12; ++j)
+      {
+        for (int i = 4; i <= 12; ++i)
+        {
+          pv->SetValue(i + 17 * (j + 17 * k), 1.0f);
+        }
+      }
+    }
+    mapper->SetInputData(plateau);
+    vtkNew<vtkImageData> oneThread, twoThreads;
+    mapper->SetNumberOfThreads(1);
+    mapper->RenderToImage(renderer, volume, 100, 90, oneThread);
+    mapper->SetNumberOfThreads(2);
+    mapper->RenderToImage(renderer, volume, 100, 90, twoThreads);
+    bool sameBits = true;
+    for (const char* name : { static_cast<const char*>(nullptr), "Depth" })
+    {
+      vtkDataArray* a1 =
+        name ? oneThread->GetPointData()->GetArray(name) : oneThread->GetPointData()->GetScalars();
+      vtkDataArray* a2 = name ? twoThreads->GetPointData()->GetArray(name)
+                              : twoThreads->GetPointData()->GetScalars();
+      sameBits = sameBits && a1 && a2 && a1->GetNumberOfValues() == a2->GetNumberOfValues();
+      for (vtkIdType v = 0; sameBits && v < a1->GetNumberOfValues(); ++v)
+      {
+        sameBits = a1->GetVariantValue(v) == a2->GetVariantValue(v);
+      }
+    }
+    Expect(sameBits, "exact MIP: 1 and 2 threads give bit-identical colour and depth");
   }
 
   std::cout << (failures ? "FAILED" : "passed") << "\n";

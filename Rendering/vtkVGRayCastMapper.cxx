@@ -152,9 +152,9 @@ struct TileCaster
         }
         continue;
       }
-      // Each ray's extreme seeds the next one's (RayScratch::Seed): along the row, and from the
-      // row's first pixel to the next row's. A tile starts unseeded, so the seeds do not depend
-      // on which thread casts it.
+      // Each ray is seeded with the extremes of the pixel to its left and the one above
+      // (RayScratch::Seed; only the exact extreme reads them). A tile starts unseeded, so the
+      // seeds do not depend on which thread casts it.
       const vg::Vec3 none(std::numeric_limits<double>::quiet_NaN());
       vg::Vec3 above[TileSize];
       std::fill(above, above + TileSize, none);

@@ -1128,7 +1128,7 @@ private:
       }
     };
     // Where the ray crosses the face ahead of cell index c on axis a (infinity on an axis it
-    // does not cross), and of cell[a].
+    // does not cross).
     double faceOffset[3]; // (d > 0 ? 1 : 0) - o: the face ahead of cell c is at c + this
     for (int a = 0; a < 3; ++a)
     {
@@ -1139,15 +1139,11 @@ private:
       return inverse[a] == 0.0 ? std::numeric_limits<double>::infinity()
                                : (static_cast<double>(c) + faceOffset[a]) * inverse[a];
     };
-    auto faceAhead = [&](int a)
-    {
-      return faceOf(a, cell[a]);
-    };
     auto faces = [&]()
     {
       for (int a = 0; a < 3; ++a)
       {
-        tNext[a] = faceAhead(a);
+        tNext[a] = faceOf(a, cell[a]);
       }
     };
     for (double seedT : s.SeedT)
@@ -1168,15 +1164,7 @@ private:
         this->Volume.CellOf(o.x + t * d.x, o.y + t * d.y, o.z + t * d.z, w, seedCell);
       double c[8];
       this->Volume.CornersFrom(seedBase, c);
-      bool finite = true;
-      if (!std::is_integral<Scalar_t>::value)
-      {
-        for (int q = 0; q < 8; ++q)
-        {
-          finite = finite && std::abs(c[q]) <= std::numeric_limits<double>::max();
-        }
-      }
-      if (finite)
+      if (FiniteCorners(c))
       {
         const double v = VolumeSampler<Scalar_t>::Interpolate(c, w);
         bar = maximum ? std::max(bar, v) : std::min(bar, v);
@@ -1202,14 +1190,17 @@ private:
     // A block can be passed over when its cells' range cannot beat the running extreme (before
     // the first finite value best is -/+infinity, which only a block without a finite voxel
     // cannot beat, and all of its cells are empty anyway). Without blocks, one block holds all.
+    auto cannotContribute = [&](std::int64_t id)
+    {
+      return maximum ? blocks->GetCellMax(id) <= prune : blocks->GetCellMin(id) >= prune;
+    };
     auto skippable = [&](const std::int64_t bc[3])
     {
       if (!blocks)
       {
         return false;
       }
-      const std::int64_t id = blocks->Id(bc[0], bc[1], bc[2]);
-      return maximum ? blocks->GetCellMax(id) <= prune : blocks->GetCellMin(id) >= prune;
+      return cannotContribute(blocks->Id(bc[0], bc[1], bc[2]));
     };
     // Where the ray crosses the face ahead of block coordinate bc on axis a.
     auto blockFace = [&](int a, std::int64_t bc)
@@ -1270,7 +1261,7 @@ private:
           tbx = stepX ? tbx + dbx : tbx;
           tby = stepY ? tby + dby : tby;
           tbz = stepZ ? tbz + dbz : tbz;
-          if (!(maximum ? blocks->GetCellMax(id) <= prune : blocks->GetCellMin(id) >= prune))
+          if (!cannotContribute(id))
           {
             break;
           }
@@ -1314,7 +1305,7 @@ private:
       }
       // The walk's state in scalars, so that the step below is free of stores and loads
       // indexed by the axis (their latency chained one step to the next). Per axis, the face
-      // ahead and the one after it, each from its cell index as faceAhead computes it (not
+      // ahead and the one after it, each from its cell index as faceOf computes it (not
       // accumulated, so a chord does not depend on how the walk reached its cell): a step
       // takes the next face from the second, and the new second is computed off the chain.
       std::int64_t cx = cell[0], cy = cell[1], cz = cell[2];
@@ -1355,15 +1346,7 @@ private:
             extreme =
               maximum ? (c[q] > extreme ? c[q] : extreme) : (c[q] < extreme ? c[q] : extreme);
           }
-          bool finite = true;
-          if (!std::is_integral<Scalar_t>::value)
-          {
-            for (int q = 0; q < 8; ++q)
-            {
-              finite = finite && std::abs(c[q]) <= std::numeric_limits<double>::max();
-            }
-          }
-          if ((maximum ? extreme > prune : extreme < prune) && finite)
+          if ((maximum ? extreme > prune : extreme < prune) && FiniteCorners(c))
           {
             const std::int64_t here[3] = { cx, cy, cz };
             this->CellExtreme(c, here, o, d, t0, std::max(t0, t1), maximum, offer);
@@ -1414,6 +1397,20 @@ private:
       }
     }
     return this->ExtremeColor(found, best, bestT, scratch);
+  }
+
+  /// Whether all eight corners are finite (always, for integer voxels).
+  VG_ALWAYS_INLINE static bool FiniteCorners(const double c[8])
+  {
+    bool finite = true;
+    if (!std::is_integral<Scalar_t>::value)
+    {
+      for (int q = 0; q < 8; ++q)
+      {
+        finite = finite && std::abs(c[q]) <= std::numeric_limits<double>::max();
+      }
+    }
+    return finite;
   }
 
   /**

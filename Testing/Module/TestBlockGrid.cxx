@@ -219,6 +219,38 @@ TEST(BlockGrid, AllEmptyAndNoneEmpty)
   }
 }
 
+/// The range of the finite voxels at the corners of cube b's cells, for cubes of `cells` cells
+/// per axis (clamped to the volume; mn > mx when none is finite): by brute force, for the test.
+template <typename T>
+void CornerRange(const std::vector<T>& v, const std::int64_t dims[3], const std::int64_t b[3],
+  std::int64_t cells, double& mn, double& mx)
+{
+  std::int64_t lo[3], hi[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    lo[a] = std::min<std::int64_t>(cells * b[a], dims[a] - 1);
+    hi[a] = std::min<std::int64_t>(cells * b[a] + cells, dims[a] - 1);
+  }
+  mn = std::numeric_limits<double>::infinity();
+  mx = -mn;
+  for (std::int64_t k = lo[2]; k <= hi[2]; ++k)
+  {
+    for (std::int64_t j = lo[1]; j <= hi[1]; ++j)
+    {
+      for (std::int64_t i = lo[0]; i <= hi[0]; ++i)
+      {
+        const double value =
+          static_cast<double>(v[static_cast<std::size_t>(i + dims[0] * (j + dims[1] * k))]);
+        if (std::isfinite(value))
+        {
+          mn = std::min(mn, value);
+          mx = std::max(mx, value);
+        }
+      }
+    }
+  }
+}
+
 /// Checks every brick of a built and classified grid against its voxels (see the test below);
 /// returns how many truly transparent bricks in non-empty blocks were flagged, of how many.
 template <typename T>
@@ -239,29 +271,8 @@ void CheckBricks(const vg::BlockGrid& grid, const std::vector<T>& v, const std::
       for (std::int64_t x = 0; x < q[0]; ++x)
       {
         const std::int64_t b[3] = { x, y, z };
-        std::int64_t lo[3], hi[3];
-        for (int a = 0; a < 3; ++a)
-        {
-          lo[a] = std::min<std::int64_t>(2 * b[a], dims[a] - 1);
-          hi[a] = std::min<std::int64_t>(2 * b[a] + 2, dims[a] - 1);
-        }
-        double mn = std::numeric_limits<double>::infinity(), mx = -mn;
-        for (std::int64_t k = lo[2]; k <= hi[2]; ++k)
-        {
-          for (std::int64_t j = lo[1]; j <= hi[1]; ++j)
-          {
-            for (std::int64_t i = lo[0]; i <= hi[0]; ++i)
-            {
-              const double value =
-                static_cast<double>(v[static_cast<std::size_t>(i + dims[0] * (j + dims[1] * k))]);
-              if (std::isfinite(value))
-              {
-                mn = std::min(mn, value);
-                mx = std::max(mx, value);
-              }
-            }
-          }
-        }
+        double mn, mx;
+        CornerRange(v, dims, b, 2, mn, mx);
         const unsigned char f = flags[grid.BrickId(x, y, z)];
         const bool blockEmpty = grid.IsEmpty(grid.Id(x / 4, y / 4, z / 4));
         ASSERT_EQ((f & vg::BlockGrid::BrickInEmptyBlock) != 0, blockEmpty)
@@ -320,29 +331,8 @@ void CheckBricks(const vg::BlockGrid& grid, const std::vector<T>& v, const std::
       for (std::int64_t x = 0; x < n[0]; ++x)
       {
         const std::int64_t b[3] = { x, y, z };
-        std::int64_t lo[3], hi[3];
-        for (int a = 0; a < 3; ++a)
-        {
-          lo[a] = std::min<std::int64_t>(8 * b[a], dims[a] - 1);
-          hi[a] = std::min<std::int64_t>(8 * b[a] + 8, dims[a] - 1);
-        }
-        double mn = std::numeric_limits<double>::infinity(), mx = -mn;
-        for (std::int64_t k = lo[2]; k <= hi[2]; ++k)
-        {
-          for (std::int64_t j = lo[1]; j <= hi[1]; ++j)
-          {
-            for (std::int64_t i = lo[0]; i <= hi[0]; ++i)
-            {
-              const double value =
-                static_cast<double>(v[static_cast<std::size_t>(i + dims[0] * (j + dims[1] * k))]);
-              if (std::isfinite(value))
-              {
-                mn = std::min(mn, value);
-                mx = std::max(mx, value);
-              }
-            }
-          }
-        }
+        double mn, mx;
+        CornerRange(v, dims, b, 8, mn, mx);
         const std::int64_t id = grid.Id(x, y, z);
         ASSERT_EQ(grid.GetCellMin(id), mn) << "block " << x << "," << y << "," << z;
         ASSERT_EQ(grid.GetCellMax(id), mx) << "block " << x << "," << y << "," << z;

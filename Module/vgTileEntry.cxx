@@ -136,4 +136,90 @@ bool TileEntryDistances(const RayGenerator& rays, const glm::dmat4& indexToWorld
   return true;
 }
 
+bool BoxRowSpans(const RayGenerator& rays, const glm::dmat4& indexToWorld, const Vec3& boxMin,
+  const Vec3& boxMax, std::vector<int>& first, std::vector<int>& last)
+{
+  first.clear();
+  last.clear();
+  const int width = rays.GetWidth(), height = rays.GetHeight();
+  if (width <= 0 || height <= 0 ||
+    !(boxMin.x <= boxMax.x && boxMin.y <= boxMax.y && boxMin.z <= boxMax.z))
+  {
+    return false;
+  }
+  // The corners in pixel coordinates: the centre of pixel (i, j) is at (i, j).
+  const glm::dmat4 indexToClip = rays.GetViewProjection() * indexToWorld;
+  double px[8], py[8];
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    const glm::dvec4 c(corner & 1 ? boxMax.x : boxMin.x, corner & 2 ? boxMax.y : boxMin.y,
+      corner & 4 ? boxMax.z : boxMin.z, 1.0);
+    const glm::dvec4 clip = indexToClip * c;
+    if (!(clip.w > 0))
+    {
+      return false;
+    }
+    px[corner] = 0.5 * (clip.x / clip.w + 1.0) * width - 0.5;
+    py[corner] = 0.5 * (clip.y / clip.w + 1.0) * height - 0.5;
+    if (!std::isfinite(px[corner]) || !std::isfinite(py[corner]))
+    {
+      return false;
+    }
+  }
+  first.assign(static_cast<std::size_t>(height), 0);
+  last.assign(static_cast<std::size_t>(height), -1);
+  for (int j = 0; j < height; ++j)
+  {
+    // The hull's extent within the rows [j - 1, j + 1]: that of the 12 edges clipped to them.
+    const double bandLo = j - 1.0, bandHi = j + 1.0;
+    double lo = std::numeric_limits<double>::infinity();
+    double hi = -std::numeric_limits<double>::infinity();
+    for (int a = 0; a < 3; ++a)
+    {
+      for (int corner = 0; corner < 8; ++corner)
+      {
+        if (corner & (1 << a))
+        {
+          continue;
+        }
+        const int other = corner | (1 << a);
+        const double x0 = px[corner], y0 = py[corner], x1 = px[other], y1 = py[other];
+        double t0 = 0.0, t1 = 1.0;
+        if (y0 == y1)
+        {
+          if (y0 < bandLo || y0 > bandHi)
+          {
+            continue;
+          }
+        }
+        else
+        {
+          const double ta = (bandLo - y0) / (y1 - y0), tb = (bandHi - y0) / (y1 - y0);
+          t0 = std::max(t0, std::min(ta, tb));
+          t1 = std::min(t1, std::max(ta, tb));
+          if (t0 > t1)
+          {
+            continue;
+          }
+        }
+        const double xa = x0 + t0 * (x1 - x0), xb = x0 + t1 * (x1 - x0);
+        lo = std::min(lo, std::min(xa, xb));
+        hi = std::max(hi, std::max(xa, xb));
+      }
+    }
+    if (lo <= hi)
+    {
+      // A pixel whose centre lies within a pixel of the extent is kept.
+      const double f = std::max(std::floor(lo) - 1.0, 0.0);
+      const double l = std::min(std::ceil(hi) + 1.0, width - 1.0);
+      if (f <= l)
+      {
+        first[static_cast<std::size_t>(j)] = static_cast<int>(f);
+        last[static_cast<std::size_t>(j)] = static_cast<int>(l);
+      }
+    }
+  }
+  return true;
+}
+
 } // namespace vg

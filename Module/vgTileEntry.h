@@ -1,7 +1,8 @@
 /**
  * @file vgTileEntry.h
  * @brief Per image tile, a distance before which no ray of the tile meets a non-empty block:
- * where compositing can start without stepping through the empty space in front of the data.
+ * where compositing can start without stepping through the empty space in front of the data;
+ * per image row, the pixels whose rays can meet the volume's box at all.
  */
 #ifndef vgTileEntry_h
 #define vgTileEntry_h
@@ -37,6 +38,26 @@ namespace vg
  */
 bool TileEntryDistances(const RayGenerator& rays, const glm::dmat4& indexToWorld,
   const BlockGrid& blocks, int tileSize, std::vector<double>& start);
+
+/**
+ * For every pixel row j of `rays`' image, the columns [first[j], last[j]] (first > last: none)
+ * outside which no pixel ray (RayGenerator::PixelRay) meets the index box [boxMin, boxMax],
+ * mapped to world by indexToWorld: every other pixel of the row is transparent whatever the
+ * mode, and needs no ray at all.
+ *
+ * Why it is a bound: a pixel ray is the line of the points that project onto the pixel's
+ * centre. Where every box corner lies in front of the eye (clip w > 0), the projection maps the
+ * box, the convex hull of its corners, into the convex hull of the corners' projections, whose
+ * boundary is made of projected box edges. So a ray meets the box only if its pixel centre
+ * lies in that hull, and the hull's extent within a band of rows is that of the 12 projected
+ * edges clipped to the band. A pixel is left out only when the hull misses the square of
+ * ±1 pixel around its centre, which absorbs the rounding of the rays and of the projection.
+ *
+ * Returns false (and clears both vectors) when the projection is no bound: a corner on or
+ * behind the eye plane (a camera inside or beside the box), or non-finite matrices.
+ */
+bool BoxRowSpans(const RayGenerator& rays, const glm::dmat4& indexToWorld, const Vec3& boxMin,
+  const Vec3& boxMax, std::vector<int>& first, std::vector<int>& last);
 
 } // namespace vg
 

@@ -71,6 +71,9 @@ struct FrameSetup
   /// Per tile: no ray of the tile meets a non-empty block before this distance
   /// (vg::TileEntryDistances); empty when not computed.
   std::vector<double> TileStart;
+  /// Per image row: the columns [RowFirst, RowLast] outside which no ray meets the volume's
+  /// box (vg::BoxRowSpans); empty when not computed.
+  std::vector<int> RowFirst, RowLast;
 };
 
 /// The per-ray kernel for a voxel layout: scalars (vg::RayCaster) or dependent RGBA.
@@ -161,8 +164,25 @@ struct TileCaster
       for (int j = y0; j < std::min(y0 + TileSize, height); ++j)
       {
         scratch.Seed[0] = none;
+        // Columns whose rays can meet the box; the others are what Cast returns for a ray
+        // that misses (transparent, no contributing sample, so no seed for their neighbours).
+        const bool spans = !f.RowFirst.empty();
+        const int inFirst = spans ? f.RowFirst[static_cast<std::size_t>(j)] : 0;
+        const int inLast = spans ? f.RowLast[static_cast<std::size_t>(j)] : width - 1;
         for (int i = x0; i < std::min(x0 + TileSize, width); ++i)
         {
+          if (i < inFirst || i > inLast)
+          {
+            const std::size_t index = static_cast<std::size_t>(j) * width + i;
+            this->Write(index, vg::RGBA{ 0.f, 0.f, 0.f, 0.f });
+            if (this->Depth)
+            {
+              this->Depth[index] = 1.0f;
+            }
+            scratch.Seed[0] = none;
+            above[i - x0] = none;
+            continue;
+          }
           scratch.Seed[1] = above[i - x0];
           vg::Interval clip;
           const vg::Ray ray = f.Rays.PixelRay(i, j, &clip);
@@ -567,6 +587,11 @@ bool vtkVGRayCastMapper::CastRays(vtkRenderer* ren, vtkVolume* vol, int width, i
     // instead of leaping through the empty space in front of the data (lossless).
     vg::TileEntryDistances(frame.Rays, indexToWorldG, *frame.Blocks, TileSize, frame.TileStart);
   }
+
+  // The rows' pixels whose rays can meet the box at all (every mode; none when a box corner
+  // lies behind the eye, e.g. a camera inside the volume).
+  vg::BoxRowSpans(frame.Rays, indexToWorldG, frame.Geometry.BoxMin, frame.Geometry.BoxMax,
+    frame.RowFirst, frame.RowLast);
 
   std::atomic<vtkIdType> samples{ 0 };
   if (rgbaInput)

@@ -987,3 +987,84 @@ TEST(TileEntry, BoundsEveryRayAndChangesNoPixel)
     EXPECT_TRUE(start.empty());
   }
 }
+
+TEST(TileEntry, RowSpansHoldEveryRayThatMeetsTheBox)
+{
+  // vg::BoxRowSpans: a pixel left out of its row's span must have a ray that misses the box
+  // (the whole line, not only its clipped part). Guards the hull's extent (a wrong edge, a band
+  // without its slack, a sign of the pixel mapping) with small boxes, flat boxes and a point,
+  // orthographic and perspective cameras; and the spans must be tight enough to matter.
+  std::mt19937 rng(20261213);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const int width = 97, height = 71;
+  int cameras = 0;
+  for (int c = 0; c < 24; ++c)
+  {
+    // Boxes: ordinary, one voxel thick (flat), a single point (c % 6 == 5).
+    vg::Vec3 boxMin(0.0), boxMax(40.0, 30.0, 25.0);
+    if (c % 6 == 4)
+    {
+      boxMax.z = 0.0;
+    }
+    if (c % 6 == 5)
+    {
+      boxMax = boxMin;
+    }
+    const glm::dmat4 indexToWorld =
+      glm::translate(glm::dmat4(1.0), vg::Vec3(1000.0 * u(rng), -500.0, 250.0)) *
+      glm::rotate(glm::dmat4(1.0), 3.0 * u(rng), glm::normalize(vg::Vec3(u(rng), u(rng), 0.5))) *
+      glm::scale(glm::dmat4(1.0), vg::Vec3(0.9, 1.3, 2.1));
+    const vg::Vec3 centre(indexToWorld * glm::dvec4(0.5 * (boxMin + boxMax), 1.0));
+    const double radius = std::max(1.0, 0.5 * glm::length(vg::Vec3(36.0, 39.0, 52.5)));
+    vg::CameraParameters camera;
+    camera.Parallel = c % 2 == 0;
+    const vg::Vec3 view = glm::normalize(vg::Vec3(u(rng), u(rng), u(rng)));
+    const double distance = (2.0 + 2.0 * std::abs(u(rng))) * radius;
+    // Off-centre, so that the box also leaves the image on some sides.
+    camera.FocalPoint = centre + 0.8 * radius * vg::Vec3(u(rng), u(rng), u(rng));
+    camera.Position = camera.FocalPoint - distance * view;
+    camera.ViewUp = glm::normalize(glm::cross(view, vg::Vec3(u(rng), u(rng), u(rng))));
+    camera.ViewAngleDegrees = 40;
+    camera.ParallelScale = 1.1 * radius;
+    camera.NearClip = 0.1 * radius;
+    camera.FarClip = distance + 3.0 * radius;
+    const vg::RayGenerator rays = vg::RayGenerator::FromCamera(camera, width, height);
+    std::vector<int> first, last;
+    ASSERT_TRUE(vg::BoxRowSpans(rays, indexToWorld, boxMin, boxMax, first, last)) << c;
+    ASSERT_EQ(first.size(), static_cast<std::size_t>(height));
+    ASSERT_EQ(last.size(), static_cast<std::size_t>(height));
+    ++cameras;
+    const glm::dmat4 worldToIndex = glm::inverse(indexToWorld);
+    int kept = 0, hits = 0;
+    for (int j = 0; j < height; ++j)
+    {
+      ASSERT_GE(first[j], 0);
+      ASSERT_LE(last[j], width - 1);
+      for (int i = 0; i < width; ++i)
+      {
+        const vg::Ray ray = rays.PixelRay(i, j, nullptr);
+        const vg::Ray indexRay{ vg::Vec3(worldToIndex * glm::dvec4(ray.Origin, 1.0)),
+          glm::dmat3(worldToIndex) * ray.Direction };
+        const vg::Interval hit = vg::IntersectRayBox(indexRay, boxMin, boxMax, -1e300, 1e300);
+        const bool in = first[j] <= i && i <= last[j];
+        kept += in ? 1 : 0;
+        hits += hit.IsEmpty() ? 0 : 1;
+        ASSERT_TRUE(in || hit.IsEmpty()) << "camera " << c << " pixel " << i << "," << j;
+      }
+    }
+    // At most the slack (a pixel each way, a row each way, rounding to whole pixels) beyond the
+    // pixels that hit: measured up to 4-6 pixels a row on these cameras.
+    EXPECT_LE(kept, hits + 8 * height) << "camera " << c;
+  }
+  EXPECT_EQ(cameras, 24);
+
+  // A camera inside the box: no bound.
+  vg::CameraParameters inside;
+  inside.Position = vg::Vec3(20.0, 15.0, 12.0);
+  inside.FocalPoint = vg::Vec3(20.0, 15.0, 40.0);
+  inside.ViewUp = vg::Vec3(0, 1, 0);
+  std::vector<int> first{ 1 }, last{ 2 };
+  EXPECT_FALSE(vg::BoxRowSpans(vg::RayGenerator::FromCamera(inside, 40, 30), glm::dmat4(1.0),
+    vg::Vec3(0.0), vg::Vec3(40.0, 30.0, 25.0), first, last));
+  EXPECT_TRUE(first.empty() && last.empty());
+}

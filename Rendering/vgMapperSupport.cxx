@@ -28,6 +28,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <sstream>
 #include <type_traits>
@@ -171,9 +172,10 @@ void RenderInViewport(vtkObject* mapper, vtkRayCastImageDisplayHelper* helper, v
   const std::function<bool(const int size[2], const int origin[2], float* rgba)>& render,
   double& seconds)
 {
+  int drawn[4];
   RenderBytesInViewport(
     mapper, helper, ren, vol, display,
-    [&](const int size[2], const int origin[2], unsigned char* rgba8)
+    [&](const int size[2], const int origin[2], unsigned char* rgba8, int* /*drawn: whole*/)
     {
       const std::size_t values = 4 * static_cast<std::size_t>(size[0]) * size[1];
       image.assign(values, 0.0f);
@@ -187,14 +189,17 @@ void RenderInViewport(vtkObject* mapper, vtkRayCastImageDisplayHelper* helper, v
       }
       return true;
     },
-    seconds);
+    seconds, drawn);
 }
 
 void RenderBytesInViewport(vtkObject* mapper, vtkRayCastImageDisplayHelper* helper,
   vtkRenderer* ren, vtkVolume* vol, std::vector<unsigned char>& display,
-  const std::function<bool(const int size[2], const int origin[2], unsigned char* rgba8)>& render,
-  double& seconds)
+  const std::function<bool(
+    const int size[2], const int origin[2], unsigned char* rgba8, int drawn[4])>& render,
+  double& seconds, int drawn[4])
 {
+  drawn[0] = drawn[1] = 0;
+  drawn[2] = drawn[3] = -1; // nothing drawn unless a frame succeeds
   if (!helper)
   {
     vtkErrorWithObjectMacro(mapper,
@@ -209,14 +214,20 @@ void RenderBytesInViewport(vtkObject* mapper, vtkRayCastImageDisplayHelper* help
     return;
   }
   display.resize(4 * static_cast<std::size_t>(size[0]) * size[1]);
+  int rectangle[4] = { 0, 0, size[0] - 1, size[1] - 1 };
   vtkNew<vtkTimerLog> timer;
   timer->StartTimer();
-  const bool ok = render(size, origin, display.data());
+  const bool ok = render(size, origin, display.data(), rectangle);
   timer->StopTimer();
   seconds = timer->GetElapsedTime();
   if (ok)
   {
-    DrawDisplay(helper, ren, vol, size, display);
+    // Within the viewport, whatever the renderer reported.
+    drawn[0] = std::max(rectangle[0], 0);
+    drawn[1] = std::max(rectangle[1], 0);
+    drawn[2] = std::min(rectangle[2], size[0] - 1);
+    drawn[3] = std::min(rectangle[3], size[1] - 1);
+    DrawDisplay(helper, ren, vol, size, display, drawn);
   }
 }
 
@@ -239,11 +250,28 @@ std::vector<glm::dvec4> ClipPlanes(vtkPlaneCollection* planes)
 }
 
 void DrawDisplay(vtkRayCastImageDisplayHelper* helper, vtkRenderer* ren, vtkVolume* vol,
-  const int size[2], std::vector<unsigned char>& display)
+  const int size[2], std::vector<unsigned char>& display, const int drawn[4])
 {
-  int inUse[2] = { size[0], size[1] };
-  int imageSize[2] = { size[0], size[1] };
-  int imageOrigin[2] = { 0, 0 };
+  const int width = drawn[2] - drawn[0] + 1, height = drawn[3] - drawn[1] + 1;
+  if (width <= 0 || height <= 0 || display.size() < 4 * static_cast<std::size_t>(size[0]) * size[1])
+  {
+    return; // every pixel transparent: blending them would change nothing
+  }
+  if (width < size[0] || height < size[1])
+  {
+    // The rectangle's rows, packed to the front. Row j moves to an address at or before its
+    // own and after every earlier row's, so the moves never overwrite a row still to move.
+    for (int j = 0; j < height; ++j)
+    {
+      std::memmove(display.data() + 4 * static_cast<std::size_t>(j) * width,
+        display.data() + 4 * (static_cast<std::size_t>(drawn[1] + j) * size[0] + drawn[0]),
+        4 * static_cast<std::size_t>(width));
+    }
+  }
+  int inUse[2] = { width, height };
+  int imageSize[2] = { width, height };
+  int viewport[2] = { size[0], size[1] };
+  int imageOrigin[2] = { drawn[0], drawn[1] };
   // Draw the image at the depth of the volume's nearest bounding-box corner: the mappers stop
   // at opaque geometry themselves, so the image must pass the depth test wherever that geometry
   // lies inside or behind the volume (the helper's default, the volume's centre, would hide
@@ -264,7 +292,7 @@ void DrawDisplay(vtkRayCastImageDisplayHelper* helper, vtkRenderer* ren, vtkVolu
   }
   const float requestedDepth = static_cast<float>(std::min(std::max(nearest, 1e-6), 1.0));
   helper->RenderTexture(
-    vol, ren, imageSize, imageSize, inUse, imageOrigin, requestedDepth, display.data());
+    vol, ren, imageSize, viewport, inUse, imageOrigin, requestedDepth, display.data());
 }
 
 std::vector<vg::ShadingLight> CollectLights(vtkRenderer* ren, vtkCamera* camera)

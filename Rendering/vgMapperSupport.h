@@ -77,12 +77,16 @@ void RenderInViewport(vtkObject* mapper, vtkRayCastImageDisplayHelper* helper, v
 
 /**
  * RenderInViewport for a renderer that writes the 8-bit display bytes itself (every pixel, with
- * ToDisplayByte): no float image is kept or converted.
+ * ToDisplayByte): no float image is kept or converted. render may narrow `drawn` (the viewport
+ * pixels x0, y0, x1, y1, preset to the whole viewport) to a rectangle outside which it promises
+ * every pixel transparent: only that rectangle is drawn (DrawDisplay), and nothing when it is
+ * empty (x0 > x1 or y0 > y1). `drawn` is left as drawn, empty after a failed frame.
  */
 void RenderBytesInViewport(vtkObject* mapper, vtkRayCastImageDisplayHelper* helper,
   vtkRenderer* ren, vtkVolume* vol, std::vector<unsigned char>& display,
-  const std::function<bool(const int size[2], const int origin[2], unsigned char* rgba8)>& render,
-  double& seconds);
+  const std::function<bool(
+    const int size[2], const int origin[2], unsigned char* rgba8, int drawn[4])>& render,
+  double& seconds, int drawn[4]);
 
 /// A premultiplied channel in [0, 1] (clamped) as the display's 8 bits, rounded to nearest.
 inline unsigned char ToDisplayByte(float v)
@@ -98,10 +102,15 @@ std::vector<glm::dvec4> ClipPlanes(vtkPlaneCollection* planes);
 /**
  * Draws premultiplied 8-bit RGBA display bytes of size[0] x size[1] over the renderer's
  * viewport through the display helper, at the depth of the volume's nearest bounding-box corner
- * (so that opaque geometry inside or behind the volume does not hide it).
+ * (so that opaque geometry inside or behind the volume does not hide it). Only the rectangle
+ * `drawn` (x0, y0, x1, y1; every pixel outside it transparent, so blending it would change
+ * nothing) is uploaded and drawn: its rows are packed to the front of `display` first. An
+ * empty rectangle draws nothing. The helper resamples its image by (n - 1)/n about the drawn
+ * rectangle's centre (its texture coordinates run from the first to the last texel centre),
+ * as it does vtkFixedPointVolumeRayCastMapper's image, which covers the volume's projection.
  */
 void DrawDisplay(vtkRayCastImageDisplayHelper* helper, vtkRenderer* ren, vtkVolume* vol,
-  const int size[2], std::vector<unsigned char>& display);
+  const int size[2], std::vector<unsigned char>& display, const int drawn[4]);
 
 /**
  * The renderer's switched-on lights as directional lights in world space, colours times

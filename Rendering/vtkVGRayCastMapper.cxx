@@ -320,7 +320,8 @@ vtkVGRayCastMapper::~vtkVGRayCastMapper()
 
 //------------------------------------------------------------------------------
 bool vtkVGRayCastMapper::CastRays(vtkRenderer* ren, vtkVolume* vol, int width, int height,
-  double aspect, float* rgba, float* depth, const float* depthLimit, unsigned char* display)
+  double aspect, float* rgba, float* depth, const float* depthLimit, unsigned char* display,
+  int* drawn)
 {
   vtkImageData* input = nullptr;
   vtkDataArray* scalars = nullptr;
@@ -590,8 +591,26 @@ bool vtkVGRayCastMapper::CastRays(vtkRenderer* ren, vtkVolume* vol, int width, i
 
   // The rows' pixels whose rays can meet the box at all (every mode; none when a box corner
   // lies behind the eye, e.g. a camera inside the volume).
-  vg::BoxRowSpans(frame.Rays, indexToWorldG, frame.Geometry.BoxMin, frame.Geometry.BoxMax,
-    frame.RowFirst, frame.RowLast);
+  if (vg::BoxRowSpans(frame.Rays, indexToWorldG, frame.Geometry.BoxMin, frame.Geometry.BoxMax,
+        frame.RowFirst, frame.RowLast) &&
+    drawn)
+  {
+    // Their bounding rectangle: every pixel outside it is transparent.
+    drawn[0] = width;
+    drawn[1] = height;
+    drawn[2] = drawn[3] = -1;
+    for (int j = 0; j < height; ++j)
+    {
+      const std::size_t row = static_cast<std::size_t>(j);
+      if (frame.RowFirst[row] <= frame.RowLast[row])
+      {
+        drawn[0] = std::min(drawn[0], frame.RowFirst[row]);
+        drawn[2] = std::max(drawn[2], frame.RowLast[row]);
+        drawn[1] = std::min(drawn[1], j);
+        drawn[3] = std::max(drawn[3], j);
+      }
+    }
+  }
 
   std::atomic<vtkIdType> samples{ 0 };
   if (rgbaInput)
@@ -681,7 +700,7 @@ void vtkVGRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   // The tiles write the display bytes directly: the window path keeps no float image.
   vgmapper::RenderBytesInViewport(
     this, this->ImageDisplayHelper, ren, vol, in.Display,
-    [&](const int size[2], const int origin[2], unsigned char* rgba8)
+    [&](const int size[2], const int origin[2], unsigned char* rgba8, int drawn[4])
     {
       // Opaque geometry is drawn before volumes: its depth buffer stops the rays (intermixing).
       in.DepthBuffer.resize(static_cast<std::size_t>(size[0]) * size[1]);
@@ -693,9 +712,9 @@ void vtkVGRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
         depthLimit = in.DepthBuffer.data();
       }
       return this->CastRays(ren, vol, size[0], size[1], ren->GetTiledAspectRatio(), nullptr,
-        nullptr, depthLimit, rgba8);
+        nullptr, depthLimit, rgba8, drawn);
     },
-    this->LastRenderTimeInSeconds);
+    this->LastRenderTimeInSeconds, this->LastDisplayRectangle);
 }
 
 //------------------------------------------------------------------------------
@@ -725,4 +744,7 @@ void vtkVGRayCastMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "LastRenderTimeInSeconds: " << this->LastRenderTimeInSeconds << "\n";
   os << indent << "LastSampleCount: " << this->LastSampleCount << "\n";
+  os << indent << "LastDisplayRectangle: " << this->LastDisplayRectangle[0] << " "
+     << this->LastDisplayRectangle[1] << " " << this->LastDisplayRectangle[2] << " "
+     << this->LastDisplayRectangle[3] << "\n";
 }

@@ -212,6 +212,16 @@ public:
   vtkGetMacro(LastSampleCount, vtkIdType);
   ///@}
 
+  /**
+   * The viewport pixels (x0, y0, x1, y1) that the last Render() drew: the projection of the
+   * volume's (cropped) box, outside which no ray can meet the volume, so every pixel there is
+   * transparent and is neither cast nor uploaded. Empty (x0 > x1) when nothing was drawn, the
+   * whole viewport when the box has no bound projection (a box corner behind the eye). VTK's
+   * display helper resamples what it draws by (n - 1)/n about this rectangle's centre, as it
+   * does vtkFixedPointVolumeRayCastMapper's image, which also covers the volume's projection.
+   */
+  vtkGetVector4Macro(LastDisplayRectangle, int);
+
 protected:
   vtkVGRayCastMapper();
   ~vtkVGRayCastMapper() override;
@@ -226,6 +236,7 @@ protected:
   bool ClassifyBeforeInterpolation = false;
   double LastRenderTimeInSeconds = 0.0;
   vtkIdType LastSampleCount = 0;
+  int LastDisplayRectangle[4] = { 0, 0, -1, -1 };
 
   vtkRayCastImageDisplayHelper* ImageDisplayHelper = nullptr;
 
@@ -243,9 +254,10 @@ private:
   // (4 floats per pixel, already sized), or with rgba null into 8-bit display bytes (the window
   // path: no float image is kept). Returns false after reporting an error. depth (optional)
   // receives each ray's first-contribution window depth; depthLimit (optional) is the window
-  // depth of opaque geometry per pixel, where rays stop.
+  // depth of opaque geometry per pixel, where rays stop. drawn (optional) receives the pixels
+  // (x0, y0, x1, y1) outside which every pixel is transparent (BoxRowSpans' rows and columns).
   bool CastRays(vtkRenderer* ren, vtkVolume* vol, int width, int height, double aspect, float* rgba,
-    float* depth, const float* depthLimit, unsigned char* display = nullptr);
+    float* depth, const float* depthLimit, unsigned char* display = nullptr, int* drawn = nullptr);
 };
 
 #endif

@@ -8,12 +8,16 @@
 // The bound. The two mappers differ by design: VTK's samples on its own lattice with 15-bit
 // fixed-point colour and opacity and its own opacity-correction tables; ours samples each step
 // at its midpoint in double precision. Both window images pass through the same
-// vtkRayCastImageDisplayHelper, so they are compared as displayed. Measured on this scene
-// (Marschner–Lobb 41³, trilinear, sample distance 0.02 world = 0.4 voxel for both, VTK's
-// auto-adjust off), per channel over the covered pixels, llvmpipe, 2026-12:
-//   orthographic: mean 0.60/255, RMS 0.97/255, max 11/255, 0.06% of pixels off by > 8/255
-//   perspective:  mean 0.66/255, RMS 1.07/255, max 13/255, 0.26% of pixels off by > 8/255
-// (before the midpoint rule, with each step sampled at its start: RMS 1.45 and 1.40). The test
+// vtkRayCastImageDisplayHelper, so they are compared as displayed. Each draws only a rectangle
+// around the volume's projection (VTK's its in-use image, ours the box's projection with a
+// pixel or two of slack, GetLastDisplayRectangle), which the helper resamples about its own
+// centre, so the two resamplings differ by about a pixel at the rectangles' edges. Measured on
+// this scene (Marschner–Lobb 41³, trilinear, sample distance 0.02 world = 0.4 voxel for both,
+// VTK's auto-adjust off), per channel over the covered pixels, llvmpipe, 2026-12:
+//   orthographic: mean 0.57/255, RMS 0.98/255, max 14/255, 0.15% of pixels off by > 8/255
+//   perspective:  mean 0.61/255, RMS 1.08/255, max 18/255, 0.41% of pixels off by > 8/255
+// (0.60/0.97/11/0.06% and 0.66/1.07/13/0.26% when ours drew the whole viewport; before the
+// midpoint rule, with each step sampled at its start: RMS 1.45 and 1.40). The test
 // asserts mean <= 0.9/255, RMS <= 1.4/255 and < 1% of pixels off by > 8/255: about a third
 // above the measurement, for rounding differences between machines, while a real
 // disagreement in geometry or opacity (a shift of one voxel, a 20% opacity-unit error) moves
@@ -91,6 +95,13 @@ int main(int argc, char* argv[])
   volume->SetMapper(ours);
   window->Render();
   auto oursWindow = vgtest::Capture(window);
+  // It draws only the volume box's projection (every other pixel is transparent), which must
+  // lie inside the viewport here and hold every pixel the volume covers.
+  int drawn[4];
+  ours->GetLastDisplayRectangle(drawn);
+  expect(0 <= drawn[0] && drawn[0] <= drawn[2] && drawn[2] < w && 0 <= drawn[1] &&
+      drawn[1] <= drawn[3] && drawn[3] < h,
+    "Render() drew a rectangle within the viewport");
   // ... and through RenderToImage with the same camera.
   vtkNew<vtkImageData> oursFloat;
   expect(ours->RenderToImage(renderer, volume, w, h, oursFloat) == 1, "RenderToImage succeeds");
@@ -116,7 +127,8 @@ int main(int argc, char* argv[])
 
   // Render() must show exactly what RenderToImage computes, up to the display helper's known
   // resampling (AsDisplayed) and the GPU's 8-bit texture filtering: 1/255 plus rounding.
-  const vgtest::Difference display = vgtest::Compare(oursWindow, vgtest::AsDisplayed(oursImage));
+  const vgtest::Difference display =
+    vgtest::Compare(oursWindow, vgtest::AsDisplayed(oursImage, drawn));
   std::cout << "window vs RenderToImage as displayed: mean " << display.Mean << " rms "
             << display.RMS << " max " << display.Max << " (/255) over " << display.Covered
             << " pixels\n";

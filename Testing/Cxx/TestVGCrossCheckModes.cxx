@@ -63,18 +63,18 @@ struct Bound
 // by necessity; the iso-surface's position and shading are pinned exactly by
 // TestVGRayCastMapperIsosurface.
 const std::map<std::string, Bound> kBounds = {
-  { "mip.ortho", { 0.9, 2.7, 0.016 } },       // 0.66 / 2.04 / 1.22
-  { "mip.persp", { 1.0, 3.3, 0.017 } },       // 0.76 / 2.54 / 1.30
-  { "minip.ortho", { 1.6, 4.0, 0.036 } },     // 1.17 / 3.06 / 2.74
-  { "minip.persp", { 1.8, 5.4, 0.048 } },     // 1.35 / 4.11 / 3.68
-  { "shaded.ortho", { 27, 32, 0.9 } },        // 20.7 / 24.8 / 82.0 (no ambient in VTK's)
-  { "shaded.persp", { 27, 32, 0.9 } },        // 20.4 / 24.4 / 81.0
-  { "shadedgpu.ortho", { 8.0, 10.0, 0.45 } }, // 5.97 / 7.82 / 34.4
-  { "shadedgpu.persp", { 7.0, 9.0, 0.35 } },  // 5.13 / 6.87 / 26.7
-  { "iso.ortho", { 32, 47, 0.95 } },          // 24.0 / 35.9 / 72.8
-  { "iso.persp", { 30, 44, 0.95 } },          // 22.3 / 33.4 / 71.8
-  { "average.ortho", { 0.22, 0.58, 0.002 } }, // 0.16 / 0.43 / 0
-  { "average.persp", { 0.19, 0.52, 0.002 } }, // 0.14 / 0.39 / 0
+  { "mip.ortho", { 0.9, 2.7, 0.016 } },        // 0.63 / 2.08 / 0.88
+  { "mip.persp", { 1.0, 3.3, 0.017 } },        // 0.74 / 2.70 / 1.19
+  { "minip.ortho", { 1.6, 4.0, 0.036 } },      // 1.14 / 3.14 / 1.96
+  { "minip.persp", { 1.8, 5.4, 0.048 } },      // 1.40 / 4.44 / 3.36
+  { "shaded.ortho", { 27, 32, 0.9 } },         // 20.7 / 24.8 / 82.0 (no ambient in VTK's)
+  { "shaded.persp", { 27, 32, 0.9 } },         // 20.4 / 24.4 / 81.0
+  { "shadedgpu.ortho", { 8.0, 10.0, 0.45 } },  // 5.97 / 7.82 / 34.4
+  { "shadedgpu.persp", { 7.0, 9.0, 0.35 } },   // 5.13 / 6.87 / 26.7
+  { "iso.ortho", { 32, 47, 0.95 } },           // 24.0 / 35.9 / 72.8
+  { "iso.persp", { 30, 44, 0.95 } },           // 22.3 / 33.4 / 71.8
+  { "average.ortho", { 0.22, 0.58, 0.002 } },  // 0.16 / 0.43 / 0
+  { "average.persp", { 0.19, 0.52, 0.002 } },  // 0.14 / 0.39 / 0
   { "additive.ortho", { 1.35, 1.85, 0.001 } }, // 1.01 / 1.39 / 0 (max 5/255, about 0.7%)
   { "additive.persp", { 1.3, 1.75, 0.001 } },  // 0.96 / 1.31 / 0 (max 5/255)
 };

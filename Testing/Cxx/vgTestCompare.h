@@ -66,12 +66,14 @@ inline Difference Compare(vtkImageData* a, vtkImageData* b)
   return d;
 }
 
-// What vtkRayCastImageDisplayHelper shows of an N x M image drawn over a viewport of the same
-// size: its quad spans the viewport while its texture coordinates run from the first to the
-// last texel centre, so window pixel p samples texel position (p + 0.5)(N - 1)/N (a scale of
-// (N-1)/N about the centre: no shift in the middle, half a pixel at the borders), linearly
-// filtered. vtkFixedPointVolumeRayCastMapper's images go through the same helper.
-inline vtkSmartPointer<vtkImageData> AsDisplayed(vtkImageData* rgb8)
+// What vtkRayCastImageDisplayHelper shows of an image when it draws the rectangle `drawn`
+// (x0, y0, x1, y1; the whole image when null) of N x M pixels: its quad spans the rectangle
+// while its texture coordinates run from the first to the last texel centre, so the
+// rectangle's pixel p samples its texel position (p + 0.5)(N - 1)/N (a scale of (N-1)/N about
+// the rectangle's centre: no shift in the middle, half a pixel at the borders), linearly
+// filtered; pixels outside it keep their (transparent) values. vtkFixedPointVolumeRayCastMapper's
+// images go through the same helper, over the volume's projected bounds.
+inline vtkSmartPointer<vtkImageData> AsDisplayed(vtkImageData* rgb8, const int* drawn = nullptr)
 {
   int dims[3];
   rgb8->GetDimensions(dims);
@@ -80,25 +82,30 @@ inline vtkSmartPointer<vtkImageData> AsDisplayed(vtkImageData* rgb8)
   vtkUnsignedCharArray* in = vtkUnsignedCharArray::SafeDownCast(rgb8->GetPointData()->GetScalars());
   vtkUnsignedCharArray* o = vtkUnsignedCharArray::SafeDownCast(out->GetPointData()->GetScalars());
   const int nc = in->GetNumberOfComponents();
-  for (int j = 0; j < dims[1]; ++j)
+  const int r0 = drawn ? drawn[0] : 0, r1 = drawn ? drawn[1] : 0;
+  const int n[2] = { drawn ? drawn[2] - drawn[0] + 1 : dims[0],
+    drawn ? drawn[3] - drawn[1] + 1 : dims[1] };
+  for (int j = 0; j < n[1]; ++j)
   {
-    const double sy = (j + 0.5) * (dims[1] - 1) / dims[1];
-    const int y0 = std::min(static_cast<int>(sy), dims[1] - 2);
-    const double wy = sy - y0;
-    for (int i = 0; i < dims[0]; ++i)
+    const double sy = (j + 0.5) * (n[1] - 1) / n[1];
+    const int y0 = std::max(std::min(static_cast<int>(sy), n[1] - 2), 0);
+    const double wy = n[1] > 1 ? sy - y0 : 0.0;
+    for (int i = 0; i < n[0]; ++i)
     {
-      const double sx = (i + 0.5) * (dims[0] - 1) / dims[0];
-      const int x0 = std::min(static_cast<int>(sx), dims[0] - 2);
-      const double wx = sx - x0;
+      const double sx = (i + 0.5) * (n[0] - 1) / n[0];
+      const int x0 = std::max(std::min(static_cast<int>(sx), n[0] - 2), 0);
+      const double wx = n[0] > 1 ? sx - x0 : 0.0;
       for (int c = 0; c < nc; ++c)
       {
         auto at = [&](int x, int y)
         {
-          return double(in->GetValue(nc * (x + dims[0] * y) + c));
+          x = std::min(x, n[0] - 1);
+          y = std::min(y, n[1] - 1);
+          return double(in->GetValue(nc * ((x + r0) + dims[0] * (y + r1)) + c));
         };
         const double v = (1 - wy) * ((1 - wx) * at(x0, y0) + wx * at(x0 + 1, y0)) +
           wy * ((1 - wx) * at(x0, y0 + 1) + wx * at(x0 + 1, y0 + 1));
-        o->SetValue(nc * (i + dims[0] * j) + c, static_cast<unsigned char>(v + 0.5));
+        o->SetValue(nc * ((i + r0) + dims[0] * (j + r1)) + c, static_cast<unsigned char>(v + 0.5));
       }
     }
   }

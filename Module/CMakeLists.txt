@@ -8,7 +8,6 @@ add_library(vg_core STATIC
   vgCompositing.h
   vgImageMetrics.cxx
   vgImageMetrics.h
-  vgRayBox.cxx
   vgRayBox.h
   vgRayGeneration.cxx
   vgRayGeneration.h

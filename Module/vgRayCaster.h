@@ -890,16 +890,20 @@ private:
   }
 
   /**
-   * Front-to-back compositing of the full steps [k0, k1) with space leaping but without a block
-   * walk. From a sample whose position lies in a non-empty block it composites (CompositeDirect
-   * with StopAtEmpty, or CompositeUntilEmpty on the general path) up to the first sample whose
-   * cell lies in an empty block at empty distance 2 or more. From a sample whose position lies
-   * in an empty block at empty distance d it skips every sample before the ray leaves the cube
-   * of blocks within d - 1 of it (all empty; just the block itself for d <= 1).
-   * Only samples that contribute nothing are skipped (a skipped sample's position or cell is in
-   * an empty block, and the blocks overlap by the interpolation support), so the pixels are
-   * those of the plain path bit for bit. Returns true when the pixel reached the termination
-   * threshold.
+   * Front-to-back compositing of the full steps [k0, k1) with space leaping. From a sample
+   * whose position lies in a non-empty block it composites (CompositeDirect with StopAtEmpty, or
+   * CompositeUntilEmpty on the general path) up to the first sample whose cell lies in an empty
+   * block at empty distance 2 or more. From a sample whose position lies in an empty block at
+   * empty distance d >= 3 it skips every sample before the ray leaves the cube of blocks within
+   * d - 1 of it (all empty). Near the data (d = 1 or 2, where those cubes are one block or 3³)
+   * it walks the block grid instead, by a DDA, while the blocks are empty and at distance 1 or
+   * 2, and skips every sample before the ray enters the first other block: one DDA step per
+   * block instead of the chain from sample index to block and back per jump (measured on ch2
+   * at 2 voxels per step: 3.3 of a ray's 3.4 jumps came before its first non-empty block; the
+   * walk takes 8-9 % off skin, 5 % off bone, one core). Only samples that contribute nothing are
+   * skipped (a skipped sample's position or cell is in an empty block, and the blocks overlap by
+   * the interpolation support), so the pixels are those of the plain path bit for bit. Returns true
+   * when the pixel reached the termination threshold.
    */
   bool CompositeLeaping(const RaySegment& s, std::int64_t k0, std::int64_t k1,
     AccumulatedRGBA& pixel, double threshold, std::int64_t& samples, RayScratch& scratch) const
@@ -919,6 +923,14 @@ private:
     }
     const double near = s.Lattice.Near, step = s.Lattice.Step, offset = s.Lattice.Offset;
     const double perStep = this->PerStep; // only rounds ranges; samples stay on Start(k)
+    const double far = s.Inside.Far;
+    std::int64_t stepOf[3];
+    double deltaOf[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      stepOf[a] = d[a] > 0 ? 1 : -1;
+      deltaOf[a] = size * std::abs(inverse[a]);
+    }
     std::int64_t k = k0;
     while (k < k1)
     {
@@ -942,16 +954,58 @@ private:
         continue;
       }
       const int distance = blocks.GetEmptyDistance(id);
-      const double r = distance >= 2 ? static_cast<double>(distance - 1) : 0.0;
-      // Where the ray leaves the cube of blocks within r of b: the nearest face crossing ahead.
       double tExit = std::numeric_limits<double>::infinity();
-      for (int a = 0; a < 3; ++a)
+      if (distance >= 3)
       {
-        if (d[a] != 0)
+        const double r = distance >= 2 ? static_cast<double>(distance - 1) : 0.0;
+        // Where the ray leaves the cube of blocks within r of b: the nearest face crossing
+        // ahead.
+        for (int a = 0; a < 3; ++a)
         {
-          const double face = (static_cast<double>(b[a]) + ahead[a] + (d[a] > 0 ? r : -r)) * size;
-          const double ta = (face - o[a]) * inverse[a];
-          tExit = ta < tExit ? ta : tExit;
+          if (d[a] != 0)
+          {
+            const double face = (static_cast<double>(b[a]) + ahead[a] + (d[a] > 0 ? r : -r)) * size;
+            const double ta = (face - o[a]) * inverse[a];
+            tExit = ta < tExit ? ta : tExit;
+          }
+        }
+      }
+      else
+      {
+        // Near the data (empty distance 1 or 2) the cubes are single blocks or 3³: walk the
+        // block grid instead, block by block, while the blocks are empty and near, and go on
+        // from where the ray enters the first that is not (every sample passed over lies in
+        // an empty block, as with the jumps).
+        const std::int64_t* dims = blocks.GetDims();
+        double tb[3];
+        for (int a = 0; a < 3; ++a)
+        {
+          tb[a] = d[a] != 0 ? ((static_cast<double>(b[a]) + ahead[a]) * size - o[a]) * inverse[a]
+                            : std::numeric_limits<double>::infinity();
+        }
+        std::int64_t bx = b[0], by = b[1], bz = b[2];
+        for (;;)
+        {
+          const bool stepX = tb[0] <= tb[1] && tb[0] <= tb[2];
+          const bool stepY = !stepX && tb[1] <= tb[2];
+          const int axis = stepX ? 0 : (stepY ? 1 : 2);
+          tExit = tb[axis];
+          bx += stepX ? stepOf[0] : 0;
+          by += stepY ? stepOf[1] : 0;
+          bz += (!stepX && !stepY) ? stepOf[2] : 0;
+          tb[axis] += deltaOf[axis];
+          if ((static_cast<std::uint64_t>(bx) >= static_cast<std::uint64_t>(dims[0])) |
+              (static_cast<std::uint64_t>(by) >= static_cast<std::uint64_t>(dims[1])) |
+              (static_cast<std::uint64_t>(bz) >= static_cast<std::uint64_t>(dims[2])) ||
+            !(tExit < far))
+          {
+            break; // out of the grid or past the segment
+          }
+          const std::int64_t next = blocks.Id(bx, by, bz);
+          if (!blocks.IsEmpty(next) || blocks.GetEmptyDistance(next) >= 3)
+          {
+            break;
+          }
         }
       }
       // First full step whose sample lies at or beyond tExit, and at least the next one.

@@ -957,7 +957,7 @@ private:
       double tExit = std::numeric_limits<double>::infinity();
       if (distance >= 3)
       {
-        const double r = distance >= 2 ? static_cast<double>(distance - 1) : 0.0;
+        const double r = static_cast<double>(distance - 1);
         // Where the ray leaves the cube of blocks within r of b: the nearest face crossing
         // ahead.
         for (int a = 0; a < 3; ++a)

@@ -39,6 +39,10 @@ if (VG_ENABLE_PLUGIN AND VG_PLUGIN_FILE)
       BASELINE "VGPluginVolume.png"
       ARGS "${VG_PLUGIN_FILE}" "${VG_HEAD_VOLUME}" "${VG_AAL_LABEL_MAP}")
     set_property(TEST VG.Python.PluginPipeline APPEND PROPERTY LABELS plugin)
+    # The pvbatch tests now and then abort under ctest -j2 (SIGABRT at window creation; never
+    # reproduced alone). They take one lock, so no two of them run at once: whether that is the
+    # cause is not established.
+    set_property(TEST VG.Python.PluginPipeline PROPERTY RESOURCE_LOCK vg_pvbatch)
 
     # Examples/Python/: ParaView-style pipeline scripts (reader -> filter -> representation ->
     # screenshot), each run by pvbatch; the script checks its screenshot shows data. The plugin
@@ -54,6 +58,7 @@ if (VG_ENABLE_PLUGIN AND VG_PLUGIN_FILE)
       set_tests_properties(VG.Example.${script} PROPERTIES
         LABELS "python;render;plugin;example"
         ENVIRONMENT "VG_PLUGIN=${VG_PLUGIN_FILE}"
+        RESOURCE_LOCK vg_pvbatch
         TIMEOUT 600)
     endforeach ()
   else ()

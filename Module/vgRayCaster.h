@@ -975,7 +975,11 @@ private:
         // Near the data (empty distance 1 or 2) the cubes are single blocks or 3³: walk the
         // block grid instead, block by block, while the blocks are empty and near, and go on
         // from where the ray enters the first that is not (every sample passed over lies in
-        // an empty block, as with the jumps).
+        // an empty block, as with the jumps). Written out rather than through BlockWalker, as
+        // ExactExtremum's block walk is: the walker's construction per ray and Restart per run
+        // (six divisions) and its branching Advance took the whole gain back (ch2 skin, one
+        // core, 2 voxels per step: 36 ms with this walk, 39.5 ms with BlockWalker, 39.8 ms
+        // with the jumps alone).
         const std::int64_t* dims = blocks.GetDims();
         double tb[3];
         for (int a = 0; a < 3; ++a)

@@ -131,6 +131,7 @@ struct TileCaster
     const int height = f.Rays.GetHeight();
     std::int64_t samples = 0;
     vg::RayScratch scratch;
+    const bool spans = !f.RowFirst.empty(); // vg::BoxRowSpans gave a bound
     for (vtkIdType tile = firstTile; tile < endTile; ++tile)
     {
       const int x0 = static_cast<int>(tile % this->TilesX) * TileSize;
@@ -166,7 +167,6 @@ struct TileCaster
         scratch.Seed[0] = none;
         // Columns whose rays can meet the box; the others are what Cast returns for a ray
         // that misses (transparent, no contributing sample, so no seed for their neighbours).
-        const bool spans = !f.RowFirst.empty();
         const int inFirst = spans ? f.RowFirst[static_cast<std::size_t>(j)] : 0;
         const int inLast = spans ? f.RowLast[static_cast<std::size_t>(j)] : width - 1;
         for (int i = x0; i < std::min(x0 + TileSize, width); ++i)

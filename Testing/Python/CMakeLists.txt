@@ -40,8 +40,9 @@ if (VG_ENABLE_PLUGIN AND VG_PLUGIN_FILE)
       ARGS "${VG_PLUGIN_FILE}" "${VG_HEAD_VOLUME}" "${VG_AAL_LABEL_MAP}")
     set_property(TEST VG.Python.PluginPipeline APPEND PROPERTY LABELS plugin)
     # The pvbatch tests now and then abort under ctest -j2 (SIGABRT at window creation; never
-    # reproduced alone). They take one lock, so no two of them run at once: whether that is the
-    # cause is not established.
+    # reproduced alone). They take one lock, so no two of them run at once. That is not the
+    # whole cause: a C++ cross-check test (VG.CrossCheck.average.ortho) aborted the same way once
+    # beside them; the abort is an X/GL failure at window creation under parallel load.
     set_property(TEST VG.Python.PluginPipeline PROPERTY RESOURCE_LOCK vg_pvbatch)
 
     # Examples/Python/: ParaView-style pipeline scripts (reader -> filter -> representation ->

@@ -261,12 +261,13 @@ struct RayScratch
   /// minimum intensity: the extreme sample), NaN if none.
   double HitT = std::numeric_limits<double>::quiet_NaN();
   /**
-   * Before Cast, for the exact extreme (ExactExtremum): world points where nearby rays found
-   * their extremes (NaN: none), typically the neighbouring pixels'. The field is evaluated
-   * where this ray passes closest to each; those values are attained on this ray, so its
-   * extreme is at least the best of them, and the blocks and cells that cannot reach that bar
-   * are passed over from the first one. The bar is not a candidate: the extreme and its
-   * position are those found without seeds, bit for bit.
+   * Before Cast, for maximum / minimum intensity (trilinear, uncropped): world points where
+   * nearby rays found their extremes (NaN: none), typically the neighbouring pixels'. The
+   * field is evaluated where this ray passes closest to each (the exact extreme), or at the
+   * ray's sample nearest to that point (the sampled one, with blocks); those values are
+   * attained on this ray, so its extreme is at least the best of them, and the blocks and
+   * cells that cannot reach that bar are passed over from the first one. The bar is not a
+   * candidate: the extreme and its position are those found without seeds, bit for bit.
    */
   Vec3 Seed[2]{ Vec3(std::numeric_limits<double>::quiet_NaN()),
     Vec3(std::numeric_limits<double>::quiet_NaN()) };
@@ -286,6 +287,9 @@ public:
     , NeedsGradient(settings.Shading.Enabled || settings.GradientOpacity.Enabled)
     , PreClassify(settings.ClassifyBeforeInterpolation && settings.Linear)
     , DirectComposite(settings.Linear && !this->PreClassify && !geometry.CropRegions)
+    , SeededExtremum((settings.Mode == BlendMode::MaximumIntensity ||
+                       settings.Mode == BlendMode::MinimumIntensity) &&
+        settings.Linear && !geometry.CropRegions)
   {
     const double span = settings.ScalarRange[1] - settings.ScalarRange[0];
     this->NormalisedScale = span > 0 ? 1.0 / span : 0.0;
@@ -336,7 +340,7 @@ public:
     {
       segment.SeedT[q] = std::numeric_limits<double>::quiet_NaN();
       const double dd = glm::dot(worldRay.Direction, worldRay.Direction);
-      if (this->Settings.ExactExtremum && std::isfinite(scratch.Seed[q].x) && dd > 0)
+      if (this->SeededExtremum && std::isfinite(scratch.Seed[q].x) && dd > 0)
       {
         // The ray parameter of the point of the ray closest to the seed.
         segment.SeedT[q] = glm::dot(scratch.Seed[q] - worldRay.Origin, worldRay.Direction) / dd;
@@ -359,10 +363,17 @@ public:
       case BlendMode::MinimumIntensity:
       {
         const bool maximum = this->Settings.Mode == BlendMode::MaximumIntensity;
-        return this->Settings.ExactExtremum && this->Settings.Linear && !this->Geometry.CropRegions
-          ? (maximum ? this->ExactExtremum<true>(segment, samples, scratch)
-                     : this->ExactExtremum<false>(segment, samples, scratch))
-          : this->Extremum(segment, samples, maximum, scratch);
+        if (this->SeededExtremum && this->Settings.ExactExtremum)
+        {
+          return maximum ? this->ExactExtremum<true>(segment, samples, scratch)
+                         : this->ExactExtremum<false>(segment, samples, scratch);
+        }
+        if (this->SeededExtremum && this->Blocks)
+        {
+          return maximum ? this->SampledExtremum<true>(segment, samples, scratch)
+                         : this->SampledExtremum<false>(segment, samples, scratch);
+        }
+        return this->Extremum(segment, samples, maximum, scratch);
       }
       case BlendMode::AverageIntensity:
         return this->Average(segment, samples);
@@ -1113,6 +1124,245 @@ private:
   }
 
   /**
+   * Maximum (or minimum) intensity over the samples, trilinear and uncropped, with blocks: the
+   * sample Extremum finds (the same value and position, bit for bit), found with far less work.
+   * Samples are visited in order from their index (position o + Start(k) d, as Extremum
+   * computes it; the lattice's offset is 0 here); a sample counts only if its value is finite
+   * and beats the running extreme (ties: the first wins). Three levels pass over what cannot
+   * beat it or reach the seeds' bar (RayScratch::Seed: the value of the ray's own sample nearest
+   * to where a neighbouring ray found its extreme, so the extreme is at least that):
+   * - blocks, by a DDA over the block grid (WalkBlocksWhile) while the block's range (GetMax,
+   *   which covers a voxel beyond the block's points, so a sample rounded across a face is
+   *   still covered) cannot; the walk resumes at the first sample at or past where the ray
+   *   enters the first block that can;
+   * - bricks inside a visited block, from one byte per sample (the brick's coded bound,
+   *   decoded with the block's range, against the running prune);
+   * - cells, from their eight corners, before interpolating (a trilinear value is a convex
+   *   combination of its corners, and a non-finite corner makes the value non-finite).
+   * prune is just below the bar, so a sample that only reaches the bar is still looked at: the
+   * first sample that attains the extreme wins with or without seeds. Each cell loaded counts
+   * as a sample.
+   */
+  template <bool Maximum>
+  RGBA SampledExtremum(const RaySegment& s, std::int64_t& samples, RayScratch& scratch) const
+  {
+    constexpr bool maximum = Maximum;
+    const BlockGrid& blocks = *this->Blocks;
+    const Vec3& o = s.IndexRay.Origin;
+    const Vec3& d = s.IndexRay.Direction;
+    const SampleLattice& lattice = s.Lattice;
+    const std::int64_t n = s.Count;
+    double best =
+      maximum ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();
+    double bestT = std::numeric_limits<double>::quiet_NaN();
+    bool found = false;
+    double w[3];
+    std::int64_t cell[3];
+    double p[3];
+    // A local copy of the sampler, and a local sample count: nothing the loop stores can then
+    // alias the sampler's fields, which stay in registers.
+    const VolumeSampler<Scalar_t> volume = this->Volume;
+    std::int64_t loaded = 0;
+    // Sample k's position and cell, exactly as VolumeSampler::Trilinear finds them for
+    // Extremum's position; its weights and the cell's offset (weigh) only where it is needed.
+    auto place = [&](std::int64_t k)
+    {
+      const double t = lattice.Start(k);
+      p[0] = o.x + t * d.x;
+      p[1] = o.y + t * d.y;
+      p[2] = o.z + t * d.z;
+      volume.CellIndex(p, cell);
+    };
+    auto weigh = [&]() { return volume.CellWeights(p, cell, w); };
+    double bar = best;
+    for (double seedT : s.SeedT)
+    {
+      if (!std::isfinite(seedT))
+      {
+        continue;
+      }
+      // The sample nearest to the seed's point (any sample would do: it only sets the bar).
+      const double x = (seedT - lattice.Near) * this->PerStep;
+      std::int64_t k = 0;
+      if (x > 0)
+      {
+        k = x < static_cast<double>(n - 1) ? static_cast<std::int64_t>(x + 0.5) : n - 1;
+      }
+      double c[8];
+      place(k);
+      volume.CornersFrom(weigh(), c);
+      const double v = VolumeSampler<Scalar_t>::Interpolate(c, w);
+      if (std::isfinite(v))
+      {
+        bar = maximum ? std::max(bar, v) : std::min(bar, v);
+      }
+    }
+    double prune = JustBeyond<maximum>(bar);
+    auto cannotContribute = [&](std::int64_t id)
+    {
+      return maximum ? blocks.GetMax(id) <= prune : blocks.GetMin(id) >= prune;
+    };
+    const unsigned char* codes =
+      maximum ? blocks.GetBrickHighCodes() : blocks.GetBrickLowCodes();
+    const std::int64_t bricksX = blocks.GetBrickDims()[0];
+    const std::int64_t bricksXY = bricksX * blocks.GetBrickDims()[1];
+    const BlockSteps steps(d);
+    const double far = s.Inside.Far;
+    std::int64_t k = 0;
+    place(0);
+    for (;;)
+    {
+      // The block of the sample's cell (cell indices are at most LastCell, whose block is the
+      // grid's last).
+      std::int64_t b[3] = { cell[0] >> BlockShift, cell[1] >> BlockShift, cell[2] >> BlockShift };
+      const std::int64_t id = blocks.Id(b[0], b[1], b[2]);
+      if (cannotContribute(id))
+      {
+        const double tExit = this->WalkBlocksWhile(steps, o, b, far, cannotContribute);
+        if (!(tExit < far))
+        {
+          break; // no block ahead can contribute
+        }
+        // The first sample at or beyond tExit, and at least the next one.
+        const double x = (tExit - lattice.Near) * this->PerStep;
+        std::int64_t kEnd = x < static_cast<double>(n) ? static_cast<std::int64_t>(x) : n;
+        kEnd += (kEnd < n && static_cast<double>(kEnd) < x) ? 1 : 0;
+        k = kEnd > k ? kEnd : k + 1;
+        if (k >= n)
+        {
+          break;
+        }
+        place(k);
+        continue;
+      }
+      // The brick's decoded bound (BlockGrid::BrickRange) against the running prune, per
+      // sample: for the maximum, a code below 255 decodes to bmin + code·step, and the top code
+      // to the block's max, which is above prune here (the block was not passed over); the
+      // minimum mirrors it. A block whose codes carry nothing (step 0) skips no brick.
+      // The step is span / 255 (BlockGrid::CodeStep) up to an ulp: times a code of at most 254
+      // that moves the bound far less than the whole step by which it lies beyond the brick's
+      // true bound (BlockGrid::BrickRange).
+      const double span = blocks.GetMax(id) - blocks.GetMin(id);
+      const bool coded = span > 0 && span <= std::numeric_limits<double>::max();
+      const double codeStep = span * (1.0 / 255.0);
+      const double bbase = blocks.GetMin(id);
+      bool inBlock = true;
+      while (inBlock)
+      {
+        const std::int64_t q = (cell[0] >> BlockGrid::BrickShift) +
+          bricksX * (cell[1] >> BlockGrid::BrickShift) +
+          bricksXY * (cell[2] >> BlockGrid::BrickShift);
+        const int code = codes[q];
+        const double decoded = bbase + code * codeStep;
+        const bool brickSkip = coded &&
+          (maximum ? (code < 255 && decoded <= prune) : (code > 0 && decoded >= prune));
+        if (!brickSkip)
+        {
+          ++loaded;
+          double c[8];
+          volume.CornersFrom(weigh(), c);
+          double extreme = c[0];
+          for (int i = 1; i < 8; ++i)
+          {
+            extreme =
+              maximum ? (c[i] > extreme ? c[i] : extreme) : (c[i] < extreme ? c[i] : extreme);
+          }
+          if (maximum ? extreme > prune : extreme < prune)
+          {
+            const double v = VolumeSampler<Scalar_t>::Interpolate(c, w);
+            if (std::isfinite(v) && (maximum ? v > best : v < best))
+            {
+              best = v;
+              bestT = lattice.T(k);
+              found = true;
+              prune = maximum ? std::max(prune, v) : std::min(prune, v);
+            }
+          }
+        }
+        if (++k >= n)
+        {
+          samples += loaded;
+          return this->ExtremeColor(found, best, bestT, scratch);
+        }
+        place(k);
+        inBlock = (cell[0] >> BlockShift) == b[0] && (cell[1] >> BlockShift) == b[1] &&
+          (cell[2] >> BlockShift) == b[2];
+      }
+    }
+    samples += loaded;
+    return this->ExtremeColor(found, best, bestT, scratch);
+  }
+
+  /// Per ray, what WalkBlocksWhile steps with.
+  struct BlockSteps
+  {
+    explicit BlockSteps(const Vec3& d)
+    {
+      for (int a = 0; a < 3; ++a)
+      {
+        this->Inverse[a] = d[a] != 0 ? 1.0 / d[a] : 0.0;
+        this->Ahead[a] = d[a] > 0 ? 1.0 : 0.0;
+        this->Delta[a] = BlockGrid::BlockSize * std::abs(this->Inverse[a]);
+        this->Step[a] = d[a] > 0 ? 1 : -1;
+      }
+    }
+    double Inverse[3]; ///< 1 / d, 0 on an axis the ray does not cross
+    double Ahead[3];   ///< 1 when the ray leaves a block through its upper face (d > 0), else 0
+    double Delta[3];   ///< B / |d|: t from one face to the next on the axis
+    std::int64_t Step[3];
+  };
+
+  /**
+   * A DDA over the block grid from block b, which holds the ray's point, front to back, one
+   * block per step (the lowest axis first on ties), while passOver(id) holds for the block
+   * entered. Returns the t where the ray enters the first block for which it does not (b is
+   * then that block); a t at or beyond `far` when the ray gets there first, or the t where it
+   * leaves the grid (b then outside it). Branch-free steps in scalars; the faces are
+   * accumulated (t += B / |d|), so the t returned is within rounding of the face: it only says
+   * where the caller resumes, whose samples' positions still follow from their index.
+   */
+  template <class PassOver>
+  VG_ALWAYS_INLINE double WalkBlocksWhile(
+    const BlockSteps& w, const Vec3& o, std::int64_t b[3], double far, PassOver& passOver) const
+  {
+    constexpr double size = BlockGrid::BlockSize;
+    const std::int64_t* dims = this->Blocks->GetDims();
+    const double inf = std::numeric_limits<double>::infinity();
+    double tx = w.Inverse[0] != 0 ? ((b[0] + w.Ahead[0]) * size - o[0]) * w.Inverse[0] : inf;
+    double ty = w.Inverse[1] != 0 ? ((b[1] + w.Ahead[1]) * size - o[1]) * w.Inverse[1] : inf;
+    double tz = w.Inverse[2] != 0 ? ((b[2] + w.Ahead[2]) * size - o[2]) * w.Inverse[2] : inf;
+    const std::int64_t nx = dims[0], nxy = dims[0] * dims[1];
+    std::int64_t bx = b[0], by = b[1], bz = b[2];
+    std::int64_t id = bx + nx * by + nxy * bz;
+    double tExit;
+    for (;;)
+    {
+      const bool stepX = tx <= ty && tx <= tz;
+      const bool stepY = !stepX && ty <= tz;
+      const bool stepZ = !stepX && !stepY;
+      tExit = stepX ? tx : (stepY ? ty : tz);
+      bx += stepX ? w.Step[0] : 0;
+      by += stepY ? w.Step[1] : 0;
+      bz += stepZ ? w.Step[2] : 0;
+      id += stepX ? w.Step[0] : (stepY ? w.Step[1] * nx : w.Step[2] * nxy);
+      tx = stepX ? tx + w.Delta[0] : tx;
+      ty = stepY ? ty + w.Delta[1] : ty;
+      tz = stepZ ? tz + w.Delta[2] : tz;
+      if ((static_cast<std::uint64_t>(bx) >= static_cast<std::uint64_t>(dims[0])) |
+          (static_cast<std::uint64_t>(by) >= static_cast<std::uint64_t>(dims[1])) |
+          (static_cast<std::uint64_t>(bz) >= static_cast<std::uint64_t>(dims[2])) ||
+        !(tExit < far) || !passOver(id))
+      {
+        break;
+      }
+    }
+    b[0] = bx;
+    b[1] = by;
+    b[2] = bz;
+    return tExit;
+  }
+
+  /**
    * Maximum (or minimum) intensity, exact: the extreme of the trilinear reconstruction over the
    * ray's whole interval rather than over samples on it, so the sample distance plays no part.
    * Along a line the trilinear field is a cubic in t within each cell. The ray's cells are
@@ -1228,7 +1478,7 @@ private:
         bar = maximum ? std::max(bar, v) : std::min(bar, v);
       }
     }
-    prune = std::nextafter(bar, best); // best is still -/+infinity here
+    prune = JustBeyond<maximum>(bar);
     const BlockGrid* blocks = this->Blocks;
     const std::int64_t* stride = this->Volume.GetStride();
     std::int64_t strideStep[3], cellStep[3];
@@ -1455,6 +1705,20 @@ private:
       }
     }
     return this->ExtremeColor(found, best, bestT, scratch);
+  }
+
+  /**
+   * A value a little below v (above, for the minimum), for the extreme searches' prune: a
+   * block, brick or cell is then looked at when it only reaches the bar v. Any value beyond v
+   * would do (one further away only prunes less): v moved by 2^-50 of itself and 2^-1000, at
+   * least 4 ulps for a normal v (the libm nextafter, per ray, cost more). Infinite v stays, and
+   * a v within 2^-50 of the largest double may become infinite, which only prunes nothing.
+   */
+  template <bool Maximum>
+  VG_ALWAYS_INLINE static double JustBeyond(double v)
+  {
+    const double margin = std::abs(v) * 0x1p-50 + 0x1p-1000;
+    return Maximum ? v - margin : v + margin;
   }
 
   /// Whether all eight corners are finite (always, for integer voxels).
@@ -1898,6 +2162,9 @@ private:
   /// FrontToBack's full steps go through CompositeDirect (trilinear, post-classified,
   /// uncropped; shaded or not).
   bool DirectComposite;
+  /// Maximum / minimum intensity, trilinear and uncropped: ExactExtremum, or SampledExtremum
+  /// with blocks, each of which reads the seeds (RayScratch::Seed).
+  bool SeededExtremum;
   /// Samples per batch of CompositeDirect (8 measured 2-16 % faster than 1 on ch2).
   static constexpr int CompositeBatch = 8;
   /// log2(BlockGrid::BlockSize), for block indices of non-negative cell indices.

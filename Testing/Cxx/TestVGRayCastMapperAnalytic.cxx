@@ -408,25 +408,49 @@ int main()
       }
     }
     mapper->SetInputData(plateau);
+    // Colour and depth, bit for bit.
+    auto sameBits = [](vtkImageData* one, vtkImageData* two)
+    {
+      bool same = true;
+      for (const char* name : { static_cast<const char*>(nullptr), "Depth" })
+      {
+        vtkDataArray* a1 =
+          name ? one->GetPointData()->GetArray(name) : one->GetPointData()->GetScalars();
+        vtkDataArray* a2 =
+          name ? two->GetPointData()->GetArray(name) : two->GetPointData()->GetScalars();
+        same = same && a1 && a2 && a1->GetNumberOfValues() == a2->GetNumberOfValues();
+        for (vtkIdType v = 0; same && v < a1->GetNumberOfValues(); ++v)
+        {
+          same = a1->GetVariantValue(v) == a2->GetVariantValue(v);
+        }
+      }
+      return same;
+    };
     vtkNew<vtkImageData> oneThread, twoThreads;
     mapper->SetNumberOfThreads(1);
     mapper->RenderToImage(renderer, volume, 100, 90, oneThread);
     mapper->SetNumberOfThreads(2);
     mapper->RenderToImage(renderer, volume, 100, 90, twoThreads);
-    bool sameBits = true;
-    for (const char* name : { static_cast<const char*>(nullptr), "Depth" })
-    {
-      vtkDataArray* a1 =
-        name ? oneThread->GetPointData()->GetArray(name) : oneThread->GetPointData()->GetScalars();
-      vtkDataArray* a2 = name ? twoThreads->GetPointData()->GetArray(name)
-                              : twoThreads->GetPointData()->GetScalars();
-      sameBits = sameBits && a1 && a2 && a1->GetNumberOfValues() == a2->GetNumberOfValues();
-      for (vtkIdType v = 0; sameBits && v < a1->GetNumberOfValues(); ++v)
-      {
-        sameBits = a1->GetVariantValue(v) == a2->GetVariantValue(v);
-      }
-    }
-    Expect(sameBits, "exact MIP: 1 and 2 threads give bit-identical colour and depth");
+    Expect(sameBits(oneThread, twoThreads),
+      "exact MIP: 1 and 2 threads give bit-identical colour and depth");
+
+    // The sampled search with blocks is seeded the same way (the value of the ray's sample
+    // nearest to a neighbour's extreme is its bar): the same plateau with 1 and 2 threads, and
+    // against the unseeded search without blocks (SpaceLeapingOff), bit for bit.
+    mapper->ExactExtremumOff();
+    mapper->SetSampleDistance(0.37);
+    vtkNew<vtkImageData> sampledOne, sampledTwo, sampledPlain;
+    mapper->SetNumberOfThreads(1);
+    mapper->RenderToImage(renderer, volume, 100, 90, sampledOne);
+    mapper->SetNumberOfThreads(2);
+    mapper->RenderToImage(renderer, volume, 100, 90, sampledTwo);
+    mapper->SpaceLeapingOff();
+    mapper->RenderToImage(renderer, volume, 100, 90, sampledPlain);
+    mapper->SpaceLeapingOn();
+    Expect(sameBits(sampledOne, sampledTwo),
+      "sampled MIP: 1 and 2 threads give bit-identical colour and depth");
+    Expect(sameBits(sampledTwo, sampledPlain),
+      "sampled MIP: seeds and blocks give the plain search's colour and depth bit for bit");
   }
 
   std::cout << (failures ? "FAILED" : "passed") << "\n";

@@ -527,41 +527,145 @@ TEST(RayCaster, JumpsAndDirectCompositingChangeNoPixel)
   }
 }
 
+/// Casts the same rays through `plain` (never seeded) and `skipping`, which is seeded as the
+/// mapper seeds its rays: with the extreme of the ray before (rays come in rows of 12 a
+/// fraction of a voxel apart, like neighbouring pixels, so that seed is close to the answer),
+/// and a random point (possibly far from the ray or outside the volume), now and then with
+/// none. Asserts the same value and position bit for bit, and the same from `skipping`
+/// unseeded; returns the samples each took.
+template <typename T>
+void CompareSeeded(const vg::RayCaster<T>& plain, const vg::RayCaster<T>& skipping,
+  const std::int64_t dims[3], std::mt19937& rng, std::int64_t& samplesPlain,
+  std::int64_t& samplesSkipping, std::int64_t& samplesUnseeded)
+{
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const vg::Vec3 none(std::numeric_limits<double>::quiet_NaN());
+  samplesPlain = samplesSkipping = samplesUnseeded = 0;
+  const vg::Vec3 centre(0.5 * (dims[0] - 1), 0.5 * (dims[1] - 1), 0.5 * (dims[2] - 1));
+  vg::Vec3 origin, target, across;
+  vg::Vec3 previousHit = none;
+  for (int r = 0; r < 3000; ++r)
+  {
+    if (r % 12 == 0)
+    {
+      target = centre + vg::Vec3(u(rng) * centre.x, u(rng) * centre.y, u(rng) * centre.z);
+      origin = target + 3.0 * vg::Vec3(u(rng), u(rng), u(rng)) * double(dims[0] + dims[1]);
+      if (r % 5 == 0)
+      {
+        // Axis aligned, along a block face (zero direction components).
+        origin = target;
+        origin[r % 3] -= 2.0 * dims[r % 3];
+        target[(r + 1) % 3] = std::floor(target[(r + 1) % 3] / 8.0) * 8.0;
+        origin[(r + 1) % 3] = target[(r + 1) % 3];
+      }
+      across = 0.4 * glm::normalize(glm::cross(target - origin, vg::Vec3(u(rng), u(rng), u(rng))));
+      previousHit = none;
+    }
+    else
+    {
+      origin += across;
+      target += across;
+    }
+    const vg::Ray ray{ origin, glm::normalize(target - origin) };
+    const vg::Interval clip{ 0.0, 1e9 };
+    vg::RayScratch sa, sb, sc;
+    sb.Seed[0] = previousHit;
+    sb.Seed[1] = r % 3 == 0 ? none
+                            : vg::Vec3(u(rng) * 2.0 * dims[0], u(rng) * 2.0 * dims[1],
+                                u(rng) * 2.0 * dims[2]);
+    const vg::RGBA pa = plain.Cast(ray, clip, samplesPlain, sa);
+    const vg::RGBA pb = skipping.Cast(ray, clip, samplesSkipping, sb);
+    const vg::RGBA pc = skipping.Cast(ray, clip, samplesUnseeded, sc);
+    for (const vg::RGBA& p : { pb, pc })
+    {
+      ASSERT_EQ(pa.R, p.R) << "ray " << r;
+      ASSERT_EQ(pa.G, p.G) << "ray " << r;
+      ASSERT_EQ(pa.B, p.B) << "ray " << r;
+      ASSERT_EQ(pa.A, p.A) << "ray " << r;
+    }
+    ASSERT_TRUE((std::isnan(sa.HitT) && std::isnan(sb.HitT)) || sa.HitT == sb.HitT) << "ray " << r;
+    ASSERT_TRUE((std::isnan(sa.HitT) && std::isnan(sc.HitT)) || sa.HitT == sc.HitT) << "ray " << r;
+    previousHit = std::isnan(sb.HitT) ? none : ray.Origin + sb.HitT * ray.Direction;
+  }
+}
+
 TEST(RayCaster, ExtremumSkippingChangesNoPixel)
 {
-  // Guards against block or cell skipping that passes over the answer (a block or cell whose
-  // range only reaches the running extreme) or changes which of several equal samples wins:
-  // MIP and MinIP with blocks against the plain search without, value and position.
+  // Guards against block, brick or cell skipping that passes over the answer (one whose range
+  // only reaches the running extreme or the seeds' bar), against seeds that change which of
+  // several equal samples wins or that are taken as candidates, and against non-finite voxels
+  // read as values: MIP and MinIP with blocks and seeds (SampledExtremum for trilinear
+  // samples, Extremum for nearest ones) against the plain search without either, value and
+  // position, on 8-bit data with plateaus (ties) and isolated bright and dark voxels, and on
+  // float data with NaN and infinite voxels besides.
   std::mt19937 rng(5);
   const std::int64_t dims[3] = { 64, 71, 58 };
   std::vector<unsigned char> v = BlobVolume(dims, rng);
-  // Plateaus of equal values (ties) and a few isolated bright voxels.
   std::uniform_int_distribution<std::size_t> at(0, v.size() - 1);
   for (int i = 0; i < 200; ++i)
   {
     v[at(rng)] = 255;
+    v[at(rng)] = 0;
   }
-  const vg::VolumeSampler<unsigned char> volume(v.data(), dims);
-  vg::BlockGrid grid = BuildBlocks(v, dims);
-  const vg::RayCastGeometry geometry = WholeVolume(dims);
-  for (vg::BlendMode mode : { vg::BlendMode::MaximumIntensity, vg::BlendMode::MinimumIntensity })
+  std::vector<float> f(v.begin(), v.end());
+  for (int i = 0; i < 60; ++i)
   {
-    for (bool linear : { true, false })
+    f[at(rng)] = std::numeric_limits<float>::quiet_NaN();
+    f[at(rng)] = (i % 2 ? 1 : -1) * std::numeric_limits<float>::infinity();
+  }
+  const vg::RayCastGeometry geometry = WholeVolume(dims);
+  for (int type : { 0, 1 })
+  {
+    for (vg::BlendMode mode : { vg::BlendMode::MaximumIntensity, vg::BlendMode::MinimumIntensity })
     {
-      for (double step : { 0.1, 0.3, 1.7 })
+      for (bool linear : { true, false })
       {
-        vg::TransferTable table = RampTable(0.0, step);
-        grid.Classify(table);
-        vg::RayCastSettings settings;
-        settings.Mode = mode;
-        settings.Linear = linear;
-        settings.SampleDistance = step;
-        vg::RayCastSettings plain = settings;
-        plain.SpaceLeaping = false;
-        const vg::RayCaster<unsigned char> reference(volume, table, &grid, plain, geometry);
-        const vg::RayCaster<unsigned char> skipping(volume, table, &grid, settings, geometry);
-        std::int64_t nPlain = 0, nSkipping = 0;
-        CompareCasters(reference, skipping, dims, rng, nPlain, nSkipping);
+        for (double step : { 0.1, 0.3, 1.7, 4.5 })
+        {
+          vg::TransferTable table = RampTable(0.0, step);
+          vg::RayCastSettings settings;
+          settings.Mode = mode;
+          settings.Linear = linear;
+          settings.SampleDistance = step;
+          vg::RayCastSettings plainSettings = settings;
+          plainSettings.SpaceLeaping = false;
+          std::int64_t nPlain = 0, nSkipping = 0, nUnseeded = 0;
+          if (type == 0)
+          {
+            const vg::VolumeSampler<unsigned char> volume(v.data(), dims);
+            vg::BlockGrid grid = BuildBlocks(v, dims);
+            grid.Classify(table);
+            const vg::RayCaster<unsigned char> plain(volume, table, &grid, plainSettings, geometry);
+            const vg::RayCaster<unsigned char> skipping(volume, table, &grid, settings, geometry);
+            CompareSeeded(plain, skipping, dims, rng, nPlain, nSkipping, nUnseeded);
+          }
+          else
+          {
+            const vg::VolumeSampler<float> volume(f.data(), dims);
+            vg::BlockGrid grid = BuildBlocks(f, dims);
+            grid.Classify(table);
+            const vg::RayCaster<float> plain(volume, table, &grid, plainSettings, geometry);
+            const vg::RayCaster<float> skipping(volume, table, &grid, settings, geometry);
+            CompareSeeded(plain, skipping, dims, rng, nPlain, nSkipping, nUnseeded);
+          }
+          if (HasFailure())
+          {
+            ADD_FAILURE() << (type ? "float" : "8-bit")
+                          << (mode == vg::BlendMode::MaximumIntensity ? " MIP" : " MinIP")
+                          << (linear ? " trilinear" : " nearest") << " step " << step;
+            return;
+          }
+          if (linear)
+          {
+            // The skipping and the seeds must each pay (printed: what each loads).
+            EXPECT_LT(nUnseeded, nPlain) << "step " << step;
+            EXPECT_LT(nSkipping, nUnseeded) << "step " << step;
+            std::printf("%s %s step %.1f: samples loaded %lld seeded, %lld unseeded, %lld plain\n",
+              type ? "float" : "8-bit", mode == vg::BlendMode::MaximumIntensity ? "MIP" : "MinIP",
+              step, static_cast<long long>(nSkipping), static_cast<long long>(nUnseeded),
+              static_cast<long long>(nPlain));
+          }
+        }
       }
     }
   }

@@ -925,23 +925,15 @@ private:
     const Vec3& d = s.IndexRay.Direction;
     // Per axis: the inverse direction, and 1 when the ray leaves a block through its upper
     // face (d > 0), 0 through its lower one; axes with d = 0 never end a range.
-    double inverse[3];
-    double ahead[3];
-    for (int a = 0; a < 3; ++a)
-    {
-      inverse[a] = d[a] != 0 ? 1.0 / d[a] : 0.0;
-      ahead[a] = d[a] > 0 ? 1.0 : 0.0;
-    }
+    const BlockSteps steps(d);
+    const double* inverse = steps.Inverse;
+    const double* ahead = steps.Ahead;
     const double near = s.Lattice.Near, step = s.Lattice.Step, offset = s.Lattice.Offset;
     const double perStep = this->PerStep; // only rounds ranges; samples stay on Start(k)
     const double far = s.Inside.Far;
-    std::int64_t stepOf[3];
-    double deltaOf[3];
-    for (int a = 0; a < 3; ++a)
-    {
-      stepOf[a] = d[a] > 0 ? 1 : -1;
-      deltaOf[a] = size * std::abs(inverse[a]);
-    }
+    // The block walk near the data goes on through empty blocks at empty distance 1 or 2.
+    auto nearAndEmpty = [&blocks](std::int64_t id)
+    { return blocks.IsEmpty(id) && blocks.GetEmptyDistance(id) < 3; };
     std::int64_t k = k0;
     while (k < k1)
     {
@@ -986,42 +978,12 @@ private:
         // Near the data (empty distance 1 or 2) the cubes are single blocks or 3³: walk the
         // block grid instead, block by block, while the blocks are empty and near, and go on
         // from where the ray enters the first that is not (every sample passed over lies in
-        // an empty block, as with the jumps). Written out rather than through BlockWalker, as
-        // ExactExtremum's block walk is: the walker's construction per ray and Restart per run
-        // (six divisions) and its branching Advance took the whole gain back (ch2 skin, one
-        // core, 2 voxels per step: 36 ms with this walk, 39.5 ms with BlockWalker, 39.8 ms
-        // with the jumps alone).
-        const std::int64_t* dims = blocks.GetDims();
-        double tb[3];
-        for (int a = 0; a < 3; ++a)
-        {
-          tb[a] = d[a] != 0 ? ((static_cast<double>(b[a]) + ahead[a]) * size - o[a]) * inverse[a]
-                            : std::numeric_limits<double>::infinity();
-        }
-        std::int64_t bx = b[0], by = b[1], bz = b[2];
-        for (;;)
-        {
-          const bool stepX = tb[0] <= tb[1] && tb[0] <= tb[2];
-          const bool stepY = !stepX && tb[1] <= tb[2];
-          const int axis = stepX ? 0 : (stepY ? 1 : 2);
-          tExit = tb[axis];
-          bx += stepX ? stepOf[0] : 0;
-          by += stepY ? stepOf[1] : 0;
-          bz += (!stepX && !stepY) ? stepOf[2] : 0;
-          tb[axis] += deltaOf[axis];
-          if ((static_cast<std::uint64_t>(bx) >= static_cast<std::uint64_t>(dims[0])) |
-              (static_cast<std::uint64_t>(by) >= static_cast<std::uint64_t>(dims[1])) |
-              (static_cast<std::uint64_t>(bz) >= static_cast<std::uint64_t>(dims[2])) ||
-            !(tExit < far))
-          {
-            break; // out of the grid or past the segment
-          }
-          const std::int64_t next = blocks.Id(bx, by, bz);
-          if (!blocks.IsEmpty(next) || blocks.GetEmptyDistance(next) >= 3)
-          {
-            break;
-          }
-        }
+        // an empty block, as with the jumps). The branch-free walk the extreme searches use
+        // too (WalkBlocksWhile), not BlockWalker: the walker's construction per ray and
+        // Restart per run (six divisions) and its branching Advance took the whole gain back
+        // (ch2 skin, one core, 2 voxels per step: 36 ms with this walk, 39.5 ms with
+        // BlockWalker, 39.8 ms with the jumps alone).
+        tExit = this->WalkBlocksWhile(steps, o, b, far, nearAndEmpty);
       }
       // First full step whose sample lies at or beyond tExit, and at least the next one.
       const double x = (tExit - near) * perStep - offset;
@@ -1510,13 +1472,7 @@ private:
       }
       return cannotContribute(blocks->Id(bc[0], bc[1], bc[2]));
     };
-    // Where the ray crosses the face ahead of block coordinate bc on axis a.
-    auto blockFace = [&](int a, std::int64_t bc)
-    {
-      return inverse[a] == 0.0
-        ? std::numeric_limits<double>::infinity()
-        : (static_cast<double>((bc + (d[a] > 0 ? 1 : 0)) * size) - o[a]) * inverse[a];
-    };
+    const BlockSteps blockSteps(d); // for the block walk
     double t0 = s.Inside.Near;
     enter(t0);
     bool entered = true; // cell (and t0) hold the ray's current cell
@@ -1532,55 +1488,17 @@ private:
       }
       if (skippable(bc))
       {
-        // As the cell walk: scalars, a branch-free step, the block id stepped with the block.
-        // The faces ahead are accumulated (t += B / |d|): they only say where the walk
-        // re-enters the cells, whose chords then follow from the cell indices again.
-        double tbx = blockFace(0, bc[0]), tby = blockFace(1, bc[1]), tbz = blockFace(2, bc[2]);
-        const double dbx = size * std::abs(inverse[0]), dby = size * std::abs(inverse[1]),
-                     dbz = size * std::abs(inverse[2]);
-        const std::int64_t sx = d[0] > 0 ? 1 : -1, sy = d[1] > 0 ? 1 : -1, sz = d[2] > 0 ? 1 : -1;
-        const std::int64_t nx = blockDims[0], nxy = blockDims[0] * blockDims[1];
-        std::int64_t bx = bc[0], by = bc[1], bz = bc[2];
-        std::int64_t id = bx + nx * by + nxy * bz;
-        bool inside = true;
-        for (;;)
-        {
-          const bool stepX = tbx <= tby && tbx <= tbz;
-          const bool stepY = !stepX && tby <= tbz;
-          const bool stepZ = !stepX && !stepY;
-          const double tExit = stepX ? tbx : (stepY ? tby : tbz);
-          if (!(tExit < far))
-          {
-            inside = false;
-            break;
-          }
-          t0 = std::max(t0, tExit);
-          bx += stepX ? sx : 0;
-          by += stepY ? sy : 0;
-          bz += stepZ ? sz : 0;
-          id += stepX ? sx : (stepY ? sy * nx : sz * nxy);
-          if ((static_cast<std::uint64_t>(bx) >= static_cast<std::uint64_t>(blockDims[0])) |
-            (static_cast<std::uint64_t>(by) >= static_cast<std::uint64_t>(blockDims[1])) |
-            (static_cast<std::uint64_t>(bz) >= static_cast<std::uint64_t>(blockDims[2])))
-          {
-            inside = false;
-            break;
-          }
-          tbx = stepX ? tbx + dbx : tbx;
-          tby = stepY ? tby + dby : tby;
-          tbz = stepZ ? tbz + dbz : tbz;
-          if (!cannotContribute(id))
-          {
-            break;
-          }
-        }
-        if (!inside)
+        // The faces it crosses only say where the walk re-enters the cells, whose chords then
+        // follow from the cell indices again.
+        const double tExit = this->WalkBlocksWhile(blockSteps, o, bc, far, cannotContribute);
+        if (!(tExit < far) ||
+          (static_cast<std::uint64_t>(bc[0]) >= static_cast<std::uint64_t>(blockDims[0])) |
+            (static_cast<std::uint64_t>(bc[1]) >= static_cast<std::uint64_t>(blockDims[1])) |
+            (static_cast<std::uint64_t>(bc[2]) >= static_cast<std::uint64_t>(blockDims[2])))
         {
           break;
         }
-        bc[0] = bx;
-        bc[1] = by;
-        bc[2] = bz;
+        t0 = std::max(t0, tExit);
         // Into block bc at t0: its cells, even where rounding puts the point just outside.
         enter(t0);
         for (int a = 0; a < 3; ++a)

@@ -933,7 +933,9 @@ private:
     const double far = s.Inside.Far;
     // The block walk near the data goes on through empty blocks at empty distance 1 or 2.
     auto nearAndEmpty = [&blocks](std::int64_t id)
-    { return blocks.IsEmpty(id) && blocks.GetEmptyDistance(id) < 3; };
+    {
+      return blocks.IsEmpty(id) && blocks.GetEmptyDistance(id) < 3;
+    };
     std::int64_t k = k0;
     while (k < k1)
     {
@@ -1135,7 +1137,10 @@ private:
       p[2] = o.z + t * d.z;
       volume.CellIndex(p, cell);
     };
-    auto weigh = [&]() { return volume.CellWeights(p, cell, w); };
+    auto weigh = [&]()
+    {
+      return volume.CellWeights(p, cell, w);
+    };
     double bar = best;
     for (double seedT : s.SeedT)
     {
@@ -1164,8 +1169,7 @@ private:
     {
       return maximum ? blocks.GetMax(id) <= prune : blocks.GetMin(id) >= prune;
     };
-    const unsigned char* codes =
-      maximum ? blocks.GetBrickHighCodes() : blocks.GetBrickLowCodes();
+    const unsigned char* codes = maximum ? blocks.GetBrickHighCodes() : blocks.GetBrickLowCodes();
     const std::int64_t bricksX = blocks.GetBrickDims()[0];
     const std::int64_t bricksXY = bricksX * blocks.GetBrickDims()[1];
     const BlockSteps steps(d);
@@ -1216,8 +1220,8 @@ private:
           bricksXY * (cell[2] >> BlockGrid::BrickShift);
         const int code = codes[q];
         const double decoded = bbase + code * codeStep;
-        const bool brickSkip = coded &&
-          (maximum ? (code < 255 && decoded <= prune) : (code > 0 && decoded >= prune));
+        const bool brickSkip =
+          coded && (maximum ? (code < 255 && decoded <= prune) : (code > 0 && decoded >= prune));
         if (!brickSkip)
         {
           ++loaded;
@@ -1488,8 +1492,9 @@ private:
       }
       if (skippable(bc))
       {
-        // The faces it crosses only say where the walk re-enters the cells, whose chords then
-        // follow from the cell indices again.
+        // The blocks that cannot contribute, passed over by the shared block walk: the face
+        // where it stops only says where the walk re-enters the cells, whose chords then follow
+        // from the cell indices again.
         const double tExit = this->WalkBlocksWhile(blockSteps, o, bc, far, cannotContribute);
         if (!(tExit < far) ||
           (static_cast<std::uint64_t>(bc[0]) >= static_cast<std::uint64_t>(blockDims[0])) |

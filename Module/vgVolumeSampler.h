@@ -316,7 +316,6 @@ public:
   }
 
 private:
-
   /**
    * The same central differences (up to rounding), for a trilinear sample at least one cell
    * away from every face: p ± e_a then lies in the neighbouring cell with the same weights,

@@ -570,9 +570,9 @@ void CompareSeeded(const vg::RayCaster<T>& plain, const vg::RayCaster<T>& skippi
     const vg::Interval clip{ 0.0, 1e9 };
     vg::RayScratch sa, sb, sc;
     sb.Seed[0] = previousHit;
-    sb.Seed[1] = r % 3 == 0 ? none
-                            : vg::Vec3(u(rng) * 2.0 * dims[0], u(rng) * 2.0 * dims[1],
-                                u(rng) * 2.0 * dims[2]);
+    sb.Seed[1] = r % 3 == 0
+      ? none
+      : vg::Vec3(u(rng) * 2.0 * dims[0], u(rng) * 2.0 * dims[1], u(rng) * 2.0 * dims[2]);
     const vg::RGBA pa = plain.Cast(ray, clip, samplesPlain, sa);
     const vg::RGBA pb = skipping.Cast(ray, clip, samplesSkipping, sb);
     const vg::RGBA pc = skipping.Cast(ray, clip, samplesUnseeded, sc);

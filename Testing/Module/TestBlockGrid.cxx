@@ -550,13 +550,15 @@ void CompareSeeded(const vg::RayCaster<T>& plain, const vg::RayCaster<T>& skippi
     {
       target = centre + vg::Vec3(u(rng) * centre.x, u(rng) * centre.y, u(rng) * centre.z);
       origin = target + 3.0 * vg::Vec3(u(rng), u(rng), u(rng)) * double(dims[0] + dims[1]);
-      if (r % 5 == 0)
+      const int row = r / 12;
+      if (row % 5 == 0)
       {
-        // Axis aligned, along a block face (zero direction components).
+        // Axis aligned (each axis in turn), along a block face: zero direction components.
+        const int axis = (row / 5) % 3, face = (axis + 1) % 3;
         origin = target;
-        origin[r % 3] -= 2.0 * dims[r % 3];
-        target[(r + 1) % 3] = std::floor(target[(r + 1) % 3] / 8.0) * 8.0;
-        origin[(r + 1) % 3] = target[(r + 1) % 3];
+        origin[axis] -= 2.0 * dims[axis];
+        target[face] = std::floor(target[face] / 8.0) * 8.0;
+        origin[face] = target[face];
       }
       across = 0.4 * glm::normalize(glm::cross(target - origin, vg::Vec3(u(rng), u(rng), u(rng))));
       previousHit = none;

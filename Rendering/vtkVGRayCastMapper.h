@@ -163,10 +163,11 @@ public:
    * SampleDistance has no effect. The cost follows the cells a ray crosses (LastSampleCount
    * counts the cells examined); cells and blocks that cannot beat the running extreme are
    * skipped. Nearest interpolation and cropping regions other than a sub-volume keep the
-   * sampled search. Both searches seed each ray with the extremes its neighbouring pixels
-   * found (the image does not depend on the threads), so at coarse sample distances the
-   * sampled search is the faster one: ch2 at 512² on 2 threads took 58 ms exact, 44 ms sampled
-   * at 1.5 voxels and 68 ms at 0.5 voxels (docs/bench).
+   * sampled search. Each ray of the exact search, and of the sampled one with SpaceLeaping
+   * on, is seeded with the extremes its neighbouring pixels found (the image does not depend
+   * on the seeds or the threads), so at coarse sample distances the sampled search is the
+   * faster one: ch2 at 512² on 2 threads took 58 ms exact, 44 ms sampled at 1.5 voxels and
+   * 68 ms at 0.5 voxels (docs/bench).
    */
   vtkSetMacro(ExactExtremum, bool);
   vtkGetMacro(ExactExtremum, bool);

@@ -230,6 +230,26 @@ struct SampleLattice
   {
     return this->Start(k) + this->Offset * this->Length(k);
   }
+  /**
+   * The first step k, at most `limit`, whose full-step sample Start(k) + Offset·Step lies at or
+   * beyond t (0 when all do; perStep is 1 / Step): where a walk that passed over everything
+   * before t resumes. The quotient is within an ulp or two of the exact one; a sample that
+   * rounding moves across t lies within a voxel of the block ranges' points, which they cover.
+   */
+  VG_ALWAYS_INLINE std::int64_t FirstAtOrBeyond(double t, double perStep, std::int64_t limit) const
+  {
+    const double x = (t - this->Near) * perStep - this->Offset;
+    if (!(x > 0))
+    {
+      return 0;
+    }
+    if (!(x < static_cast<double>(limit)))
+    {
+      return limit;
+    }
+    const std::int64_t k = static_cast<std::int64_t>(x);
+    return k + (static_cast<double>(k) < x ? 1 : 0); // ceil(x), at most limit
+  }
 };
 
 /**
@@ -476,13 +496,8 @@ private:
           jump = true;
         }
       }
-      // First full-step sample at or beyond the range's exit: Start(k) + Offset Δs >= tExit.
-      // x is within an ulp or two of the exact quotient; a sample that rounding moves across
-      // tExit lies within a voxel of the block's points, which the block ranges cover.
-      const double x = (tExit - s.Inside.Near) * perStep - s.Lattice.Offset;
-      std::int64_t kEnd = x > 0 ? static_cast<std::int64_t>(x) : 0;
-      kEnd += (static_cast<double>(kEnd) < x) ? 1 : 0;
-      kEnd = kEnd < lastAssigned ? kEnd : lastAssigned;
+      // First full-step sample at or beyond the range's exit.
+      const std::int64_t kEnd = s.Lattice.FirstAtOrBeyond(tExit, perStep, lastAssigned);
       if (kEnd > k)
       {
         if (!visit(k, kEnd, skippable))
@@ -988,9 +1003,7 @@ private:
         tExit = this->WalkBlocksWhile(steps, o, b, far, nearAndEmpty);
       }
       // First full step whose sample lies at or beyond tExit, and at least the next one.
-      const double x = (tExit - near) * perStep - offset;
-      std::int64_t kEnd = x < static_cast<double>(k1) ? static_cast<std::int64_t>(x) : k1;
-      kEnd += (kEnd < k1 && static_cast<double>(kEnd) < x) ? 1 : 0;
+      const std::int64_t kEnd = s.Lattice.FirstAtOrBeyond(tExit, perStep, k1);
       k = kEnd > k ? kEnd : k + 1;
     }
     return false;
@@ -1190,9 +1203,7 @@ private:
           break; // no block ahead can contribute
         }
         // The first sample at or beyond tExit, and at least the next one.
-        const double x = (tExit - lattice.Near) * this->PerStep;
-        std::int64_t kEnd = x < static_cast<double>(n) ? static_cast<std::int64_t>(x) : n;
-        kEnd += (kEnd < n && static_cast<double>(kEnd) < x) ? 1 : 0;
+        const std::int64_t kEnd = lattice.FirstAtOrBeyond(tExit, this->PerStep, n);
         k = kEnd > k ? kEnd : k + 1;
         if (k >= n)
         {

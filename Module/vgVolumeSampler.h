@@ -174,6 +174,34 @@ public:
     return Interpolate(c, w);
   }
 
+  /**
+   * CellOf in two steps, for a caller that can decide from the cell alone that it does not
+   * need the sample: CellIndex finds p's cell (its first voxel per axis, each in [0, LastCell]),
+   * CellWeights p's weights in it and the cell's offset. Together they are CellOf, bit for bit.
+   */
+  template <class P>
+  VG_ALWAYS_INLINE void CellIndex(const P& p, std::int64_t cell[3]) const
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      cell[a] = ClampedCell(p[a], this->LastCell[a]);
+    }
+  }
+  template <class P>
+  VG_ALWAYS_INLINE std::int64_t CellWeights(
+    const P& p, const std::int64_t cell[3], double w[3]) const
+  {
+    std::int64_t base = 0;
+    for (int a = 0; a < 3; ++a)
+    {
+      const double f = p[a] - static_cast<double>(cell[a]);
+      // A one-voxel axis (Last 0) has no cell: its weight is 0 and its step 0 (CornerStep).
+      w[a] = this->Last[a] == 0 ? 0.0 : (f < 0.0 ? 0.0 : (f > 1.0 ? 1.0 : f));
+      base += cell[a] * this->Stride[a];
+    }
+    return base;
+  }
+
   const std::int64_t* GetLast() const
   {
     return this->Last;
@@ -286,36 +314,6 @@ private:
     return this->CellWeights(p, cell, w);
   }
 
-public:
-  /**
-   * CellOf in two steps, for a caller that can decide from the cell alone that it does not
-   * need the sample: CellIndex finds p's cell (its first voxel per axis, each in [0, LastCell]),
-   * CellWeights p's weights in it and the cell's offset. Together they are CellOf, bit for bit.
-   */
-  template <class P>
-  VG_ALWAYS_INLINE void CellIndex(const P& p, std::int64_t cell[3]) const
-  {
-    for (int a = 0; a < 3; ++a)
-    {
-      cell[a] = ClampedCell(p[a], this->LastCell[a]);
-    }
-  }
-  template <class P>
-  VG_ALWAYS_INLINE std::int64_t CellWeights(
-    const P& p, const std::int64_t cell[3], double w[3]) const
-  {
-    std::int64_t base = 0;
-    for (int a = 0; a < 3; ++a)
-    {
-      const double f = p[a] - static_cast<double>(cell[a]);
-      // A one-voxel axis (Last 0) has no cell: its weight is 0 and its step 0 (CornerStep).
-      w[a] = this->Last[a] == 0 ? 0.0 : (f < 0.0 ? 0.0 : (f > 1.0 ? 1.0 : f));
-      base += cell[a] * this->Stride[a];
-    }
-    return base;
-  }
-
-private:
   /**
    * The same central differences (up to rounding), for a trilinear sample at least one cell
    * away from every face: p ± e_a then lies in the neighbouring cell with the same weights,

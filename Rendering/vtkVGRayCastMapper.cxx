@@ -475,6 +475,7 @@ bool vtkVGRayCastMapper::CastRays(vtkRenderer* ren, vtkVolume* vol, int width, i
   settings.TerminationOpacity = this->EarlyRayTerminationOpacity;
   settings.SpaceLeaping = this->SpaceLeaping;
   settings.ExactExtremum = this->ExactExtremum;
+  settings.ExtremumRefinement = this->ExtremumRefinement;
   settings.ClassifyBeforeInterpolation = this->ClassifyBeforeInterpolation;
   settings.AverageRange[0] = this->AverageIPScalarRange[0];
   settings.AverageRange[1] = this->AverageIPScalarRange[1];
@@ -743,6 +744,7 @@ void vtkVGRayCastMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "OpacityModel: " << (this->OpacityModel == EXACT ? "Exact" : "Taylor") << "\n";
   os << indent << "SpaceLeaping: " << (this->SpaceLeaping ? "On" : "Off") << "\n";
   os << indent << "ExactExtremum: " << (this->ExactExtremum ? "On" : "Off") << "\n";
+  os << indent << "ExtremumRefinement: " << this->ExtremumRefinement << "\n";
   os << indent
      << "ClassifyBeforeInterpolation: " << (this->ClassifyBeforeInterpolation ? "On" : "Off")
      << "\n";

@@ -176,6 +176,23 @@ public:
 
   ///@{
   /**
+   * Refinement of the sampled maximum / minimum intensity (default 0: off). After the search
+   * finds the extreme sample of a ray, each of these levels evaluates the reconstruction
+   * half as far on either side of the best point so far (SampleDistance / 2, then / 4, ...)
+   * and keeps whichever is more extreme: 2 samples per level per ray. A peak that lies between
+   * two samples is then found to within SampleDistance / 2^(levels + 1) instead of half a step,
+   * so a coarse step with refinement reaches the error of a much finer one (ch2 at 512²: see
+   * docs/bench). Every value taken is the reconstruction's at a point of the ray, so the result
+   * never exceeds the true extreme; a thin feature that no sample comes near is missed as
+   * before (ExactExtremum misses none). No effect with ExactExtremum on (it is exact already)
+   * or in the other blend modes.
+   */
+  vtkSetClampMacro(ExtremumRefinement, int, 0, 16);
+  vtkGetMacro(ExtremumRefinement, int);
+  ///@}
+
+  ///@{
+  /**
    * Pre-classification (off by default: post-classification). With trilinear interpolation,
    * the 8 voxels around a sample are classified one by one (the same table the classification
    * filters use) and their premultiplied colours are interpolated, instead of classifying the
@@ -237,6 +254,7 @@ protected:
   int NumberOfThreads = 0;
   bool SpaceLeaping = true;
   bool ExactExtremum = false;
+  int ExtremumRefinement = 0;
   bool ClassifyBeforeInterpolation = false;
   double LastRenderTimeInSeconds = 0.0;
   vtkIdType LastSampleCount = 0;

@@ -52,6 +52,7 @@ void vtkVGVolumeRepresentation::UpdateMapperParameters()
     rayCaster->SetOpacityModel(this->OpacityModel);
     rayCaster->SetCompositeOrder(this->CompositeOrder);
     rayCaster->SetExactExtremum(this->ExactExtremum);
+    rayCaster->SetExtremumRefinement(this->ExtremumRefinement);
   }
   else if (auto* splatter = vtkVGSplatMapper::SafeDownCast(mapper))
   {
@@ -73,6 +74,7 @@ void vtkVGVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CompositeOrder: " << (this->CompositeOrder ? "BackToFront" : "FrontToBack")
      << "\n";
   os << indent << "ExactExtremum: " << (this->ExactExtremum ? "On" : "Off") << "\n";
+  os << indent << "ExtremumRefinement: " << this->ExtremumRefinement << "\n";
   os << indent << "SplatMode: " << this->SplatMode << "\n";
   os << indent << "KernelRadius: " << this->KernelRadius << "\n";
 }

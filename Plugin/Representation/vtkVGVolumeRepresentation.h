@@ -93,6 +93,13 @@ public:
   ///@}
 
   ///@{
+  /** Ray caster, sampled maximum / minimum intensity: halvings of the step about each ray's
+   * extreme sample (vtkVGRayCastMapper::SetExtremumRefinement; 0, off, by default). */
+  vtkSetClampMacro(ExtremumRefinement, int, 0, 16);
+  vtkGetMacro(ExtremumRefinement, int);
+  ///@}
+
+  ///@{
   /** Splatter: 0 axis-aligned sheets, 1 image-aligned sheets, 2 EWA (default). */
   vtkSetClampMacro(SplatMode, int, 0, 2);
   vtkGetMacro(SplatMode, int);
@@ -122,6 +129,7 @@ protected:
   int OpacityModel = 0;
   int CompositeOrder = 0;
   bool ExactExtremum = false;
+  int ExtremumRefinement = 0;
   int SplatMode = 2;         // EWA, the splatter's default
   double KernelRadius = 3.0; // the splatter's default (ripple < 0.1 %)
 

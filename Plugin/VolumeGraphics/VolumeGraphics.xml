@@ -376,6 +376,19 @@
         </Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty name="ExtremumRefinement"
+                         command="SetExtremumRefinement"
+                         number_of_elements="1"
+                         default_values="0">
+        <IntRangeDomain name="range" min="0" max="16" />
+        <Documentation>
+          Ray Cast, sampled Maximum and Minimum Intensity: after the extreme sample of each ray
+          is found, this many halvings of the step about it (two samples each), keeping any
+          more extreme value. A coarse step then reaches the error of a much finer one; the
+          result never exceeds the true extreme. No effect with ExactExtremum.
+        </Documentation>
+      </IntVectorProperty>
+
       <IntVectorProperty name="SplatMode"
                          command="SetSplatMode"
                          number_of_elements="1"
@@ -431,6 +444,7 @@
             <Property name="OpacityModel" />
             <Property name="CompositeOrder" />
             <Property name="ExactExtremum" />
+            <Property name="ExtremumRefinement" />
             <Property name="SplatMode" />
             <Property name="KernelRadius" />
             <Hints>

@@ -143,6 +143,10 @@ struct Row
   double PeakMB = 0;
   long long Samples = 0;
   long long Skipped = 0; // splats skipped on already-opaque pixels
+  /// False for a row measured against another reconstruction's reference than the scene's
+  /// (ours with nearest interpolation in a trilinear scene): its error says how close it is
+  /// to that reference, not to the scene's, so it is listed but never compared.
+  bool SceneReference = true;
 };
 
 vtkSmartPointer<vtkVolumeProperty> MakeProperty(const Scene& scene, bool linear)
@@ -231,6 +235,7 @@ struct CasterConfig
   double ERT = 0.99;
   bool Taylor = false, Pre = false, Nearest = false, SpaceLeaping = true;
   bool ExactExtremum = false; ///< MIP / MinIP: the exact search (the sample distance is unused)
+  int Refinement = 0;         ///< MIP / MinIP: halvings of the step about the extreme sample
 };
 
 class Bench
@@ -363,6 +368,20 @@ public:
     {
       configs.push_back(
         CasterConfig{ "exact extremum", 1.0, 0.99, false, false, false, true, true });
+      if (!this->Opt.Smoke)
+      {
+        // The sampled search refined about its extreme sample (vtkVGRayCastMapper::
+        // SetExtremumRefinement): coarse steps with 2 or 3 halvings.
+        for (const double d : { 4.0, 3.0, 2.0, 1.0 })
+        {
+          for (const int levels : { 2, 3 })
+          {
+            CasterConfig c{ "sd " + Format("%g", d) + " refine " + std::to_string(levels), d };
+            c.Refinement = levels;
+            configs.push_back(c);
+          }
+        }
+      }
     }
 
     vtkNew<vtkVGRayCastMapper> ours;
@@ -384,7 +403,9 @@ public:
       ours->SetClassifyBeforeInterpolation(c.Pre);
       ours->SetSpaceLeaping(c.SpaceLeaping);
       ours->SetExactExtremum(c.ExactExtremum);
+      ours->SetExtremumRefinement(c.Refinement);
       const bool linear = c.Nearest ? false : scene.Linear;
+      row.SceneReference = linear == scene.Linear;
       vtkImageData* ref = referenceFor(linear);
       volume->SetProperty(linear == scene.Linear ? property : MakeProperty(scene, linear));
       volume->SetMapper(ours);
@@ -586,6 +607,9 @@ public:
       r.PeakMB = std::atof(f[21].c_str());
       r.Samples = std::atoll(f[22].c_str());
       r.Skipped = f.size() > 23 ? std::atoll(f[23].c_str()) : 0;
+      // The nearest sweep of a trilinear scene is labelled so (RunScene) and measured against
+      // the nearest reference.
+      r.SceneReference = r.Config.find(" nearest") == std::string::npos;
       const std::pair<std::string, std::string> key(r.Scene, r.Projection);
       if (std::find(this->SceneKeys.begin(), this->SceneKeys.end(), key) == this->SceneKeys.end())
       {
@@ -731,7 +755,7 @@ private:
     for (const Row& r : this->Rows)
     {
       if (r.Scene != scene || r.Projection != projection || r.Technique != technique ||
-        (headline && !MeetsHeadline(r)))
+        !r.SceneReference || (headline && !MeetsHeadline(r)))
       {
         continue;
       }
@@ -799,8 +823,8 @@ private:
       for (const Row& r : this->Rows)
       {
         if (r.Scene == v.Scene && r.Projection == v.Projection &&
-          r.Technique.rfind("vtkVG", 0) == 0 && r.RMSE <= v.RMSE && r.MaxAbs <= v.MaxAbs &&
-          (!best || r.MedianMs < best->MedianMs))
+          r.Technique.rfind("vtkVG", 0) == 0 && r.SceneReference && r.RMSE <= v.RMSE &&
+          r.MaxAbs <= v.MaxAbs && (!best || r.MedianMs < best->MedianMs))
         {
           best = &r;
         }

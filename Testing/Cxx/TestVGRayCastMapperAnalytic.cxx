@@ -17,6 +17,7 @@
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkRenderer.h"
+#include "vtkSmartPointer.h"
 #include "vtkUnsignedShortArray.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
@@ -451,6 +452,125 @@ int main()
       "sampled MIP: 1 and 2 threads give bit-identical colour and depth");
     Expect(sameBits(sampledTwo, sampledPlain),
       "sampled MIP: seeds and blocks give the plain search's colour and depth bit for bit");
+
+    // Refinement about the extreme sample (SetExtremumRefinement) refines the search's own
+    // result, so the same holds with it on; and on the plateau, where the maximum is a tie
+    // along a segment, a refinement that took a tie would move the depth with the lattice.
+    mapper->SetExtremumRefinement(3);
+    vtkNew<vtkImageData> refinedOne, refinedTwo, refinedPlain;
+    mapper->SetNumberOfThreads(1);
+    mapper->RenderToImage(renderer, volume, 100, 90, refinedOne);
+    mapper->SetNumberOfThreads(2);
+    mapper->RenderToImage(renderer, volume, 100, 90, refinedTwo);
+    mapper->SpaceLeapingOff();
+    mapper->RenderToImage(renderer, volume, 100, 90, refinedPlain);
+    mapper->SpaceLeapingOn();
+    Expect(sameBits(refinedOne, refinedTwo),
+      "refined MIP: 1 and 2 threads give bit-identical colour and depth");
+    Expect(sameBits(refinedTwo, refinedPlain),
+      "refined MIP: seeds and blocks give the plain search's colour and depth bit for bit");
+    mapper->SetExtremumRefinement(0);
+  }
+  {
+    // Refinement about the extreme sample on a smooth peak: a Gaussian blob (sigma 3 voxels)
+    // centred between voxels, seen at 3 voxels per step. Every level may only raise a pixel (it
+    // moves to a more extreme value), never beyond the exact extreme of the reconstruction
+    // (ExactExtremumOn), and must cut the mean shortfall below the exact image: measured 0.0120
+    // at 0 levels, then 0.0038, 0.0014, 0.00068, 0.00033 (3.1x, 2.8x, 2.0x, 2.1x per level:
+    // quadratic near a smooth top while the step spans cells, linear once it is below a cell,
+    // where the trilinear field is only piecewise smooth), asserted at 1.6x per level. Guards
+    // against a refinement that does nothing, that first steps a whole Δs (onto the lattice's
+    // own neighbours) or that takes a less extreme value.
+    vtkNew<vtkImageData> blob;
+    blob->SetDimensions(32, 32, 32);
+    blob->AllocateScalars(VTK_FLOAT, 1);
+    auto* bv = vtkFloatArray::SafeDownCast(blob->GetPointData()->GetScalars());
+    for (int k = 0; k < 32; ++k)
+    {
+      for (int j = 0; j < 32; ++j)
+      {
+        for (int i = 0; i < 32; ++i)
+        {
+          const double r2 =
+            (i - 15.5) * (i - 15.5) + (j - 15.3) * (j - 15.3) + (k - 15.6) * (k - 15.6);
+          bv->SetValue(i + 32 * (j + 32 * k), static_cast<float>(std::exp(-r2 / 18.0)));
+        }
+      }
+    }
+    vtkNew<vtkColorTransferFunction> grey;
+    grey->AddRGBPoint(0, 0, 0, 0);
+    grey->AddRGBPoint(1, 1, 1, 1);
+    vtkNew<vtkPiecewiseFunction> one;
+    one->AddPoint(0, 1);
+    one->AddPoint(1, 1);
+    vtkNew<vtkVolumeProperty> property;
+    property->SetColor(grey);
+    property->SetScalarOpacity(one);
+    property->SetInterpolationTypeToLinear();
+    vtkNew<vtkVGRayCastMapper> mapper;
+    mapper->SetInputData(blob);
+    mapper->SetBlendModeToMaximumIntensity();
+    mapper->SetSampleDistance(3.0);
+    vtkNew<vtkVolume> volume;
+    volume->SetMapper(mapper);
+    volume->SetProperty(property);
+    vtkNew<vtkRenderer> renderer;
+    renderer->AddVolume(volume);
+    renderer->ResetCamera();
+    renderer->GetActiveCamera()->Azimuth(23);
+    renderer->GetActiveCamera()->Elevation(17);
+    renderer->ResetCamera();
+    renderer->GetActiveCamera()->Zoom(2.0);
+    auto render = [&](int levels, bool exact)
+    {
+      mapper->SetExtremumRefinement(levels);
+      mapper->SetExactExtremum(exact);
+      auto image = vtkSmartPointer<vtkImageData>::New();
+      mapper->RenderToImage(renderer, volume, 48, 48, image);
+      return image;
+    };
+    auto exactImage = render(0, true);
+    auto* exact = vtkFloatArray::SafeDownCast(exactImage->GetPointData()->GetScalars());
+    vtkSmartPointer<vtkImageData> previous;
+    double previousMean = 0;
+    for (int levels = 0; levels <= 4; ++levels)
+    {
+      auto image = render(levels, false);
+      auto* grey8 = vtkFloatArray::SafeDownCast(image->GetPointData()->GetScalars());
+      auto* before =
+        previous ? vtkFloatArray::SafeDownCast(previous->GetPointData()->GetScalars()) : nullptr;
+      double shortfall = 0, worstOver = 0, worstDrop = 0;
+      int lit = 0;
+      for (vtkIdType t = 0; t < exact->GetNumberOfTuples(); ++t)
+      {
+        const double e = exact->GetTypedComponent(t, 0), g = grey8->GetTypedComponent(t, 0);
+        if (e > 0.05)
+        {
+          shortfall += e - g;
+          ++lit;
+        }
+        worstOver = std::max(worstOver, g - e);
+        if (before)
+        {
+          worstDrop = std::max(worstDrop, static_cast<double>(before->GetTypedComponent(t, 0)) - g);
+        }
+      }
+      const double mean = lit ? shortfall / lit : 0;
+      std::cout << "refinement " << levels << ": mean shortfall " << mean << " over " << lit
+                << " pixels, worst excess " << worstOver << "\n";
+      // 1e-4: the colour table's error between entries (as above).
+      Expect(lit > 400 && worstOver <= 1e-4,
+        "refinement " + std::to_string(levels) + ": never beyond the exact extreme");
+      if (before)
+      {
+        Expect(worstDrop <= 0, "refinement " + std::to_string(levels) + ": no pixel darker");
+        Expect(mean * 1.6 < previousMean,
+          "refinement " + std::to_string(levels) + ": mean shortfall " + std::to_string(mean) +
+            " at least 1.6x below " + std::to_string(previousMean));
+      }
+      previous = image;
+      previousMean = mean;
+    }
   }
 
   std::cout << (failures ? "FAILED" : "passed") << "\n";

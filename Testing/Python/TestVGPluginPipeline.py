@@ -220,6 +220,12 @@ expect(mapper.GetExactExtremum() and mapper.GetLastSampleCount() != sampledCount
        "ExactExtremum reaches the mapper (MIP counts cells, not samples: %d -> %d)"
        % (sampledCount, mapper.GetLastSampleCount()))
 display.ExactExtremum = 0
+display.ExtremumRefinement = 2
+Render(view)
+expect(mapper.GetExtremumRefinement() == 2 and mapper.GetLastSampleCount() > sampledCount,
+       "ExtremumRefinement reaches the mapper (2 more samples per level per ray: %d -> %d)"
+       % (sampledCount, mapper.GetLastSampleCount()))
+display.ExtremumRefinement = 0
 
 # Technique: Splat renders with the splatter, with the splat properties.
 display.Technique = "Splat"

@@ -480,7 +480,8 @@ int main()
     // quadratic near a smooth top while the step spans cells, linear once it is below a cell,
     // where the trilinear field is only piecewise smooth), asserted at 1.6x per level. Guards
     // against a refinement that does nothing, that first steps a whole Δs (onto the lattice's
-    // own neighbours) or that takes a less extreme value.
+    // own neighbours) or that takes a less extreme value. MinIP of 1 - blob mirrors it (the same
+    // shortfalls, measured).
     vtkNew<vtkImageData> blob;
     blob->SetDimensions(32, 32, 32);
     blob->AllocateScalars(VTK_FLOAT, 1);
@@ -529,47 +530,65 @@ int main()
       mapper->RenderToImage(renderer, volume, 48, 48, image);
       return image;
     };
-    auto exactImage = render(0, true);
-    auto* exact = vtkFloatArray::SafeDownCast(exactImage->GetPointData()->GetScalars());
-    vtkSmartPointer<vtkImageData> previous;
-    double previousMean = 0;
-    for (int levels = 0; levels <= 4; ++levels)
+    // The same for the minimum: MinIP of 1 - blob, where each level may only darken a pixel.
+    vtkNew<vtkImageData> dip;
+    dip->DeepCopy(blob);
+    auto* dv = vtkFloatArray::SafeDownCast(dip->GetPointData()->GetScalars());
+    for (vtkIdType p = 0; p < dv->GetNumberOfValues(); ++p)
     {
-      auto image = render(levels, false);
-      auto* grey8 = vtkFloatArray::SafeDownCast(image->GetPointData()->GetScalars());
-      auto* before =
-        previous ? vtkFloatArray::SafeDownCast(previous->GetPointData()->GetScalars()) : nullptr;
-      double shortfall = 0, worstOver = 0, worstDrop = 0;
-      int lit = 0;
-      for (vtkIdType t = 0; t < exact->GetNumberOfTuples(); ++t)
+      dv->SetValue(p, 1.0f - dv->GetValue(p));
+    }
+    for (const bool minimum : { false, true })
+    {
+      const std::string mode = minimum ? "MinIP" : "MIP";
+      mapper->SetInputData(minimum ? static_cast<vtkImageData*>(dip) : blob);
+      mapper->SetBlendMode(minimum ? vtkVolumeMapper::MINIMUM_INTENSITY_BLEND
+                                   : vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND);
+      // +1: more extreme is brighter (MIP); -1: darker (MinIP).
+      const double sign = minimum ? -1.0 : 1.0;
+      auto exactImage = render(0, true);
+      auto* exact = vtkFloatArray::SafeDownCast(exactImage->GetPointData()->GetScalars());
+      vtkSmartPointer<vtkImageData> previous;
+      double previousMean = 0;
+      for (int levels = 0; levels <= 4; ++levels)
       {
-        const double e = exact->GetTypedComponent(t, 0), g = grey8->GetTypedComponent(t, 0);
-        if (e > 0.05)
+        const std::string tag = mode + " refinement " + std::to_string(levels);
+        auto image = render(levels, false);
+        auto* grey8 = vtkFloatArray::SafeDownCast(image->GetPointData()->GetScalars());
+        auto* before =
+          previous ? vtkFloatArray::SafeDownCast(previous->GetPointData()->GetScalars()) : nullptr;
+        double shortfall = 0, worstOver = 0, worstDrop = 0;
+        int lit = 0;
+        for (vtkIdType t = 0; t < exact->GetNumberOfTuples(); ++t)
         {
-          shortfall += e - g;
-          ++lit;
+          const double e = exact->GetTypedComponent(t, 0), g = grey8->GetTypedComponent(t, 0);
+          if (minimum ? e < 0.95 : e > 0.05)
+          {
+            shortfall += sign * (e - g);
+            ++lit;
+          }
+          worstOver = std::max(worstOver, sign * (g - e));
+          if (before)
+          {
+            worstDrop = std::max(
+              worstDrop, sign * (static_cast<double>(before->GetTypedComponent(t, 0)) - g));
+          }
         }
-        worstOver = std::max(worstOver, g - e);
+        const double mean = lit ? shortfall / lit : 0;
+        std::cout << tag << ": mean shortfall " << mean << " over " << lit
+                  << " pixels, worst excess " << worstOver << "\n";
+        // 1e-4: the colour table's error between entries (as above).
+        Expect(lit > 400 && worstOver <= 1e-4, tag + ": never beyond the exact extreme");
         if (before)
         {
-          worstDrop = std::max(worstDrop, static_cast<double>(before->GetTypedComponent(t, 0)) - g);
+          Expect(worstDrop <= 0, tag + ": no pixel less extreme than with one level fewer");
+          Expect(mean * 1.6 < previousMean,
+            tag + ": mean shortfall " + std::to_string(mean) + " at least 1.6x below " +
+              std::to_string(previousMean));
         }
+        previous = image;
+        previousMean = mean;
       }
-      const double mean = lit ? shortfall / lit : 0;
-      std::cout << "refinement " << levels << ": mean shortfall " << mean << " over " << lit
-                << " pixels, worst excess " << worstOver << "\n";
-      // 1e-4: the colour table's error between entries (as above).
-      Expect(lit > 400 && worstOver <= 1e-4,
-        "refinement " + std::to_string(levels) + ": never beyond the exact extreme");
-      if (before)
-      {
-        Expect(worstDrop <= 0, "refinement " + std::to_string(levels) + ": no pixel darker");
-        Expect(mean * 1.6 < previousMean,
-          "refinement " + std::to_string(levels) + ": mean shortfall " + std::to_string(mean) +
-            " at least 1.6x below " + std::to_string(previousMean));
-      }
-      previous = image;
-      previousMean = mean;
     }
   }
 

@@ -306,6 +306,7 @@ Technique CreateTechnique(const Options& options)
   auto* rayCaster = vtkVGRayCastMapper::SafeDownCast(technique.Mapper);
   rayCaster->SetSampleDistance(options.SampleDistanceWorld);
   rayCaster->SetExactExtremum(options.ExactExtremum);
+  rayCaster->SetExtremumRefinement(options.Refinement);
   return technique;
 }
 

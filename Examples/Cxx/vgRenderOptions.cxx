@@ -32,6 +32,8 @@ with VolumeGraphics' CPU volume renderer into a PNG, without a window.
   --shade                    Blinn-Phong shading with a headlight (composite; iso always shades)
   --exact-extremum           mip, minip: the exact extreme of the trilinear reconstruction along
                              each ray instead of that of its samples (no sample distance)
+  --refine N                 mip, minip: N halvings of the step about each ray's extreme sample
+                             (0..16, default 0; no effect with --exact-extremum)
   --size WxH                 image size in pixels (default 512x512)
   --azimuth DEG              rotate the camera about the view-up axis (default 0)
   --elevation DEG            rotate the camera up or down (default 0)
@@ -226,6 +228,16 @@ bool ParseOptions(int argc, char* argv[], Options& o, std::string& error)
         return o.HaveIsoValue;
       } },
     { "sample-distance", number("sample-distance", o.SampleDistanceWorld, true) },
+    { "refine",
+      [&](const std::string& v)
+      {
+        if (!ParseInt(v, o.Refinement) || o.Refinement < 0 || o.Refinement > 16)
+        {
+          error = "--refine needs an integer in 0..16, not '" + v + "'";
+          return false;
+        }
+        return true;
+      } },
     { "threads",
       [&](const std::string& v)
       {
@@ -344,6 +356,11 @@ bool ParseOptions(int argc, char* argv[], Options& o, std::string& error)
   if (o.ExactExtremum && ((o.Mode != "mip" && o.Mode != "minip") || o.Technique != "raycast"))
   {
     error = "--exact-extremum applies to --mode mip or minip with --technique raycast only";
+    return false;
+  }
+  if (o.Refinement > 0 && ((o.Mode != "mip" && o.Mode != "minip") || o.Technique != "raycast"))
+  {
+    error = "--refine applies to --mode mip or minip with --technique raycast only";
     return false;
   }
   return true;

@@ -37,6 +37,7 @@ struct Options
   bool Parallel = false;
   bool Shade = false;
   bool ExactExtremum = false; // mip/minip: the exact extreme of the reconstruction per ray
+  int Refinement = 0;         // mip/minip: halvings of the step about the extreme sample
   bool HaveIsoValue = false;
   double IsoValue = 0.0;
   double SampleDistanceWorld = 0.0; // 0: the mapper's default (half the smallest spacing)

@@ -148,6 +148,10 @@ vg_add_cli_test(bad-mode ARGS "${VG_CH2}" ${out} --mode slice
   EXPECT_EXIT 2 EXPECT_ERROR "--mode must be one of composite\\|mip")
 vg_add_cli_test(bad-exact-mode ARGS "${VG_CH2}" ${out} --exact-extremum
   EXPECT_EXIT 2 EXPECT_ERROR "--exact-extremum applies to --mode mip or minip")
+vg_add_cli_test(bad-refine-mode ARGS "${VG_CH2}" ${out} --refine 2
+  EXPECT_EXIT 2 EXPECT_ERROR "--refine applies to --mode mip or minip")
+vg_add_cli_test(bad-refine-value ARGS "${VG_CH2}" ${out} --mode mip --refine 17
+  EXPECT_EXIT 2 EXPECT_ERROR "--refine needs an integer in 0..16, not '17'")
 vg_add_cli_test(bad-iso-missing ARGS "${VG_CH2}" ${out} --mode iso
   EXPECT_EXIT 2 EXPECT_ERROR "--mode iso needs --iso VALUE")
 vg_add_cli_test(bad-zoom ARGS "${VG_CH2}" ${out} --zoom -1

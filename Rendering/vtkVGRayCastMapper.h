@@ -181,7 +181,7 @@ public:
    * half as far on either side of the best point so far (SampleDistance / 2, then / 4, ...)
    * and keeps whichever is more extreme: 2 samples per level per ray. A peak that lies between
    * two samples is then found to within SampleDistance / 2^(levels + 1) instead of half a step,
-   * so a coarse step with refinement reaches the error of a much finer one (ch2 at 512²: see
+   * so a coarse step with refinement reaches the RMSE of a much finer one (ch2 at 512²: see
    * docs/bench). Every value taken is the reconstruction's at a point of the ray, so the result
    * never exceeds the true extreme; a thin feature that no sample comes near is missed as
    * before (ExactExtremum misses none). No effect with ExactExtremum on (it is exact already)

@@ -384,7 +384,7 @@
         <Documentation>
           Ray Cast, sampled Maximum and Minimum Intensity: after the extreme sample of each ray
           is found, this many halvings of the step about it (two samples each), keeping any
-          more extreme value. A coarse step then reaches the error of a much finer one; the
+          more extreme value. A coarse step then reaches the RMSE of a much finer one; the
           result never exceeds the true extreme. No effect with ExactExtremum.
         </Documentation>
       </IntVectorProperty>

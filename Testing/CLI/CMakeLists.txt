@@ -74,6 +74,12 @@ vg_add_cli_test(mip-exact ARGS "${VG_CH2}" --mode mip --azimuth 90 --exact-extre
   BASELINE CLI_mip_exact.png FIXTURES_SETUP cli_mip_exact)
 vg_add_cli_test(mip-exact-coarse ARGS "${VG_CH2}" --mode mip --azimuth 90 --exact-extremum
   --sample-distance 7 SAME_AS mip-exact.png FIXTURES_REQUIRED cli_mip_exact)
+# --refine renders through the CLI: the sampled search at 2 mm refined by 3 levels (it looks like
+# the exact image above). VTK's image comparison does not tell it from the unrefined image at
+# this size (error 0 against this baseline, measured); VG.RayCastAnalytic checks what the
+# refinement does.
+vg_add_cli_test(mip-refine ARGS "${VG_CH2}" --mode mip --azimuth 90 --sample-distance 2
+  --refine 3 BASELINE CLI_mip_refine.png)
 vg_add_cli_test(splat ARGS "${VG_CH2}" --technique splat --preset mri BASELINE CLI_splat.png)
 vg_add_cli_test(iso ARGS "${VG_CH2}" --mode iso --iso 100 --azimuth 30 --elevation 20
   BASELINE CLI_iso.png)

@@ -165,6 +165,19 @@ bool ParseOptions(int argc, char* argv[], Options& o, std::string& error)
       return true;
     };
   };
+  auto integer = [&](const char* name, int& target, int lo, int hi)
+  {
+    return [&, name, lo, hi](const std::string& v)
+    {
+      if (!ParseInt(v, target) || target < lo || target > hi)
+      {
+        error = std::string("--") + name + " needs an integer in " + std::to_string(lo) + ".." +
+          std::to_string(hi) + ", not '" + v + "'";
+        return false;
+      }
+      return true;
+    };
+  };
   auto choice = [&](const char* name, std::string& target, std::vector<std::string> a)
   {
     return [&, name, a](const std::string& v)
@@ -228,26 +241,8 @@ bool ParseOptions(int argc, char* argv[], Options& o, std::string& error)
         return o.HaveIsoValue;
       } },
     { "sample-distance", number("sample-distance", o.SampleDistanceWorld, true) },
-    { "refine",
-      [&](const std::string& v)
-      {
-        if (!ParseInt(v, o.Refinement) || o.Refinement < 0 || o.Refinement > 16)
-        {
-          error = "--refine needs an integer in 0..16, not '" + v + "'";
-          return false;
-        }
-        return true;
-      } },
-    { "threads",
-      [&](const std::string& v)
-      {
-        if (!ParseInt(v, o.Threads) || o.Threads < 0 || o.Threads > 256)
-        {
-          error = "--threads needs an integer in 0..256, not '" + v + "'";
-          return false;
-        }
-        return true;
-      } },
+    { "refine", integer("refine", o.Refinement, 0, 16) },
+    { "threads", integer("threads", o.Threads, 0, 256) },
     { "background",
       [&](const std::string& v)
       {

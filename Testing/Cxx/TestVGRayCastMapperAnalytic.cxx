@@ -37,6 +37,23 @@ void Expect(bool ok, const std::string& what)
   failures += ok ? 0 : 1;
 }
 
+/// Grey = value and opacity 1 over [0, 1], trilinear: a maximum / minimum intensity pixel's grey
+/// is the extreme value itself.
+vtkSmartPointer<vtkVolumeProperty> GreyValueProperty()
+{
+  vtkNew<vtkColorTransferFunction> grey;
+  grey->AddRGBPoint(0, 0, 0, 0);
+  grey->AddRGBPoint(1, 1, 1, 1);
+  vtkNew<vtkPiecewiseFunction> one;
+  one->AddPoint(0, 1);
+  one->AddPoint(1, 1);
+  auto property = vtkSmartPointer<vtkVolumeProperty>::New();
+  property->SetColor(grey);
+  property->SetScalarOpacity(one);
+  property->SetInterpolationTypeToLinear();
+  return property;
+}
+
 struct Box
 {
   int Dims[3] = { 11, 11, 11 };
@@ -322,16 +339,7 @@ int main()
       v->SetValue(p, value);
       largest = std::max(largest, value);
     }
-    vtkNew<vtkColorTransferFunction> grey;
-    grey->AddRGBPoint(0, 0, 0, 0);
-    grey->AddRGBPoint(1, 1, 1, 1);
-    vtkNew<vtkPiecewiseFunction> one;
-    one->AddPoint(0, 1);
-    one->AddPoint(1, 1);
-    vtkNew<vtkVolumeProperty> property;
-    property->SetColor(grey);
-    property->SetScalarOpacity(one);
-    property->SetInterpolationTypeToLinear();
+    auto property = GreyValueProperty();
     vtkNew<vtkVGRayCastMapper> mapper;
     mapper->SetInputData(noise);
     mapper->SetBlendModeToMaximumIntensity();
@@ -498,16 +506,7 @@ int main()
         }
       }
     }
-    vtkNew<vtkColorTransferFunction> grey;
-    grey->AddRGBPoint(0, 0, 0, 0);
-    grey->AddRGBPoint(1, 1, 1, 1);
-    vtkNew<vtkPiecewiseFunction> one;
-    one->AddPoint(0, 1);
-    one->AddPoint(1, 1);
-    vtkNew<vtkVolumeProperty> property;
-    property->SetColor(grey);
-    property->SetScalarOpacity(one);
-    property->SetInterpolationTypeToLinear();
+    auto property = GreyValueProperty();
     vtkNew<vtkVGRayCastMapper> mapper;
     mapper->SetInputData(blob);
     mapper->SetBlendModeToMaximumIntensity();

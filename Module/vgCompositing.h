@@ -14,6 +14,10 @@
 #include <cstddef>
 #include <limits>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace vg
 {
 
@@ -47,6 +51,67 @@ inline void CompositeFrontToBack(Pixel& dst, const RGBA& src)
   dst.A += transparency * src.A;
 }
 
+/**
+ * A front-to-back accumulator for a hot loop: CompositeFrontToBack on an AccumulatedRGBA, with
+ * the four channels in two SSE2 registers where the target has them (any x86-64), so that one
+ * step is two multiplies and two adds instead of four each and the pixel stays out of memory.
+ * Per channel it computes exactly CompositeFrontToBack's (1 - A) · src + dst in double (the
+ * same operations, no fused multiply-add), so the pixel is the same bit for bit.
+ */
+class FrontToBackAccumulator
+{
+public:
+  VG_ALWAYS_INLINE explicit FrontToBackAccumulator(const AccumulatedRGBA& p)
+  {
+#if defined(__SSE2__)
+    this->RG = _mm_set_pd(p.G, p.R);
+    this->BA = _mm_set_pd(p.A, p.B);
+#else
+    this->P = p;
+#endif
+  }
+  VG_ALWAYS_INLINE double Alpha() const
+  {
+#if defined(__SSE2__)
+    return _mm_cvtsd_f64(_mm_unpackhi_pd(this->BA, this->BA));
+#else
+    return this->P.A;
+#endif
+  }
+  VG_ALWAYS_INLINE void Under(const RGBA& src)
+  {
+#if defined(__SSE2__)
+    const __m128 colour = _mm_loadu_ps(&src.R);
+    const __m128d transparency = _mm_set1_pd(1.0 - this->Alpha());
+    this->RG = _mm_add_pd(this->RG, _mm_mul_pd(transparency, _mm_cvtps_pd(colour)));
+    this->BA =
+      _mm_add_pd(this->BA, _mm_mul_pd(transparency, _mm_cvtps_pd(_mm_movehl_ps(colour, colour))));
+#else
+    CompositeFrontToBack(this->P, src);
+#endif
+  }
+  VG_ALWAYS_INLINE AccumulatedRGBA Get() const
+  {
+#if defined(__SSE2__)
+    AccumulatedRGBA p;
+    _mm_storel_pd(&p.R, this->RG);
+    _mm_storeh_pd(&p.G, this->RG);
+    _mm_storel_pd(&p.B, this->BA);
+    _mm_storeh_pd(&p.A, this->BA);
+    return p;
+#else
+    return this->P;
+#endif
+  }
+
+private:
+#if defined(__SSE2__)
+  __m128d RG, BA; // (R, G) and (B, A), low lane first
+#else
+  AccumulatedRGBA P;
+#endif
+};
+
 /// Back-to-front "over": dst is everything farther than src. dst = src + (1 - src.A) dst.
 template <class Pixel>
 inline void CompositeBackToFront(Pixel& dst, const RGBA& src)
@@ -66,10 +131,8 @@ inline void CompositeBackToFront(Pixel& dst, const RGBA& src)
  * valid premultiplied samples the error in every channel is at most 1 - terminationOpacity.
  * *samplesUsed (if not null) receives how many samples were composited.
  */
-inline RGBA CompositeSequenceFrontToBack(const RGBA* samples,
-  std::size_t n,
-  double terminationOpacity,
-  std::size_t* samplesUsed)
+inline RGBA CompositeSequenceFrontToBack(
+  const RGBA* samples, std::size_t n, double terminationOpacity, std::size_t* samplesUsed)
 {
   RGBA accumulated{ 0.0f, 0.0f, 0.0f, 0.0f };
   std::size_t used = 0;

@@ -768,20 +768,24 @@ private:
     const std::int64_t bricksX = StopAtEmpty ? blocks->GetBrickDims()[0] : 0;
     const std::int64_t bricksXY = StopAtEmpty ? bricksX * blocks->GetBrickDims()[1] : 0;
     constexpr int BrickShift = BlockGrid::BrickShift;
-    double r = pixel.R, g = pixel.G, b = pixel.B, a = pixel.A;
+    FrontToBackAccumulator accumulated(pixel);
     double hitT = scratch.HitT;
     // Batches: the reconstructions of a batch, then its classifications, are independent of
     // each other, so the processor overlaps them instead of waiting on one sample's chain of
     // loads and arithmetic before the next; only the compositing is sequential. The ray still
-    // stops at the first sample that reaches the threshold; at most Batch - 1 samples beyond
-    // it are reconstructed and classified (and counted).
+    // stops at the first sample that reaches the threshold; at most size - 1 samples beyond
+    // it are reconstructed and classified (and counted). Once the pixel has any opacity the
+    // batches shrink to CompositeBatchOpaque: termination is then near, and on ch2 a third of
+    // the samples of full batches were computed past it.
     constexpr int Batch = CompositeBatch;
     double ts[Batch], values[Batch];
     RGBA rgba[Batch];
     bool valid[Batch], skip[Batch];
-    for (std::int64_t k = k0; k < k1; k += Batch)
+    int size = Batch;
+    for (std::int64_t k = k0; k < k1; k += size)
     {
-      int n = k1 - k < Batch ? static_cast<int>(k1 - k) : Batch;
+      size = accumulated.Alpha() > 0.0 ? CompositeBatchOpaque : Batch;
+      int n = k1 - k < size ? static_cast<int>(k1 - k) : size;
       bool stopped = false;
       for (int i = 0; i < n; ++i)
       {
@@ -827,30 +831,26 @@ private:
           const Vec3 p(ox + ts[i] * dx, oy + ts[i] * dy, oz + ts[i] * dz);
           this->ApplyGradientTerms(rgba[i], p, values[i], s);
         }
-        if (a == 0.0 && rgba[i].A > 0.0f)
+        if (accumulated.Alpha() == 0.0 && rgba[i].A > 0.0f)
         {
           hitT = ts[i];
         }
-        const double transparency = 1.0 - a;
-        r += transparency * rgba[i].R;
-        g += transparency * rgba[i].G;
-        b += transparency * rgba[i].B;
-        a += transparency * rgba[i].A;
-        if (a >= threshold)
+        accumulated.Under(rgba[i]);
+        if (accumulated.Alpha() >= threshold)
         {
-          pixel = AccumulatedRGBA{ r, g, b, a };
+          pixel = accumulated.Get();
           scratch.HitT = hitT;
           return Terminated;
         }
       }
       if (stopped)
       {
-        pixel = AccumulatedRGBA{ r, g, b, a };
+        pixel = accumulated.Get();
         scratch.HitT = hitT;
         return k + n;
       }
     }
-    pixel = AccumulatedRGBA{ r, g, b, a };
+    pixel = accumulated.Get();
     scratch.HitT = hitT;
     return k1;
   }
@@ -2153,6 +2153,9 @@ private:
   bool SeededExtremum;
   /// Samples per batch of CompositeDirect (8 measured 2-16 % faster than 1 on ch2).
   static constexpr int CompositeBatch = 8;
+  /// Samples per batch once the pixel has any opacity (measured on ch2 skin at 2 voxels per
+  /// step, one thread: 8 % fewer samples, 2–6 % faster than staying at 8).
+  static constexpr int CompositeBatchOpaque = 4;
   /// log2(BlockGrid::BlockSize), for block indices of non-negative cell indices.
   static constexpr int BlockShift = 3;
   static_assert((1 << BlockShift) == BlockGrid::BlockSize, "BlockShift follows BlockSize");

@@ -17,6 +17,10 @@
 #include <functional>
 #include <vector>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace vg
 {
 
@@ -206,9 +210,24 @@ public:
     this->Split(c, e0, w);
     const Entry& a = this->Entries[e0];
     const Entry& b = this->Entries[e0 + 1];
+#if defined(__SSE2__)
+    // The four lanes (R, G, B, step opacity) of an entry are one aligned load: interpolate all
+    // four at once, then multiply the colour lanes by the interpolated opacity and the opacity
+    // lane by 1. Per lane these are the float operations of the scalar code below, in the same
+    // order, so the result is the same bit for bit.
+    const __m128 lo = _mm_load_ps(&a.R);
+    const __m128 v = _mm_add_ps(lo, _mm_mul_ps(_mm_set1_ps(w), _mm_sub_ps(_mm_load_ps(&b.R), lo)));
+    const __m128 alpha = _mm_shuffle_ps(v, v, _MM_SHUFFLE(3, 3, 3, 3));
+    const __m128 colourLanes = _mm_castsi128_ps(_mm_set_epi32(0, -1, -1, -1));
+    const __m128 factor = _mm_or_ps(_mm_and_ps(alpha, colourLanes), _mm_set_ps(1.0f, 0, 0, 0));
+    RGBA out;
+    _mm_storeu_ps(&out.R, _mm_mul_ps(v, factor));
+    return out;
+#else
     const float alpha = a.StepOpacity + w * (b.StepOpacity - a.StepOpacity);
     return RGBA{ alpha * (a.R + w * (b.R - a.R)), alpha * (a.G + w * (b.G - a.G)),
       alpha * (a.B + w * (b.B - a.B)), alpha };
+#endif
   }
 
   /// Premultiplied colour of a partial step of stepOverUnitDistance (the last, fractional
@@ -377,7 +396,8 @@ private:
     e1 = e1 > last ? last : e1;
   }
 
-  struct Entry
+  /// 16-byte aligned so that R, G, B and StepOpacity are one vector load (StepColor).
+  struct alignas(16) Entry
   {
     float R = 0, G = 0, B = 0;
     float StepOpacity = 0;

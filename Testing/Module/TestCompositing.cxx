@@ -70,6 +70,31 @@ TEST(Compositing, SingleOperatorsUsePremultipliedOver)
   EXPECT_EQ(backToFront.A, 0.875f);
 }
 
+TEST(Compositing, AccumulatorIsCompositeFrontToBackBitForBit)
+{
+  // Guards the vectorised accumulator of the ray caster's direct loop: it must be the scalar
+  // operator, per channel, to the last bit (the direct loop and the general path give the same
+  // pixels), also from a pixel that already holds something and down to denormal-sized samples.
+  std::mt19937 generator(7);
+  for (float maxAlpha : { 1.0f, 0.05f, 1e-30f })
+  {
+    const std::vector<RGBA> samples = RandomSamples(generator, 4000, maxAlpha);
+    vg::AccumulatedRGBA scalar{ 0.125, 0.0625, 0.03125, 0.25 };
+    vg::FrontToBackAccumulator vector(scalar);
+    for (const RGBA& sample : samples)
+    {
+      vg::CompositeFrontToBack(scalar, sample);
+      vector.Under(sample);
+      ASSERT_EQ(vector.Alpha(), scalar.A);
+    }
+    const vg::AccumulatedRGBA got = vector.Get();
+    EXPECT_EQ(got.R, scalar.R);
+    EXPECT_EQ(got.G, scalar.G);
+    EXPECT_EQ(got.B, scalar.B);
+    EXPECT_EQ(got.A, scalar.A);
+  }
+}
+
 TEST(Compositing, SequencesStartAtTheRightEnd)
 {
   // Guards against a back-to-front loop that starts at samples[0] (the nearest) or skips an end.
@@ -154,9 +179,8 @@ TEST(Compositing, ThresholdOneUsesAllSamples)
 TEST(Compositing, OpaqueSampleStopsAtOnce)
 {
   // Guards against continuing past an alpha = 1 sample, and against it not hiding what lies behind.
-  const RGBA samples[] = {
-    { 0.25f, 0.5f, 0.75f, 1.0f }, { 1.0f, 1.0f, 1.0f, 1.0f }, { 0.5f, 0.5f, 0.5f, 0.5f }
-  };
+  const RGBA samples[] = { { 0.25f, 0.5f, 0.75f, 1.0f }, { 1.0f, 1.0f, 1.0f, 1.0f },
+    { 0.5f, 0.5f, 0.5f, 0.5f } };
   std::size_t used = 0;
   const RGBA stopped = vg::CompositeSequenceFrontToBack(samples, 3, 0.99, &used);
   EXPECT_EQ(used, 1u);

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <random>
 #include <vector>
@@ -185,6 +186,51 @@ TEST(TransferTable, StepColorsArePremultipliedAndStepCorrected)
   EXPECT_EQ(plain.R, 1.0);
   EXPECT_EQ(plain.G, 0.5);
   EXPECT_EQ(plain.A, 0.5);
+}
+
+TEST(TransferTable, StepColorIsTheScalarFormulaBitForBit)
+{
+  // Guards StepColor's four-lane form: per channel it must be the float interpolation of the two
+  // entries, times the interpolated step opacity (opacity itself times nothing), bit for bit.
+  TransferTable table;
+  const std::size_t n = 97;
+  table.Resize(n, -3.0, 5.0);
+  std::mt19937 generator(11);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<double> r(n), g(n), b(n), a(n);
+  for (std::size_t e = 0; e < n; ++e)
+  {
+    r[e] = unit(generator);
+    g[e] = unit(generator);
+    b[e] = unit(generator);
+    a[e] = e % 7 == 0 ? 0.0 : unit(generator);
+    table.SetEntry(e, r[e], g[e], b[e], a[e]);
+  }
+  table.SetStep(0.37, true);
+  for (int i = 0; i < 5000; ++i)
+  {
+    const double scalar = -3.0 + 8.0 * unit(generator);
+    double c;
+    ASSERT_TRUE(table.Coordinate(scalar, c));
+    // The entries around c and the weight, as Split computes them (entry 0 is coordinate 2).
+    const std::int64_t e = static_cast<std::int64_t>(c);
+    const float w = static_cast<float>(c - static_cast<double>(e));
+    const std::size_t e0 = static_cast<std::size_t>(e - 2);
+    const std::size_t e1 = e0 + 1 < n ? e0 + 1 : e0;
+    const float s0 = static_cast<float>(vg::OpacityExact(a[e0], 0.37));
+    const float s1 = static_cast<float>(vg::OpacityExact(a[e1], 0.37));
+    auto lerp = [w](double x0, double x1)
+    {
+      const float f0 = static_cast<float>(x0), f1 = static_cast<float>(x1);
+      return f0 + w * (f1 - f0);
+    };
+    const float alpha = s0 + w * (s1 - s0);
+    const RGBA got = table.StepColor(c);
+    ASSERT_EQ(got.A, alpha) << scalar;
+    ASSERT_EQ(got.R, alpha * lerp(r[e0], r[e1])) << scalar;
+    ASSERT_EQ(got.G, alpha * lerp(g[e0], g[e1])) << scalar;
+    ASSERT_EQ(got.B, alpha * lerp(b[e0], b[e1])) << scalar;
+  }
 }
 
 TEST(TransferTable, UnitToByteRoundsToNearestAndClamps)

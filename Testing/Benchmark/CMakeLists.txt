@@ -27,3 +27,9 @@ add_test(NAME VG.Bench.Smoke
     -DOUT=${CMAKE_BINARY_DIR}/Testing/bench-smoke
     -P "${CMAKE_CURRENT_SOURCE_DIR}/CheckBenchOutput.cmake")
 set_tests_properties(VG.Bench.Smoke PROPERTIES LABELS "render;bench" TIMEOUT 600)
+# The same with --paired: the paired re-timing's CSV and Markdown section are checked for form.
+add_test(NAME VG.Bench.SmokePaired
+  COMMAND "${CMAKE_COMMAND}" -DBENCH=$<TARGET_FILE:vgBench> -DPAIRED=ON
+    -DOUT=${CMAKE_BINARY_DIR}/Testing/bench-smoke-paired
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/CheckBenchOutput.cmake")
+set_tests_properties(VG.Bench.SmokePaired PROPERTIES LABELS "render;bench" TIMEOUT 600)

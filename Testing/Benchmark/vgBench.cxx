@@ -107,6 +107,13 @@ struct Options
   std::string ReferenceCache;
   /// --projection ortho|persp: run only that projection (both by default).
   std::string Projection;
+  /// --paired: after each scene, time every fixed-point configuration (and every GPU one under
+  /// PairedLimitMs) against the fastest configuration of ours at equal or lower error again, in
+  /// PairedRounds alternating rounds (ours, VTK, ours, VTK, ...), so that both see the machine
+  /// in the same state; the sweep itself times all of ours first and VTK's mappers minutes later.
+  bool Paired = false;
+  int PairedRounds = 3;
+  double PairedLimitMs = 500;
   std::string Out = "out/bench", Only, Report, Ch2 = "/usr/share/mricron/templates/ch2.nii.gz",
               AAL = "/usr/share/mricron/templates/aal.nii.gz";
 };
@@ -409,6 +416,25 @@ public:
       vtkImageData* ref = referenceFor(linear);
       volume->SetProperty(linear == scene.Linear ? property : MakeProperty(scene, linear));
       volume->SetMapper(ours);
+      if (this->Opt.Paired)
+      {
+        vtkSmartPointer<vtkVGRayCastMapper> mapper = ours.GetPointer();
+        vtkSmartPointer<vtkVolumeProperty> used = volume->GetProperty();
+        vtkVolume* v = volume;
+        this->Setups[this->Rows.size()] = [mapper, used, v, c, voxel]()
+        {
+          mapper->SetSampleDistance(c.SampleVoxels * voxel);
+          mapper->SetEarlyRayTerminationOpacity(c.ERT);
+          mapper->SetOpacityModel(
+            c.Taylor ? vtkVGRayCastMapper::TAYLOR : vtkVGRayCastMapper::EXACT);
+          mapper->SetClassifyBeforeInterpolation(c.Pre);
+          mapper->SetSpaceLeaping(c.SpaceLeaping);
+          mapper->SetExactExtremum(c.ExactExtremum);
+          mapper->SetExtremumRefinement(c.Refinement);
+          v->SetProperty(used);
+          v->SetMapper(mapper);
+        };
+      }
       this->Time(row);
       vtkNew<vtkImageData> image;
       ours->RenderToImage(this->Renderer, volume, size, size, image);
@@ -463,6 +489,21 @@ public:
         splatter->SetSplatMode(c.Mode);
         splatter->SetKernelRadius(c.Radius);
         volume->SetMapper(splatter);
+        if (this->Opt.Paired)
+        {
+          vtkSmartPointer<vtkVGSplatMapper> mapper = splatter.GetPointer();
+          vtkSmartPointer<vtkVolumeProperty> used = volume->GetProperty();
+          vtkVolume* v = volume;
+          const int mode = c.Mode;
+          const double radius = c.Radius;
+          this->Setups[this->Rows.size()] = [mapper, used, v, mode, radius]()
+          {
+            mapper->SetSplatMode(mode);
+            mapper->SetKernelRadius(radius);
+            v->SetProperty(used);
+            v->SetMapper(mapper);
+          };
+        }
         this->Time(row);
         vtkNew<vtkImageData> image;
         splatter->RenderToImage(this->Renderer, volume, size, size, image);
@@ -487,6 +528,18 @@ public:
       {
         fixed->SetSampleDistance(d * voxel);
         fixed->SetInteractiveSampleDistance(d * voxel);
+        if (this->Opt.Paired)
+        {
+          vtkSmartPointer<vtkFixedPointVolumeRayCastMapper> mapper = fixed.GetPointer();
+          vtkVolume* v = volume;
+          this->Setups[this->Rows.size()] = [mapper, property, v, d, voxel]()
+          {
+            mapper->SetSampleDistance(d * voxel);
+            mapper->SetInteractiveSampleDistance(d * voxel);
+            v->SetProperty(property);
+            v->SetMapper(mapper);
+          };
+        }
         this->RunVTK(scene, projection, "vtkFixedPointVolumeRayCastMapper", d, fixed, volume,
           referenceDisplayed);
       }
@@ -502,9 +555,25 @@ public:
       for (double d : distances)
       {
         gpu->SetSampleDistance(d * voxel);
+        if (this->Opt.Paired)
+        {
+          vtkSmartPointer<vtkGPUVolumeRayCastMapper> mapper = gpu.GetPointer();
+          vtkVolume* v = volume;
+          this->Setups[this->Rows.size()] = [mapper, property, v, d, voxel]()
+          {
+            mapper->SetSampleDistance(d * voxel);
+            v->SetProperty(property);
+            v->SetMapper(mapper);
+          };
+        }
         this->RunVTK(scene, projection, "vtkGPUVolumeRayCastMapper", d, gpu, volume, reference8);
       }
     }
+    if (this->Opt.Paired)
+    {
+      this->Pair(scene.Name, projection);
+    }
+    this->Setups.clear();
     this->Renderer->RemoveAllViewProps();
   }
 
@@ -641,6 +710,21 @@ public:
     {
       this->WriteCSV(dir);
     }
+    if (!this->Paired.empty())
+    {
+      std::ofstream csv(dir + "paired.csv");
+      csv.precision(17);
+      csv << "scene,projection,vtk_technique,vtk_config,ours_technique,ours_config,rounds,"
+             "ours_ms,vtk_ms,ratio,ratio_min,ratio_max\n";
+      for (const PairedRow& p : this->Paired)
+      {
+        const Row& v = this->Rows[p.VTK];
+        const Row& o = this->Rows[p.Ours];
+        csv << v.Scene << "," << v.Projection << "," << v.Technique << "," << v.Config << ","
+            << o.Technique << "," << o.Config << "," << p.Rounds << "," << p.OursMs << ","
+            << p.VTKMs << "," << p.Ratio << "," << p.RatioLo << "," << p.RatioHi << "\n";
+      }
+    }
     this->WriteMarkdown(dir + "results.md");
     for (const auto& key : this->SceneKeys)
     {
@@ -725,6 +809,72 @@ private:
     auto image = vgexample::Capture(this->Window);
     Measure(row, this->Metrics, reference, image);
     this->Print(row);
+  }
+
+  /// The fastest row of ours (ray caster or splatter) of v's scene and projection, measured
+  /// against the scene's reference, whose RMSE and maximum error are both at most v's.
+  const Row* OursAsAccurate(const Row& v) const
+  {
+    const Row* best = nullptr;
+    for (const Row& r : this->Rows)
+    {
+      if (r.Scene == v.Scene && r.Projection == v.Projection &&
+        r.Technique.rfind("vtkVG", 0) == 0 && r.SceneReference && r.RMSE <= v.RMSE &&
+        r.MaxAbs <= v.MaxAbs && (!best || r.MedianMs < best->MedianMs))
+      {
+        best = &r;
+      }
+    }
+    return best;
+  }
+
+  /// --paired: each VTK row of this scene and projection (GPU rows only under PairedLimitMs)
+  /// against OursAsAccurate, timed again in alternating rounds.
+  void Pair(const std::string& scene, const std::string& projection)
+  {
+    auto median = [](std::vector<double> x)
+    {
+      std::sort(x.begin(), x.end());
+      return x[x.size() / 2];
+    };
+    for (std::size_t i = 0; i < this->Rows.size(); ++i)
+    {
+      const Row& v = this->Rows[i];
+      if (v.Scene != scene || v.Projection != projection || v.Technique.rfind("vtkVG", 0) == 0 ||
+        (v.Technique == "vtkGPUVolumeRayCastMapper" && v.MedianMs > this->Opt.PairedLimitMs))
+      {
+        continue;
+      }
+      const Row* ours = this->OursAsAccurate(v);
+      if (!ours)
+      {
+        continue;
+      }
+      const std::size_t o = static_cast<std::size_t>(ours - this->Rows.data());
+      auto vtkSetup = this->Setups.find(i), oursSetup = this->Setups.find(o);
+      if (vtkSetup == this->Setups.end() || oursSetup == this->Setups.end())
+      {
+        continue;
+      }
+      std::vector<double> oursMs, vtkMs, ratios;
+      for (int round = 0; round < this->Opt.PairedRounds; ++round)
+      {
+        oursSetup->second();
+        oursMs.push_back(1e3 * median(vgexample::TimeFrames(this->Window, this->Opt.Frames)));
+        vtkSetup->second();
+        vtkMs.push_back(1e3 * median(vgexample::TimeFrames(this->Window, this->Opt.Frames)));
+        ratios.push_back(oursMs.back() / vtkMs.back());
+      }
+      PairedRow p{ i, o, median(oursMs), median(vtkMs), median(ratios),
+        *std::min_element(ratios.begin(), ratios.end()),
+        *std::max_element(ratios.begin(), ratios.end()), this->Opt.PairedRounds };
+      std::printf(
+        "paired: %-32s %-9s vs ours %-24s %8.1f / %8.1f ms, ratio %.2f (rounds %.2f-%.2f)\n",
+        v.Technique.c_str(), v.Config.c_str(), ours->Config.c_str(), p.OursMs, p.VTKMs, p.Ratio,
+        p.RatioLo, p.RatioHi);
+      std::fflush(stdout);
+      this->Paired.push_back(p);
+    }
   }
 
   void Print(const Row& r)
@@ -817,19 +967,9 @@ private:
     // Per scene and VTK mapper: the ratio at the mapper's most accurate configuration (lowest
     // RMSE), the range over all its configurations, and in how many of them ours is at least
     // 2x faster (issue 4's target) — what the README's table shows.
-    auto oursAsAccurate = [this](const Row& v) -> const Row*
+    auto oursAsAccurate = [this](const Row& v)
     {
-      const Row* best = nullptr;
-      for (const Row& r : this->Rows)
-      {
-        if (r.Scene == v.Scene && r.Projection == v.Projection &&
-          r.Technique.rfind("vtkVG", 0) == 0 && r.SceneReference && r.RMSE <= v.RMSE &&
-          r.MaxAbs <= v.MaxAbs && (!best || r.MedianMs < best->MedianMs))
-        {
-          best = &r;
-        }
-      }
-      return best;
+      return this->OursAsAccurate(v);
     };
     md
       << "\n## Per scene: ours against each VTK mapper at equal or lower error\n\n"
@@ -917,6 +1057,37 @@ private:
       else
       {
         md << "none as accurate | - | - |\n";
+      }
+    }
+    if (!this->Paired.empty())
+    {
+      int twice = 0;
+      for (const PairedRow& p : this->Paired)
+      {
+        twice += p.Ratio <= 0.5 ? 1 : 0;
+      }
+      md << "\n## Paired timing (--paired)\n\n"
+            "Each VTK configuration (GPU ones only under "
+         << Format("%.0f", this->Opt.PairedLimitMs)
+         << " ms) timed again against the configuration of ours of the table above, in "
+         << this->Opt.PairedRounds
+         << " alternating rounds of the same frames each (ours, VTK, ours, VTK, ...), right after "
+            "the scene's sweep, so that both see the machine in the same state. Ratio: the median "
+            "over the rounds of each round's ours/VTK; range: its minimum and maximum. Ours at "
+            "least 2x faster in "
+         << twice << " of " << this->Paired.size()
+         << ".\n\n| scene | proj | VTK mapper | config | ours | ours ms | VTK ms | ours/VTK | "
+            "range |\n|---|---|---|---|---|---|---|---|---|\n";
+      for (const PairedRow& p : this->Paired)
+      {
+        const Row& v = this->Rows[p.VTK];
+        const Row& o = this->Rows[p.Ours];
+        md << "| " << v.Scene << " | " << v.Projection << " | "
+           << (v.Technique == "vtkGPUVolumeRayCastMapper" ? "GPU" : "FixedPoint") << " | "
+           << v.Config << " | " << (o.Technique == "vtkVGSplatMapper" ? "splat " : "raycast ")
+           << o.Config << " | " << Format("%.1f", p.OursMs) << " | " << Format("%.1f", p.VTKMs)
+           << " | " << Format("%.2f", p.Ratio) << " | " << Format("%.2f", p.RatioLo) << "–"
+           << Format("%.2f", p.RatioHi) << " |\n";
       }
     }
     md << "\n## All configurations\n\n| scene | proj | technique | config | median ms | min ms | "
@@ -1048,6 +1219,17 @@ private:
   vtkNew<vtkVGImageMetrics> Metrics;
   std::vector<Row> Rows;
   std::vector<ConvergenceRow> ConvergenceRows;
+  /// --paired: what re-creates the configuration of row i (its mapper, property and settings),
+  /// for the rows of the scene being run; and the paired timings of every run so far.
+  std::map<std::size_t, std::function<void()>> Setups;
+  struct PairedRow
+  {
+    std::size_t VTK, Ours;          // indices into Rows
+    double OursMs, VTKMs;           // medians over the rounds of each round's median frame
+    double Ratio, RatioLo, RatioHi; // median, min and max over the rounds of ours/VTK
+    int Rounds;
+  };
+  std::vector<PairedRow> Paired;
   std::string ConvergenceScene;
   std::vector<std::pair<std::string, std::string>> SceneKeys;
   std::vector<vtkSmartPointer<vtkTable>> Tables;
@@ -1120,6 +1302,8 @@ int main(int argc, char* argv[])
       opt.ReferenceCache = next();
     else if (a == "--projection")
       opt.Projection = next();
+    else if (a == "--paired")
+      opt.Paired = true;
     else
     {
       std::fprintf(stderr, "vgBench: unknown option %s\n", a.c_str());

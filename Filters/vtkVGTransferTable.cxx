@@ -139,8 +139,31 @@ std::string vtkVGTransferTable::CheckProperty(vtkVolumeProperty* property)
 //------------------------------------------------------------------------------
 bool vtkVGTransferTable::UsesGradientOpacity(vtkVolumeProperty* property)
 {
-  return property && property->GetTransferFunctionMode() == vtkVolumeProperty::TF_1D &&
-    property->HasGradientOpacity(0) && !property->GetDisableGradientOpacity(0);
+  if (!property || property->GetTransferFunctionMode() != vtkVolumeProperty::TF_1D ||
+    !property->HasGradientOpacity(0) || property->GetDisableGradientOpacity(0))
+  {
+    return false;
+  }
+  // A function that is 1 at every magnitude (Clamping on, every node 1) multiplies every sample
+  // by exactly 1: skipping it changes no finite sample and spares each one its gradient.
+  // vtkVolumeProperty::GetGradientOpacity creates such a placeholder, (0, 1) and (255, 1), when
+  // asked for a function none was set, and VTK's fixed-point and GPU mappers ask on every
+  // render, so a property they have drawn would otherwise cost ours a gradient per sample.
+  vtkPiecewiseFunction* gradient = property->GetStoredGradientOpacity(0);
+  if (gradient->GetSize() == 0 || !gradient->GetClamping())
+  {
+    return true; // no points (an error for UpdateGradientOpacity), or 0 outside the nodes
+  }
+  for (int i = 0; i < gradient->GetSize(); ++i)
+  {
+    double node[4];
+    gradient->GetNodeValue(i, node);
+    if (node[1] != 1.0)
+    {
+      return true;
+    }
+  }
+  return false;
 }
 
 //------------------------------------------------------------------------------

@@ -137,7 +137,12 @@ public:
   /**
    * True when component 0's gradient opacity applies: a gradient opacity function was set
    * (vtkVolumeProperty::HasGradientOpacity) and DisableGradientOpacity is off — the rule of
-   * VTK's GPU ray caster.
+   * VTK's GPU ray caster — and the function is not 1 at every magnitude (Clamping on and every
+   * node 1, such as the placeholder vtkVolumeProperty::GetGradientOpacity creates when asked
+   * for a function none was set, which VTK's own mappers do on every render). Such a function
+   * multiplies every sample by exactly 1, so it is not applied and no gradient is computed for
+   * it; the one difference is that a sample whose gradient is not finite (next to a NaN voxel),
+   * which a gradient opacity drops, is kept.
    */
   static bool UsesGradientOpacity(vtkVolumeProperty* property);
 

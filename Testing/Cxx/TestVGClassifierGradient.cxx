@@ -236,6 +236,15 @@ int main()
     const Result none = Classify(image, plain, 0);
     Expect(!none.UsedGradient && CompareWithHandComputed(none.Output, plain, 1.0, false) <= 1e-6,
       "no gradient opacity function: scalar opacity only");
+    // The placeholder vtkVolumeProperty creates when a mapper asks for a gradient opacity none
+    // was set ((0, 1), (255, 1)): 1 at every magnitude, so not applied and no gradient computed.
+    auto asked = MakeProperty(1.0);
+    asked->SetGradientOpacity(nullptr);
+    asked->GetGradientOpacity(0);
+    const Result placeholder = Classify(image, asked, 0);
+    Expect(asked->HasGradientOpacity(0) && !placeholder.UsedGradient &&
+        CompareWithHandComputed(placeholder.Output, asked, 1.0, false) <= 1e-6,
+      "placeholder gradient opacity (1 everywhere): scalar opacity only, no gradients");
   }
   {
     // Integer data: gradients in the data's own units (x100).

@@ -338,6 +338,26 @@ void TestGradientOpacity()
   Expect(
     !vtkVGTransferTable::UsesGradientOpacity(property) && !table->UpdateGradientOpacity(property),
     "DisableGradientOpacity on: not used");
+
+  // A function that is 1 at every magnitude multiplies by exactly 1: not applied. Guards the
+  // placeholder vtkVolumeProperty creates when VTK's own mappers ask for a gradient opacity
+  // none was set, which would otherwise cost every sample a gradient.
+  auto asked = MakeProperty(0, 10, true);
+  asked->GetGradientOpacity(0); // what vtkFixedPointVolumeRayCastMapper does on every render
+  Expect(asked->HasGradientOpacity(0) && !vtkVGTransferTable::UsesGradientOpacity(asked),
+    "the placeholder a query creates: not used");
+  vtkNew<vtkPiecewiseFunction> ones;
+  ones->AddPoint(0, 1.0);
+  ones->AddPoint(2, 1.0);
+  ones->AddPoint(7, 1.0);
+  auto constant = MakeProperty(0, 10, true);
+  constant->SetGradientOpacity(ones);
+  Expect(!vtkVGTransferTable::UsesGradientOpacity(constant), "1 at every node, clamped: not used");
+  ones->ClampingOff(); // 0 beyond the nodes: no longer the identity
+  Expect(vtkVGTransferTable::UsesGradientOpacity(constant), "1 at every node, not clamped: used");
+  ones->ClampingOn();
+  ones->AddPoint(9, 0.999);
+  Expect(vtkVGTransferTable::UsesGradientOpacity(constant), "one node below 1: used");
 }
 } // namespace
 

@@ -404,37 +404,27 @@ public:
       row.Classification = c.Pre ? "pre" : "post";
       row.Interpolation = c.Nearest ? "nearest" : (scene.Linear ? "linear" : "nearest");
       row.SpaceLeaping = c.SpaceLeaping;
-      ours->SetSampleDistance(c.SampleVoxels * voxel);
-      ours->SetEarlyRayTerminationOpacity(c.ERT);
-      ours->SetOpacityModel(c.Taylor ? vtkVGRayCastMapper::TAYLOR : vtkVGRayCastMapper::EXACT);
-      ours->SetClassifyBeforeInterpolation(c.Pre);
-      ours->SetSpaceLeaping(c.SpaceLeaping);
-      ours->SetExactExtremum(c.ExactExtremum);
-      ours->SetExtremumRefinement(c.Refinement);
       const bool linear = c.Nearest ? false : scene.Linear;
       row.SceneReference = linear == scene.Linear;
       vtkImageData* ref = referenceFor(linear);
-      volume->SetProperty(linear == scene.Linear ? property : MakeProperty(scene, linear));
-      volume->SetMapper(ours);
-      if (this->Opt.Paired)
+      // The configuration, as a function: the sweep applies it now, --paired again later.
+      vtkSmartPointer<vtkVGRayCastMapper> mapper = ours.GetPointer();
+      vtkSmartPointer<vtkVolumeProperty> used =
+        linear == scene.Linear ? property : MakeProperty(scene, linear);
+      vtkVolume* v = volume;
+      std::function<void()> setup = [mapper, used, v, c, voxel]()
       {
-        vtkSmartPointer<vtkVGRayCastMapper> mapper = ours.GetPointer();
-        vtkSmartPointer<vtkVolumeProperty> used = volume->GetProperty();
-        vtkVolume* v = volume;
-        this->Setups[this->Rows.size()] = [mapper, used, v, c, voxel]()
-        {
-          mapper->SetSampleDistance(c.SampleVoxels * voxel);
-          mapper->SetEarlyRayTerminationOpacity(c.ERT);
-          mapper->SetOpacityModel(
-            c.Taylor ? vtkVGRayCastMapper::TAYLOR : vtkVGRayCastMapper::EXACT);
-          mapper->SetClassifyBeforeInterpolation(c.Pre);
-          mapper->SetSpaceLeaping(c.SpaceLeaping);
-          mapper->SetExactExtremum(c.ExactExtremum);
-          mapper->SetExtremumRefinement(c.Refinement);
-          v->SetProperty(used);
-          v->SetMapper(mapper);
-        };
-      }
+        mapper->SetSampleDistance(c.SampleVoxels * voxel);
+        mapper->SetEarlyRayTerminationOpacity(c.ERT);
+        mapper->SetOpacityModel(c.Taylor ? vtkVGRayCastMapper::TAYLOR : vtkVGRayCastMapper::EXACT);
+        mapper->SetClassifyBeforeInterpolation(c.Pre);
+        mapper->SetSpaceLeaping(c.SpaceLeaping);
+        mapper->SetExactExtremum(c.ExactExtremum);
+        mapper->SetExtremumRefinement(c.Refinement);
+        v->SetProperty(used);
+        v->SetMapper(mapper);
+      };
+      this->Apply(setup);
       this->Time(row);
       vtkNew<vtkImageData> image;
       ours->RenderToImage(this->Renderer, volume, size, size, image);
@@ -486,24 +476,19 @@ public:
         }
         Row row = this->NewRow(scene, projection, "vtkVGSplatMapper", c.Label);
         row.Interpolation = "gaussian";
-        splatter->SetSplatMode(c.Mode);
-        splatter->SetKernelRadius(c.Radius);
-        volume->SetMapper(splatter);
-        if (this->Opt.Paired)
-        {
-          vtkSmartPointer<vtkVGSplatMapper> mapper = splatter.GetPointer();
-          vtkSmartPointer<vtkVolumeProperty> used = volume->GetProperty();
-          vtkVolume* v = volume;
-          const int mode = c.Mode;
-          const double radius = c.Radius;
-          this->Setups[this->Rows.size()] = [mapper, used, v, mode, radius]()
+        vtkSmartPointer<vtkVGSplatMapper> mapper = splatter.GetPointer();
+        vtkSmartPointer<vtkVolumeProperty> used = volume->GetProperty();
+        vtkVolume* v = volume;
+        const int mode = c.Mode;
+        const double radius = c.Radius;
+        this->Apply(
+          [mapper, used, v, mode, radius]()
           {
             mapper->SetSplatMode(mode);
             mapper->SetKernelRadius(radius);
             v->SetProperty(used);
             v->SetMapper(mapper);
-          };
-        }
+          });
         this->Time(row);
         vtkNew<vtkImageData> image;
         splatter->RenderToImage(this->Renderer, volume, size, size, image);
@@ -526,20 +511,16 @@ public:
       fixed->SetImageSampleDistance(1.0);
       for (double d : distances)
       {
-        fixed->SetSampleDistance(d * voxel);
-        fixed->SetInteractiveSampleDistance(d * voxel);
-        if (this->Opt.Paired)
-        {
-          vtkSmartPointer<vtkFixedPointVolumeRayCastMapper> mapper = fixed.GetPointer();
-          vtkVolume* v = volume;
-          this->Setups[this->Rows.size()] = [mapper, property, v, d, voxel]()
+        vtkSmartPointer<vtkFixedPointVolumeRayCastMapper> mapper = fixed.GetPointer();
+        vtkVolume* v = volume;
+        this->Apply(
+          [mapper, property, v, d, voxel]()
           {
             mapper->SetSampleDistance(d * voxel);
             mapper->SetInteractiveSampleDistance(d * voxel);
             v->SetProperty(property);
             v->SetMapper(mapper);
-          };
-        }
+          });
         this->RunVTK(scene, projection, "vtkFixedPointVolumeRayCastMapper", d, fixed, volume,
           referenceDisplayed);
       }
@@ -554,18 +535,15 @@ public:
       gpu->UseJitteringOff();
       for (double d : distances)
       {
-        gpu->SetSampleDistance(d * voxel);
-        if (this->Opt.Paired)
-        {
-          vtkSmartPointer<vtkGPUVolumeRayCastMapper> mapper = gpu.GetPointer();
-          vtkVolume* v = volume;
-          this->Setups[this->Rows.size()] = [mapper, property, v, d, voxel]()
+        vtkSmartPointer<vtkGPUVolumeRayCastMapper> mapper = gpu.GetPointer();
+        vtkVolume* v = volume;
+        this->Apply(
+          [mapper, property, v, d, voxel]()
           {
             mapper->SetSampleDistance(d * voxel);
             v->SetProperty(property);
             v->SetMapper(mapper);
-          };
-        }
+          });
         this->RunVTK(scene, projection, "vtkGPUVolumeRayCastMapper", d, gpu, volume, reference8);
       }
     }
@@ -809,6 +787,17 @@ private:
     auto image = vgexample::Capture(this->Window);
     Measure(row, this->Metrics, reference, image);
     this->Print(row);
+  }
+
+  /// Puts the mapper, property and settings of the row about to be measured in place, and
+  /// with --paired keeps `setup` to do it again for that row (the next one Print adds).
+  void Apply(const std::function<void()>& setup)
+  {
+    setup();
+    if (this->Opt.Paired)
+    {
+      this->Setups[this->Rows.size()] = setup;
+    }
   }
 
   /// The fastest row of ours (ray caster or splatter) of v's scene and projection, measured

@@ -108,11 +108,17 @@ struct Options
   /// --projection ortho|persp: run only that projection (both by default).
   std::string Projection;
   /// --paired: after each scene, time every fixed-point configuration (and every GPU one under
-  /// PairedLimitMs) against the fastest configuration of ours at equal or lower error again, in
+  /// PairedLimitMs) again against the configurations of ours at equal or lower error, in
   /// PairedRounds alternating rounds (ours, VTK, ours, VTK, ...), so that both see the machine
   /// in the same state; the sweep itself times all of ours first and VTK's mappers minutes later.
+  /// Ours are the fastest such configuration in the sweep and up to PairedCandidates - 1 others
+  /// within PairedSlack of its sweep time (the sweep's order is as noisy as its times: a
+  /// configuration with 10 % fewer samples and the same error can time 20 % slower there); each
+  /// is timed in every round, and the one with the lowest median ratio is reported.
   bool Paired = false;
   int PairedRounds = 3;
+  int PairedCandidates = 3;
+  double PairedSlack = 0.25;
   double PairedLimitMs = 500;
   std::string Out = "out/bench", Only, Report, Ch2 = "/usr/share/mricron/templates/ch2.nii.gz",
               AAL = "/usr/share/mricron/templates/aal.nii.gz";
@@ -693,14 +699,15 @@ public:
       std::ofstream csv(dir + "paired.csv");
       csv.precision(17);
       csv << "scene,projection,vtk_technique,vtk_config,ours_technique,ours_config,rounds,"
-             "ours_ms,vtk_ms,ratio,ratio_min,ratio_max\n";
+             "ours_ms,vtk_ms,ratio,ratio_min,ratio_max,candidates\n";
       for (const PairedRow& p : this->Paired)
       {
         const Row& v = this->Rows[p.VTK];
         const Row& o = this->Rows[p.Ours];
         csv << v.Scene << "," << v.Projection << "," << v.Technique << "," << v.Config << ","
             << o.Technique << "," << o.Config << "," << p.Rounds << "," << p.OursMs << ","
-            << p.VTKMs << "," << p.Ratio << "," << p.RatioLo << "," << p.RatioHi << "\n";
+            << p.VTKMs << "," << p.Ratio << "," << p.RatioLo << "," << p.RatioHi << ","
+            << p.Candidates << "\n";
       }
     }
     this->WriteMarkdown(dir + "results.md");
@@ -817,8 +824,40 @@ private:
     return best;
   }
 
+  /// The rows of ours that --paired times against VTK row v: every row OursAsAccurate would
+  /// consider, fastest first, within PairedSlack of the fastest's sweep time, at most
+  /// PairedCandidates of them.
+  std::vector<std::size_t> OursCandidates(const Row& v) const
+  {
+    const Row* fastest = this->OursAsAccurate(v);
+    std::vector<std::size_t> rows;
+    if (!fastest)
+    {
+      return rows;
+    }
+    for (std::size_t i = 0; i < this->Rows.size(); ++i)
+    {
+      const Row& r = this->Rows[i];
+      if (r.Scene == v.Scene && r.Projection == v.Projection &&
+        r.Technique.rfind("vtkVG", 0) == 0 && r.SceneReference && r.RMSE <= v.RMSE &&
+        r.MaxAbs <= v.MaxAbs && r.MedianMs <= (1 + this->Opt.PairedSlack) * fastest->MedianMs)
+      {
+        rows.push_back(i);
+      }
+    }
+    std::stable_sort(rows.begin(), rows.end(),
+      [this](std::size_t a, std::size_t b)
+      { return this->Rows[a].MedianMs < this->Rows[b].MedianMs; });
+    if (rows.size() > static_cast<std::size_t>(this->Opt.PairedCandidates))
+    {
+      rows.resize(static_cast<std::size_t>(this->Opt.PairedCandidates));
+    }
+    return rows;
+  }
+
   /// --paired: each VTK row of this scene and projection (GPU rows only under PairedLimitMs)
-  /// against OursAsAccurate, timed again in alternating rounds.
+  /// against OursCandidates, timed again in alternating rounds: in each round every candidate,
+  /// then the VTK configuration. The candidate with the lowest median ratio is kept.
   void Pair(const std::string& scene, const std::string& projection)
   {
     auto median = [](std::vector<double> x)
@@ -834,33 +873,51 @@ private:
       {
         continue;
       }
-      const Row* ours = this->OursAsAccurate(v);
-      if (!ours)
+      auto vtkSetup = this->Setups.find(i);
+      std::vector<std::size_t> candidates;
+      for (std::size_t o : this->OursCandidates(v))
+      {
+        if (this->Setups.count(o))
+        {
+          candidates.push_back(o);
+        }
+      }
+      if (vtkSetup == this->Setups.end() || candidates.empty())
       {
         continue;
       }
-      const std::size_t o = static_cast<std::size_t>(ours - this->Rows.data());
-      auto vtkSetup = this->Setups.find(i), oursSetup = this->Setups.find(o);
-      if (vtkSetup == this->Setups.end() || oursSetup == this->Setups.end())
-      {
-        continue;
-      }
-      std::vector<double> oursMs, vtkMs, ratios;
+      const std::size_t n = candidates.size();
+      std::vector<std::vector<double>> oursMs(n), ratios(n);
+      std::vector<double> vtkMs;
       for (int round = 0; round < this->Opt.PairedRounds; ++round)
       {
-        oursSetup->second();
-        oursMs.push_back(1e3 * median(vgexample::TimeFrames(this->Window, this->Opt.Frames)));
+        std::vector<double> roundMs;
+        for (std::size_t c = 0; c < n; ++c)
+        {
+          this->Setups[candidates[c]]();
+          roundMs.push_back(1e3 * median(vgexample::TimeFrames(this->Window, this->Opt.Frames)));
+          oursMs[c].push_back(roundMs.back());
+        }
         vtkSetup->second();
         vtkMs.push_back(1e3 * median(vgexample::TimeFrames(this->Window, this->Opt.Frames)));
-        ratios.push_back(oursMs.back() / vtkMs.back());
+        for (std::size_t c = 0; c < n; ++c)
+        {
+          ratios[c].push_back(roundMs[c] / vtkMs.back());
+        }
       }
-      PairedRow p{ i, o, median(oursMs), median(vtkMs), median(ratios),
-        *std::min_element(ratios.begin(), ratios.end()),
-        *std::max_element(ratios.begin(), ratios.end()), this->Opt.PairedRounds };
-      std::printf(
-        "paired: %-32s %-9s vs ours %-24s %8.1f / %8.1f ms, ratio %.2f (rounds %.2f-%.2f)\n",
-        v.Technique.c_str(), v.Config.c_str(), ours->Config.c_str(), p.OursMs, p.VTKMs, p.Ratio,
-        p.RatioLo, p.RatioHi);
+      std::size_t best = 0;
+      for (std::size_t c = 1; c < n; ++c)
+      {
+        best = median(ratios[c]) < median(ratios[best]) ? c : best;
+      }
+      PairedRow p{ i, candidates[best], median(oursMs[best]), median(vtkMs), median(ratios[best]),
+        *std::min_element(ratios[best].begin(), ratios[best].end()),
+        *std::max_element(ratios[best].begin(), ratios[best].end()), this->Opt.PairedRounds,
+        static_cast<int>(n) };
+      std::printf("paired: %-32s %-9s vs ours %-24s (best of %d) %8.1f / %8.1f ms, ratio %.2f "
+                  "(rounds %.2f-%.2f)\n",
+        v.Technique.c_str(), v.Config.c_str(), this->Rows[p.Ours].Config.c_str(), p.Candidates,
+        p.OursMs, p.VTKMs, p.Ratio, p.RatioLo, p.RatioHi);
       std::fflush(stdout);
       this->Paired.push_back(p);
     }
@@ -1058,15 +1115,17 @@ private:
       md << "\n## Paired timing (--paired)\n\n"
             "Each VTK configuration (GPU ones only under "
          << Format("%.0f", this->Opt.PairedLimitMs)
-         << " ms) timed again against the configuration of ours of the table above, in "
-         << this->Opt.PairedRounds
-         << " alternating rounds of the same frames each (ours, VTK, ours, VTK, ...), right after "
-            "the scene's sweep, so that both see the machine in the same state. Ratio: the median "
-            "over the rounds of each round's ours/VTK; range: its minimum and maximum. Ours at "
-            "least 2x faster in "
+         << " ms) timed again, right after the scene's sweep, against the configurations of "
+            "ours at equal or lower RMSE and maximum error whose sweep time was within "
+         << Format("%.0f", 100 * this->Opt.PairedSlack) << " % of the fastest such (at most "
+         << this->Opt.PairedCandidates << "), in " << this->Opt.PairedRounds
+         << " alternating rounds of the same frames each (each of ours, then VTK's, then again), "
+            "so that both see the machine in the same state. Ours: the candidate with the lowest "
+            "ratio; ratio: the median over the rounds of each round's ours/VTK; range: its "
+            "minimum and maximum; of: how many candidates were timed. Ours at least 2x faster in "
          << twice << " of " << this->Paired.size()
-         << ".\n\n| scene | proj | VTK mapper | config | ours | ours ms | VTK ms | ours/VTK | "
-            "range |\n|---|---|---|---|---|---|---|---|---|\n";
+         << ".\n\n| scene | proj | VTK mapper | config | ours | of | ours ms | VTK ms | ours/VTK "
+            "| range |\n|---|---|---|---|---|---|---|---|---|---|\n";
       for (const PairedRow& p : this->Paired)
       {
         const Row& v = this->Rows[p.VTK];
@@ -1074,7 +1133,8 @@ private:
         md << "| " << v.Scene << " | " << v.Projection << " | "
            << (v.Technique == "vtkGPUVolumeRayCastMapper" ? "GPU" : "FixedPoint") << " | "
            << v.Config << " | " << (o.Technique == "vtkVGSplatMapper" ? "splat " : "raycast ")
-           << o.Config << " | " << Format("%.1f", p.OursMs) << " | " << Format("%.1f", p.VTKMs)
+           << o.Config << " | " << p.Candidates << " | " << Format("%.1f", p.OursMs) << " | "
+           << Format("%.1f", p.VTKMs)
            << " | " << Format("%.2f", p.Ratio) << " | " << Format("%.2f", p.RatioLo) << "–"
            << Format("%.2f", p.RatioHi) << " |\n";
       }
@@ -1217,6 +1277,7 @@ private:
     double OursMs, VTKMs;           // medians over the rounds of each round's median frame
     double Ratio, RatioLo, RatioHi; // median, min and max over the rounds of ours/VTK
     int Rounds;
+    int Candidates; // how many configurations of ours were timed in each round
   };
   std::vector<PairedRow> Paired;
   std::string ConvergenceScene;

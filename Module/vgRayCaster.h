@@ -615,23 +615,27 @@ private:
     // colour defaults to black, which would switch ambient off).
     Vec3 diffuse(shading.Ambient), specular(0.0);
     const bool hasNormal = magnitude >= shading.TinyGradient && magnitude > 0;
-    Vec3 n = hasNormal ? g * (-1.0 / magnitude) : Vec3(0.0);
-    if (glm::dot(n, view) > 0)
+    if (hasNormal)
     {
-      n = -n; // two-sided: the normal faces the viewer
-    }
-    for (std::size_t l = 0; hasNormal && l < shading.Lights.size(); ++l)
-    {
-      const ShadingLight& light = shading.Lights[l];
-      const double nDotL = glm::dot(n, light.ToLight);
-      if (nDotL > 0)
+      // n = sign · g / |g| with sign = -1 (n = -∇f/|∇f|), flipped to +1 when that n faces away
+      // from the viewer (two-sided lighting: n·V > 0, i.e. g·V < 0). The dot products are taken
+      // with g and scaled by sign / |g| afterwards, n·X = (g·X) · (sign / |g|), instead of
+      // normalising g first: the same value up to the rounding of one product, and the dots do
+      // not wait for the square root and the division.
+      const double scale = (glm::dot(g, view) < 0 ? 1.0 : -1.0) / magnitude;
+      for (std::size_t l = 0; l < shading.Lights.size(); ++l)
       {
-        diffuse += shading.Diffuse * nDotL * light.Diffuse;
-        const Vec3 h = l < 8 ? s.Half[l] : glm::normalize(light.ToLight - view);
-        const double nDotH = glm::dot(n, h);
-        if (nDotH > 0)
+        const ShadingLight& light = shading.Lights[l];
+        const double nDotL = glm::dot(g, light.ToLight) * scale;
+        if (nDotL > 0)
         {
-          specular += shading.Specular * shading.SpecularTerm(nDotH) * light.Specular;
+          diffuse += shading.Diffuse * nDotL * light.Diffuse;
+          const double nDotH =
+            glm::dot(g, l < 8 ? s.Half[l] : glm::normalize(light.ToLight - view)) * scale;
+          if (nDotH > 0)
+          {
+            specular += shading.Specular * shading.SpecularTerm(nDotH) * light.Specular;
+          }
         }
       }
     }

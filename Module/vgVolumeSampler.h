@@ -13,6 +13,7 @@
 
 #include "vgTypes.h"
 
+#include <array>
 #include <cstdint>
 
 namespace vg
@@ -342,24 +343,33 @@ private:
     {
       own[c] = static_cast<double>(v[this->CornerOffset[c]]);
     }
-    for (int a = 0; a < 3; ++a)
-    {
-      const int bit = 1 << a;
-      const std::int64_t step = this->Stride[a];
-      // Interpolation is linear in the corners, so the difference of the two neighbour
-      // samples is the interpolation of their corners' differences: one interpolation instead
-      // of two (the same value up to the rounding of 7 lerps).
-      double difference[8];
-      for (int c = 0; c < 8; ++c)
-      {
-        const std::int64_t offset = this->CornerOffset[c & ~bit];
-        difference[c] = (c & bit)
-          ? static_cast<double>(v[offset + 2 * step]) - own[c & ~bit] // new far face - near face
-          : own[c | bit] - static_cast<double>(v[offset - step]);     // far face - new near face
-      }
-      g[a] = 0.5 * Interpolate(difference, w);
-    }
+    // Interpolation is linear in the corners, so the difference of the two neighbour samples
+    // is the interpolation of their corners' differences: one interpolation instead of two
+    // (the same value up to the rounding of 7 lerps). The three axes are written out (Axis<a>)
+    // so that their independent chains of loads and lerps interleave.
+    g[0] = 0.5 * Interpolate(this->AxisDifferences<0>(v, own).data(), w);
+    g[1] = 0.5 * Interpolate(this->AxisDifferences<1>(v, own).data(), w);
+    g[2] = 0.5 * Interpolate(this->AxisDifferences<2>(v, own).data(), w);
     return true;
+  }
+
+  /// The 8 corner differences of InteriorGradient along axis A: for corner c of the cell, the
+  /// voxel one step further along A minus the voxel one step back, of the neighbouring cells
+  /// at +e_A and -e_A (the one that corner c belongs to).
+  template <int A>
+  VG_ALWAYS_INLINE std::array<double, 8> AxisDifferences(const T* v, const double own[8]) const
+  {
+    constexpr int bit = 1 << A;
+    const std::int64_t step = this->Stride[A];
+    std::array<double, 8> difference;
+    for (int c = 0; c < 8; ++c)
+    {
+      const std::int64_t offset = this->CornerOffset[c & ~bit];
+      difference[c] = (c & bit)
+        ? static_cast<double>(v[offset + 2 * step]) - own[c & ~bit] // new far face - near face
+        : own[c | bit] - static_cast<double>(v[offset - step]);     // far face - new near face
+    }
+    return difference;
   }
 
   const T* Data;

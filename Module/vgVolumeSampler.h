@@ -345,17 +345,18 @@ private:
     }
     // Interpolation is linear in the corners, so the difference of the two neighbour samples
     // is the interpolation of their corners' differences: one interpolation instead of two
-    // (the same value up to the rounding of 7 lerps). The three axes are written out (Axis<a>)
-    // so that their independent chains of loads and lerps interleave.
+    // (the same value up to the rounding of 7 lerps). The three axes are written out
+    // (AxisDifferences<A>, a compile-time axis) so that their independent chains of loads and
+    // lerps interleave: 4 % off a shaded ch2 frame against the loop over the axes.
     g[0] = 0.5 * Interpolate(this->AxisDifferences<0>(v, own).data(), w);
     g[1] = 0.5 * Interpolate(this->AxisDifferences<1>(v, own).data(), w);
     g[2] = 0.5 * Interpolate(this->AxisDifferences<2>(v, own).data(), w);
     return true;
   }
 
-  /// The 8 corner differences of InteriorGradient along axis A: for corner c of the cell, the
-  /// voxel one step further along A minus the voxel one step back, of the neighbouring cells
-  /// at +e_A and -e_A (the one that corner c belongs to).
+  /// The 8 corner differences of InteriorGradient along axis A: for each corner c of the cell,
+  /// the voxel at c + e_A minus the voxel at c - e_A (one of the two is a corner of the cell
+  /// itself, already in `own`).
   template <int A>
   VG_ALWAYS_INLINE std::array<double, 8> AxisDifferences(const T* v, const double own[8]) const
   {

@@ -807,16 +807,13 @@ private:
     }
   }
 
-  /// The fastest row of ours (ray caster or splatter) of v's scene and projection, measured
-  /// against the scene's reference, whose RMSE and maximum error are both at most v's.
+  /// The fastest row of ours for which AsAccurate(row, v) holds, or null.
   const Row* OursAsAccurate(const Row& v) const
   {
     const Row* best = nullptr;
     for (const Row& r : this->Rows)
     {
-      if (r.Scene == v.Scene && r.Projection == v.Projection &&
-        r.Technique.rfind("vtkVG", 0) == 0 && r.SceneReference && r.RMSE <= v.RMSE &&
-        r.MaxAbs <= v.MaxAbs && (!best || r.MedianMs < best->MedianMs))
+      if (this->AsAccurate(r, v) && (!best || r.MedianMs < best->MedianMs))
       {
         best = &r;
       }
@@ -824,23 +821,25 @@ private:
     return best;
   }
 
-  /// The rows of ours that --paired times against VTK row v: every row OursAsAccurate would
-  /// consider, fastest first, within PairedSlack of the fastest's sweep time, at most
-  /// PairedCandidates of them.
+  /// True when r is a row of ours (ray caster or splatter) of v's scene and projection,
+  /// measured against the scene's reference, whose RMSE and maximum error are both at most v's.
+  bool AsAccurate(const Row& r, const Row& v) const
+  {
+    return r.Scene == v.Scene && r.Projection == v.Projection &&
+      r.Technique.rfind("vtkVG", 0) == 0 && r.SceneReference && r.RMSE <= v.RMSE &&
+      r.MaxAbs <= v.MaxAbs;
+  }
+
+  /// The rows of ours that --paired times against VTK row v: the rows AsAccurate to v, fastest
+  /// first, within PairedSlack of the fastest's sweep time, at most PairedCandidates of them.
   std::vector<std::size_t> OursCandidates(const Row& v) const
   {
     const Row* fastest = this->OursAsAccurate(v);
     std::vector<std::size_t> rows;
-    if (!fastest)
-    {
-      return rows;
-    }
-    for (std::size_t i = 0; i < this->Rows.size(); ++i)
+    for (std::size_t i = 0; fastest && i < this->Rows.size(); ++i)
     {
       const Row& r = this->Rows[i];
-      if (r.Scene == v.Scene && r.Projection == v.Projection &&
-        r.Technique.rfind("vtkVG", 0) == 0 && r.SceneReference && r.RMSE <= v.RMSE &&
-        r.MaxAbs <= v.MaxAbs && r.MedianMs <= (1 + this->Opt.PairedSlack) * fastest->MedianMs)
+      if (this->AsAccurate(r, v) && r.MedianMs <= (1 + this->Opt.PairedSlack) * fastest->MedianMs)
       {
         rows.push_back(i);
       }
@@ -894,7 +893,7 @@ private:
         std::vector<double> roundMs;
         for (std::size_t c = 0; c < n; ++c)
         {
-          this->Setups[candidates[c]]();
+          this->Setups.at(candidates[c])();
           roundMs.push_back(1e3 * median(vgexample::TimeFrames(this->Window, this->Opt.Frames)));
           oursMs[c].push_back(roundMs.back());
         }
@@ -1134,9 +1133,8 @@ private:
            << (v.Technique == "vtkGPUVolumeRayCastMapper" ? "GPU" : "FixedPoint") << " | "
            << v.Config << " | " << (o.Technique == "vtkVGSplatMapper" ? "splat " : "raycast ")
            << o.Config << " | " << p.Candidates << " | " << Format("%.1f", p.OursMs) << " | "
-           << Format("%.1f", p.VTKMs)
-           << " | " << Format("%.2f", p.Ratio) << " | " << Format("%.2f", p.RatioLo) << "–"
-           << Format("%.2f", p.RatioHi) << " |\n";
+           << Format("%.1f", p.VTKMs) << " | " << Format("%.2f", p.Ratio) << " | "
+           << Format("%.2f", p.RatioLo) << "–" << Format("%.2f", p.RatioHi) << " |\n";
       }
     }
     md << "\n## All configurations\n\n| scene | proj | technique | config | median ms | min ms | "

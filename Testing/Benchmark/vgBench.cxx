@@ -222,6 +222,13 @@ double SmallestSpacing(vtkImageData* image)
   return std::min({ std::abs(s[0]), std::abs(s[1]), std::abs(s[2]) });
 }
 
+/// The median of x (the upper one of an even count; the bench's counts are odd).
+double Median(std::vector<double> x)
+{
+  std::sort(x.begin(), x.end());
+  return x[x.size() / 2];
+}
+
 std::string Format(const char* format, double v)
 {
   char text[64];
@@ -527,8 +534,7 @@ public:
             v->SetProperty(property);
             v->SetMapper(mapper);
           });
-        this->RunVTK(scene, projection, "vtkFixedPointVolumeRayCastMapper", d, fixed, volume,
-          referenceDisplayed);
+        this->RunVTK(scene, projection, "vtkFixedPointVolumeRayCastMapper", d, referenceDisplayed);
       }
     }
     if (this->Opt.GPU)
@@ -550,7 +556,7 @@ public:
             v->SetProperty(property);
             v->SetMapper(mapper);
           });
-        this->RunVTK(scene, projection, "vtkGPUVolumeRayCastMapper", d, gpu, volume, reference8);
+        this->RunVTK(scene, projection, "vtkGPUVolumeRayCastMapper", d, reference8);
       }
     }
     if (this->Opt.Paired)
@@ -778,18 +784,18 @@ private:
     ResetPeakMemory();
     const std::vector<double> t = vgexample::TimeFrames(this->Window, this->Opt.Frames);
     row.PeakMB = std::max(0.0, ReadStatusMB("VmHWM:") - before);
-    row.MedianMs = 1e3 * t[t.size() / 2];
+    row.MedianMs = 1e3 * Median(t);
     row.MinMs = 1e3 * t.front();
     row.Frames = this->Opt.Frames;
   }
 
+  /// Times and measures the VTK mapper configuration that Apply has just put in place.
   void RunVTK(const Scene& scene, const std::string& projection, const char* technique,
-    double sampleVoxels, vtkVolumeMapper* mapper, vtkVolume* volume, vtkImageData* reference)
+    double sampleVoxels, vtkImageData* reference)
   {
     Row row = this->NewRow(scene, projection, technique, "sd " + Format("%g", sampleVoxels));
     row.SampleVoxels = sampleVoxels;
     row.Interpolation = scene.Linear ? "linear" : "nearest";
-    volume->SetMapper(mapper);
     this->Time(row);
     auto image = vgexample::Capture(this->Window);
     Measure(row, this->Metrics, reference, image);
@@ -834,23 +840,27 @@ private:
   /// first, within PairedSlack of the fastest's sweep time, at most PairedCandidates of them.
   std::vector<std::size_t> OursCandidates(const Row& v) const
   {
-    const Row* fastest = this->OursAsAccurate(v);
     std::vector<std::size_t> rows;
-    for (std::size_t i = 0; fastest && i < this->Rows.size(); ++i)
+    for (std::size_t i = 0; i < this->Rows.size(); ++i)
     {
-      const Row& r = this->Rows[i];
-      if (this->AsAccurate(r, v) && r.MedianMs <= (1 + this->Opt.PairedSlack) * fastest->MedianMs)
+      if (this->AsAccurate(this->Rows[i], v))
       {
         rows.push_back(i);
       }
     }
-    std::stable_sort(rows.begin(), rows.end(),
-      [this](std::size_t a, std::size_t b)
-      { return this->Rows[a].MedianMs < this->Rows[b].MedianMs; });
-    if (rows.size() > static_cast<std::size_t>(this->Opt.PairedCandidates))
+    auto ms = [this](std::size_t i)
     {
-      rows.resize(static_cast<std::size_t>(this->Opt.PairedCandidates));
+      return this->Rows[i].MedianMs;
+    };
+    std::stable_sort(
+      rows.begin(), rows.end(), [&ms](std::size_t a, std::size_t b) { return ms(a) < ms(b); });
+    std::size_t keep = 0;
+    while (keep < rows.size() && keep < static_cast<std::size_t>(this->Opt.PairedCandidates) &&
+      ms(rows[keep]) <= (1 + this->Opt.PairedSlack) * ms(rows[0]))
+    {
+      ++keep;
     }
+    rows.resize(keep);
     return rows;
   }
 
@@ -859,11 +869,6 @@ private:
   /// then the VTK configuration. The candidate with the lowest median ratio is kept.
   void Pair(const std::string& scene, const std::string& projection)
   {
-    auto median = [](std::vector<double> x)
-    {
-      std::sort(x.begin(), x.end());
-      return x[x.size() / 2];
-    };
     for (std::size_t i = 0; i < this->Rows.size(); ++i)
     {
       const Row& v = this->Rows[i];
@@ -890,26 +895,24 @@ private:
       std::vector<double> vtkMs;
       for (int round = 0; round < this->Opt.PairedRounds; ++round)
       {
-        std::vector<double> roundMs;
         for (std::size_t c = 0; c < n; ++c)
         {
           this->Setups.at(candidates[c])();
-          roundMs.push_back(1e3 * median(vgexample::TimeFrames(this->Window, this->Opt.Frames)));
-          oursMs[c].push_back(roundMs.back());
+          oursMs[c].push_back(1e3 * Median(vgexample::TimeFrames(this->Window, this->Opt.Frames)));
         }
         vtkSetup->second();
-        vtkMs.push_back(1e3 * median(vgexample::TimeFrames(this->Window, this->Opt.Frames)));
+        vtkMs.push_back(1e3 * Median(vgexample::TimeFrames(this->Window, this->Opt.Frames)));
         for (std::size_t c = 0; c < n; ++c)
         {
-          ratios[c].push_back(roundMs[c] / vtkMs.back());
+          ratios[c].push_back(oursMs[c].back() / vtkMs.back());
         }
       }
       std::size_t best = 0;
       for (std::size_t c = 1; c < n; ++c)
       {
-        best = median(ratios[c]) < median(ratios[best]) ? c : best;
+        best = Median(ratios[c]) < Median(ratios[best]) ? c : best;
       }
-      PairedRow p{ i, candidates[best], median(oursMs[best]), median(vtkMs), median(ratios[best]),
+      PairedRow p{ i, candidates[best], Median(oursMs[best]), Median(vtkMs), Median(ratios[best]),
         *std::min_element(ratios[best].begin(), ratios[best].end()),
         *std::max_element(ratios[best].begin(), ratios[best].end()), this->Opt.PairedRounds,
         static_cast<int>(n) };

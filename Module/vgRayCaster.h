@@ -796,9 +796,9 @@ private:
         // SampleLattice::T for a full step: Start(k) + Offset·Δs.
         const double t = (near + static_cast<double>(k + i) * step) + offset * step;
         ts[i] = t;
+        const double p[3] = { ox + t * dx, oy + t * dy, oz + t * dz };
         std::int64_t cell[3];
-        double w[3];
-        const std::int64_t base = volume.CellOf(ox + t * dx, oy + t * dy, oz + t * dz, w, cell);
+        volume.CellIndex(p, cell);
         skip[i] = false;
         if (StopAtEmpty)
         {
@@ -810,10 +810,18 @@ private:
             stopped = true;
             break;
           }
-          // A transparent brick: the sample contributes nothing, and its voxels are not loaded.
-          skip[i] = flags != 0;
+          // A transparent brick: the sample contributes nothing; neither its weights nor its
+          // voxels are computed.
+          if (flags != 0)
+          {
+            skip[i] = true;
+            values[i] = 0.0;
+            continue;
+          }
         }
-        values[i] = skip[i] ? 0.0 : volume.CornersAt(base, w);
+        double w[3];
+        const std::int64_t base = volume.CellWeights(p, cell, w);
+        values[i] = volume.CornersAt(base, w);
       }
       for (int i = 0; i < n; ++i)
       {

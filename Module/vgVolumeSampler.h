@@ -15,6 +15,7 @@
 
 #include <array>
 #include <cstdint>
+#include <type_traits>
 
 namespace vg
 {
@@ -339,9 +340,12 @@ private:
     }
     const T* v = this->Data + base;
     double own[8];
-    for (int c = 0; c < 8; ++c)
+    if constexpr (!ExactIntegerDifferences)
     {
-      own[c] = static_cast<double>(v[this->CornerOffset[c]]);
+      for (int c = 0; c < 8; ++c)
+      {
+        own[c] = static_cast<double>(v[this->CornerOffset[c]]);
+      }
     }
     // Interpolation is linear in the corners, so the difference of the two neighbour samples
     // is the interpolation of their corners' differences: one interpolation instead of two
@@ -363,6 +367,21 @@ private:
     constexpr int bit = 1 << A;
     const std::int64_t step = this->Stride[A];
     std::array<double, 8> difference;
+    if constexpr (ExactIntegerDifferences)
+    {
+      // The difference of two voxels taken in 64-bit integers and converted once: both
+      // conversions to double and their difference are exact for these types (|difference| <
+      // 2^33), so this is the double subtraction below bit for bit, with one conversion per
+      // difference instead of two and no floating-point subtraction (own is not loaded).
+      (void)own;
+      for (int c = 0; c < 8; ++c)
+      {
+        const std::int64_t offset = this->CornerOffset[c];
+        difference[c] = static_cast<double>(static_cast<std::int64_t>(v[offset + step]) -
+          static_cast<std::int64_t>(v[offset - step]));
+      }
+      return difference;
+    }
     for (int c = 0; c < 8; ++c)
     {
       const std::int64_t offset = this->CornerOffset[c & ~bit];
@@ -372,6 +391,10 @@ private:
     }
     return difference;
   }
+
+  /// Integer voxels of at most 32 bits: their differences are exact in 64-bit integers and
+  /// their conversion to double exact (AxisDifferences).
+  static constexpr bool ExactIntegerDifferences = std::is_integral<T>::value && sizeof(T) <= 4;
 
   const T* Data;
   std::int64_t Dims[3];

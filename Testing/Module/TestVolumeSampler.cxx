@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <random>
+#include <type_traits>
 #include <vector>
 
 namespace
@@ -15,7 +16,8 @@ namespace
 
 /// The definition: central differences of trilinear samples one voxel apart, one-sided where
 /// a neighbour falls outside [0, last], 0 on a one-voxel axis.
-vg::Vec3 PlainGradient(const vg::VolumeSampler<unsigned char>& volume, const vg::Vec3& p)
+template <typename T>
+vg::Vec3 PlainGradient(const vg::VolumeSampler<T>& volume, const vg::Vec3& p)
 {
   const std::int64_t* last = volume.GetLast();
   const double centre = volume.Trilinear(p);
@@ -37,22 +39,23 @@ vg::Vec3 PlainGradient(const vg::VolumeSampler<unsigned char>& volume, const vg:
   return g;
 }
 
-TEST(VolumeSampler, GradientIsTheCentralDifferenceOfTrilinearSamples)
+/// The interior path against PlainGradient on random voxels of type T in [lo, hi], for
+/// several shapes (one with a one-voxel axis); `tolerance` is the rounding of a few lerps at
+/// that value scale.
+template <typename T>
+void CheckAgainstPlainGradient(double lo, double hi, double tolerance)
 {
-  // Guards against the interior path's corner bookkeeping (a wrong face, a wrong neighbour
-  // offset: errors of whole voxel differences) and its range test (a point too near a face
-  // taking the interior path would read outside the volume or use a two-sided difference).
   std::mt19937 rng(3);
   const std::int64_t shapes[][3] = { { 23, 17, 12 }, { 5, 4, 3 }, { 1, 9, 7 } };
   for (const auto& dims : shapes)
   {
-    std::uniform_int_distribution<int> byte(0, 255);
-    std::vector<unsigned char> v(static_cast<std::size_t>(dims[0] * dims[1] * dims[2]));
+    std::uniform_real_distribution<double> value(lo, hi);
+    std::vector<T> v(static_cast<std::size_t>(dims[0] * dims[1] * dims[2]));
     for (auto& x : v)
     {
-      x = static_cast<unsigned char>(byte(rng));
+      x = static_cast<T>(std::is_integral<T>::value ? std::round(value(rng)) : value(rng));
     }
-    const vg::VolumeSampler<unsigned char> volume(v.data(), dims);
+    const vg::VolumeSampler<T> volume(v.data(), dims);
     std::uniform_real_distribution<double> u(0.0, 1.0);
     int interior = 0;
     for (int n = 0; n < 4000; ++n)
@@ -74,14 +77,66 @@ TEST(VolumeSampler, GradientIsTheCentralDifferenceOfTrilinearSamples)
       const vg::Vec3 expected = PlainGradient(volume, p);
       for (int a = 0; a < 3; ++a)
       {
-        // Values up to 255: the two formulas differ by the rounding of a few lerps.
-        ASSERT_NEAR(g[a], expected[a], 1e-11)
+        ASSERT_NEAR(g[a], expected[a], tolerance)
           << "axis " << a << " at " << p.x << "," << p.y << "," << p.z;
       }
     }
     if (dims[0] > 4 && dims[1] > 4 && dims[2] > 4)
     {
       EXPECT_GT(interior, 100) << "the interior path was exercised";
+    }
+  }
+}
+
+TEST(VolumeSampler, GradientIsTheCentralDifferenceOfTrilinearSamples)
+{
+  // Guards against the interior path's corner bookkeeping (a wrong face, a wrong neighbour
+  // offset: errors of whole voxel differences) and its range test (a point too near a face
+  // taking the interior path would read outside the volume or use a two-sided difference).
+  // Both of its forms: integer voxels (differences in 64-bit integers: unsigned char, signed
+  // short with negative values, 32-bit int at the ends of its range) and floating-point ones
+  // (differences in double).
+  CheckAgainstPlainGradient<unsigned char>(0, 255, 1e-11);
+  CheckAgainstPlainGradient<short>(-32768, 32767, 1e-8);
+  CheckAgainstPlainGradient<int>(-2147483648.0, 2147483647.0, 1e-4);
+  CheckAgainstPlainGradient<float>(-300, 300, 1e-11);
+}
+
+TEST(VolumeSampler, IntegerDifferencesAreTheDoubleDifferencesBitForBit)
+{
+  // The integer form of the interior path claims the double form's value bit for bit (both
+  // differences are exact): the same voxels as unsigned char, as int at the ends of int's range
+  // and as double, through both forms, must give identical gradients. Guards against an integer
+  // difference that overflows or rounds, and against the two forms drifting apart.
+  const std::int64_t dims[3] = { 11, 10, 9 };
+  const std::size_t n = static_cast<std::size_t>(dims[0] * dims[1] * dims[2]);
+  std::mt19937 rng(5);
+  std::uniform_int_distribution<int> byte(0, 255);
+  std::vector<unsigned char> bytes(n);
+  std::vector<int> ints(n);
+  std::vector<double> asDouble(n), intsAsDouble(n);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    bytes[i] = static_cast<unsigned char>(byte(rng));
+    asDouble[i] = bytes[i];
+    // Alternating ends of int's range: differences of almost 2^32.
+    ints[i] = (byte(rng) & 1) ? 2147483647 - byte(rng) : -2147483647 - 1 + byte(rng);
+    intsAsDouble[i] = ints[i];
+  }
+  const vg::VolumeSampler<unsigned char> b(bytes.data(), dims);
+  const vg::VolumeSampler<double> bd(asDouble.data(), dims);
+  const vg::VolumeSampler<int> i32(ints.data(), dims);
+  const vg::VolumeSampler<double> i32d(intsAsDouble.data(), dims);
+  std::uniform_real_distribution<double> u(1.0, 6.0); // interior: p + 2 <= 8 on every axis
+  for (int k = 0; k < 2000; ++k)
+  {
+    const vg::Vec3 p(u(rng), u(rng), u(rng));
+    const vg::Vec3 g = b.Gradient(p, true, 0.0), gd = bd.Gradient(p, true, 0.0);
+    const vg::Vec3 h = i32.Gradient(p, true, 0.0), hd = i32d.Gradient(p, true, 0.0);
+    for (int a = 0; a < 3; ++a)
+    {
+      ASSERT_EQ(g[a], gd[a]) << "unsigned char, axis " << a;
+      ASSERT_EQ(h[a], hd[a]) << "int, axis " << a;
     }
   }
 }

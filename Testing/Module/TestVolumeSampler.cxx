@@ -141,6 +141,44 @@ TEST(VolumeSampler, IntegerDifferencesAreTheDoubleDifferencesBitForBit)
   }
 }
 
+/// CornersAt (the direct composite loop's reconstruction) against Trilinear (the general
+/// path's) on random voxels of type T in [lo, hi], bit for bit.
+template <typename T>
+void CheckCornersAtIsTrilinear(double lo, double hi)
+{
+  const std::int64_t dims[3] = { 9, 7, 6 };
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> value(lo, hi);
+  std::vector<T> v(static_cast<std::size_t>(dims[0] * dims[1] * dims[2]));
+  for (auto& x : v)
+  {
+    x = static_cast<T>(std::is_integral<T>::value ? std::round(value(rng)) : value(rng));
+  }
+  const vg::VolumeSampler<T> volume(v.data(), dims);
+  std::uniform_real_distribution<double> u(-0.5, 1.5); // beyond the faces too (clamped)
+  for (int n = 0; n < 4000; ++n)
+  {
+    const vg::Vec3 p(u(rng) * (dims[0] - 1), u(rng) * (dims[1] - 1), u(rng) * (dims[2] - 1));
+    double w[3];
+    std::int64_t cell[3];
+    const std::int64_t base = volume.CellOf(p.x, p.y, p.z, w, cell);
+    ASSERT_EQ(volume.CornersAt(base, w), volume.Trilinear(p))
+      << "at " << p.x << "," << p.y << "," << p.z;
+  }
+}
+
+TEST(VolumeSampler, CornersAtIsTrilinearBitForBit)
+{
+  // The direct composite loop reconstructs with CornersAt, the general path with Trilinear;
+  // their pixels are compared bit for bit elsewhere, so the two must agree exactly. Integer
+  // voxels take CornersAt's integer-difference form (an overflowing or rounded difference
+  // would differ), floating-point ones the corners themselves.
+  CheckCornersAtIsTrilinear<unsigned char>(0, 255);
+  CheckCornersAtIsTrilinear<short>(-32768, 32767);
+  CheckCornersAtIsTrilinear<int>(-2147483648.0, 2147483647.0);
+  CheckCornersAtIsTrilinear<float>(-300, 300);
+}
+
 TEST(VolumeSampler, GradientIsExactOnLinearFields)
 {
   // f = 3x - 2y + 5z + 7: every central or one-sided difference of trilinear samples is the

@@ -32,6 +32,24 @@ VG_ALWAYS_INLINE std::int64_t ClampedCell(double x, std::int64_t last)
   return i < last ? i : last;
 }
 
+/// -255 … 255 as doubles (entry 255 + d holds d): a byte voxel, or the difference of two, is
+/// converted by one load from this table instead of an integer-to-double conversion (two
+/// micro-operations, on the port the loop's shuffles also use); the values are exact, so the
+/// result is the conversion's bit for bit.
+constexpr std::array<double, 511> MakeByteDifferences()
+{
+  std::array<double, 511> t{};
+  for (int i = 0; i < 511; ++i)
+  {
+    t[static_cast<std::size_t>(i)] = static_cast<double>(i - 255);
+  }
+  return t;
+}
+// Internal linkage (a namespace-scope constexpr variable, not inline), on purpose: an inline
+// variable would be one STB_GNU_UNIQUE symbol across the shared libraries that include this
+// header, which keeps them from unloading and broke the ParaView plugin's teardown under X.
+constexpr std::array<double, 511> ByteDifferences = MakeByteDifferences();
+
 /// The eight corner values of the last trilinear cell a ray read: consecutive samples less than
 /// a voxel apart often fall in the same cell, and then reuse them instead of reloading.
 struct CellCache
@@ -177,9 +195,9 @@ public:
       double c[4], d[4];
       for (int k = 0; k < 4; ++k)
       {
-        c[k] = static_cast<double>(v[this->CornerOffset[2 * k]]);
-        d[k] = static_cast<double>(static_cast<std::int64_t>(v[this->CornerOffset[2 * k + 1]]) -
-          static_cast<std::int64_t>(v[this->CornerOffset[2 * k]]));
+        const T a = v[this->CornerOffset[2 * k]];
+        c[k] = ExactValue(a);
+        d[k] = ExactDifference(v[this->CornerOffset[2 * k + 1]], a);
       }
       const double c00 = c[0] + w[0] * d[0];
       const double c10 = c[1] + w[0] * d[1];
@@ -398,8 +416,7 @@ private:
       for (int c = 0; c < 8; ++c)
       {
         const std::int64_t offset = this->CornerOffset[c];
-        difference[c] = static_cast<double>(static_cast<std::int64_t>(v[offset + step]) -
-          static_cast<std::int64_t>(v[offset - step]));
+        difference[c] = ExactDifference(v[offset + step], v[offset - step]);
       }
       return difference;
     }
@@ -416,6 +433,27 @@ private:
   /// Integer voxels of at most 32 bits: their differences are exact in 64-bit integers and
   /// their conversion to double exact (AxisDifferences).
   static constexpr bool ExactIntegerDifferences = std::is_integral<T>::value && sizeof(T) <= 4;
+
+  /// static_cast<double>(a), exact for these types; a table load for bytes (ByteDifferences).
+  VG_ALWAYS_INLINE static double ExactValue(T a)
+  {
+    if constexpr (std::is_same<T, unsigned char>::value)
+    {
+      return ByteDifferences[255 + static_cast<std::size_t>(a)];
+    }
+    return static_cast<double>(a);
+  }
+  /// b - a as a double, exactly (ExactIntegerDifferences types): taken in 64-bit integers and
+  /// converted once, or one table load for bytes.
+  VG_ALWAYS_INLINE static double ExactDifference(T b, T a)
+  {
+    if constexpr (std::is_same<T, unsigned char>::value)
+    {
+      return ByteDifferences[static_cast<std::size_t>(
+        255 + static_cast<int>(b) - static_cast<int>(a))];
+    }
+    return static_cast<double>(static_cast<std::int64_t>(b) - static_cast<std::int64_t>(a));
+  }
 
   const T* Data;
   std::int64_t Dims[3];

@@ -353,9 +353,9 @@ public:
     // Ours also at 4, 3, 2.5, 2.25, 1.75 and 1.5 voxels: its midpoint rule and exact opacity
     // keep the error of a coarse step low, and the comparison is at equal error, not at equal
     // step, so the steps between VTK's find the fastest of ours that reaches each VTK error.
-    // (On ch2 the fixed-point mapper's error at 2 voxels falls between ours at 2 and at 2.5,
-    // and at 1 voxel between ours at 1.5 and 2: without 2.25 and 1.75 the pairing would have to
-    // take the next finer step of ours, and its cost, for an error it does not need.)
+    // (On ch2 bone the fixed-point mapper's error at 2 voxels falls between ours at 2 and at
+    // 2.5, and at 1 voxel between ours at 1.5 and 2: without 2.25 and 1.75 the pairing would
+    // have to take the next finer step of ours, and its cost, for an error it does not need.)
     if (!this->Opt.Smoke)
     {
       for (const double d : { 4.0, 3.0, 2.5, 2.25, 1.75, 1.5 })

@@ -811,11 +811,10 @@ private:
             break;
           }
           // A transparent brick: the sample contributes nothing; neither its weights nor its
-          // voxels are computed.
+          // voxels are computed (its value is never read: skip[i] short-cuts the classification).
           if (flags != 0)
           {
             skip[i] = true;
-            values[i] = 0.0;
             continue;
           }
         }

@@ -199,13 +199,8 @@ public:
         c[k] = ExactValue(a);
         d[k] = ExactDifference(v[this->CornerOffset[2 * k + 1]], a);
       }
-      const double c00 = c[0] + w[0] * d[0];
-      const double c10 = c[1] + w[0] * d[1];
-      const double c01 = c[2] + w[0] * d[2];
-      const double c11 = c[3] + w[0] * d[3];
-      const double c0 = c00 + w[1] * (c10 - c00);
-      const double c1 = c01 + w[1] * (c11 - c01);
-      return c0 + w[2] * (c1 - c0);
+      return InterpolateRows(
+        c[0] + w[0] * d[0], c[1] + w[0] * d[1], c[2] + w[0] * d[2], c[3] + w[0] * d[3], w);
     }
     double c[8];
     for (int k = 0; k < 8; ++k)
@@ -287,6 +282,14 @@ public:
     const double c10 = c[2] + w[0] * (c[3] - c[2]);
     const double c01 = c[4] + w[0] * (c[5] - c[4]);
     const double c11 = c[6] + w[0] * (c[7] - c[6]);
+    return InterpolateRows(c00, c10, c01, c11, w);
+  }
+
+  /// Interpolate's lerps along y and then z, from its four rows already interpolated along x
+  /// (row dy + 2dz at weight w[0]).
+  VG_ALWAYS_INLINE static double InterpolateRows(
+    double c00, double c10, double c01, double c11, const double w[3])
+  {
     const double c0 = c00 + w[1] * (c10 - c00);
     const double c1 = c01 + w[1] * (c11 - c01);
     return c0 + w[2] * (c1 - c0);

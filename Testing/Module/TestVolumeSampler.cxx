@@ -41,7 +41,8 @@ vg::Vec3 PlainGradient(const vg::VolumeSampler<T>& volume, const vg::Vec3& p)
 
 /// The interior path against PlainGradient on random voxels of type T in [lo, hi], for
 /// several shapes (one with a one-voxel axis); `tolerance` is the rounding of a few lerps at
-/// that value scale.
+/// that value scale (a few hundred to a thousand ulps of the largest value: 2.4e-7 is one ulp at
+/// 2^31), far below the whole-voxel differences a bookkeeping error gives.
 template <typename T>
 void CheckAgainstPlainGradient(double lo, double hi, double tolerance)
 {

@@ -1,5 +1,6 @@
 #include "vgMapperSupport.h"
 #include "vgDispatchArrays.h"
+#include "vtkVGImageDisplay.h"
 
 #include "vtkArrayDispatch.h"
 #include "vtkSMPTools.h"
@@ -18,7 +19,6 @@
 #include "vtkPlane.h"
 #include "vtkPlaneCollection.h"
 #include "vtkPointData.h"
-#include "vtkRayCastImageDisplayHelper.h"
 #include "vtkRenderer.h"
 #include "vtkSetGet.h"
 #include "vtkTimerLog.h"
@@ -167,14 +167,14 @@ int RenderToImage(vtkObject* mapper, vtkImageData* out, int width, int height,
   return 1;
 }
 
-void RenderInViewport(vtkObject* mapper, vtkRayCastImageDisplayHelper* helper, vtkRenderer* ren,
-  vtkVolume* vol, std::vector<float>& image, std::vector<unsigned char>& display,
+void RenderInViewport(vtkObject* mapper, vtkVGImageDisplay* display, vtkRenderer* ren,
+  vtkVolume* vol, std::vector<float>& image, std::vector<unsigned char>& bytes,
   const std::function<bool(const int size[2], const int origin[2], float* rgba)>& render,
   double& seconds)
 {
   int drawn[4];
   RenderBytesInViewport(
-    mapper, helper, ren, vol, display,
+    mapper, display, ren, vol, bytes,
     [&](const int size[2], const int origin[2], unsigned char* rgba8, int* /*drawn: whole*/)
     {
       const std::size_t values = 4 * static_cast<std::size_t>(size[0]) * size[1];
@@ -192,19 +192,23 @@ void RenderInViewport(vtkObject* mapper, vtkRayCastImageDisplayHelper* helper, v
     seconds, drawn);
 }
 
-void RenderBytesInViewport(vtkObject* mapper, vtkRayCastImageDisplayHelper* helper,
-  vtkRenderer* ren, vtkVolume* vol, std::vector<unsigned char>& display,
+void RenderBytesInViewport(vtkObject* mapper, vtkVGImageDisplay* displayPass, vtkRenderer* ren,
+  vtkVolume* vol, std::vector<unsigned char>& display,
   const std::function<bool(
     const int size[2], const int origin[2], unsigned char* rgba8, int drawn[4])>& render,
   double& seconds, int drawn[4])
 {
   drawn[0] = drawn[1] = 0;
   drawn[2] = drawn[3] = -1; // nothing drawn unless a frame succeeds
-  if (!helper)
+  if (!displayPass)
   {
-    vtkErrorWithObjectMacro(mapper,
-      "No vtkRayCastImageDisplayHelper implementation is available (is "
-      "VTK::RenderingVolumeOpenGL2 loaded?).");
+    vtkErrorWithObjectMacro(mapper, "No display pass: nothing is drawn.");
+    return;
+  }
+  if (!ren || !ren->GetRenderWindow())
+  {
+    vtkErrorWithObjectMacro(
+      mapper, "Render needs a renderer in a render window (RenderToImage renders without one).");
     return;
   }
   int size[2], origin[2];
@@ -227,7 +231,7 @@ void RenderBytesInViewport(vtkObject* mapper, vtkRayCastImageDisplayHelper* help
     drawn[1] = std::max(rectangle[1], 0);
     drawn[2] = std::min(rectangle[2], size[0] - 1);
     drawn[3] = std::min(rectangle[3], size[1] - 1);
-    DrawDisplay(helper, ren, vol, size, display, drawn);
+    DrawDisplay(displayPass, ren, vol, size, display, drawn);
   }
 }
 
@@ -249,7 +253,7 @@ std::vector<glm::dvec4> ClipPlanes(vtkPlaneCollection* planes)
   return result;
 }
 
-void DrawDisplay(vtkRayCastImageDisplayHelper* helper, vtkRenderer* ren, vtkVolume* vol,
+void DrawDisplay(vtkVGImageDisplay* displayPass, vtkRenderer* ren, vtkVolume* vol,
   const int size[2], std::vector<unsigned char>& display, const int drawn[4])
 {
   const int width = drawn[2] - drawn[0] + 1, height = drawn[3] - drawn[1] + 1;
@@ -268,14 +272,10 @@ void DrawDisplay(vtkRayCastImageDisplayHelper* helper, vtkRenderer* ren, vtkVolu
         4 * static_cast<std::size_t>(width));
     }
   }
-  int inUse[2] = { width, height };
-  int imageSize[2] = { width, height };
-  int viewport[2] = { size[0], size[1] };
-  int imageOrigin[2] = { drawn[0], drawn[1] };
   // Draw the image at the depth of the volume's nearest bounding-box corner: the mappers stop
   // at opaque geometry themselves, so the image must pass the depth test wherever that geometry
-  // lies inside or behind the volume (the helper's default, the volume's centre, would hide
-  // the part in front of geometry that cuts through it).
+  // lies inside or behind the volume (the volume's centre, vtkRayCastImageDisplayHelper's
+  // default, would hide the part in front of geometry that cuts through it).
   double bounds[6];
   vol->GetBounds(bounds);
   vtkMatrix4x4* viewProjection = ren->GetActiveCamera()->GetCompositeProjectionTransformMatrix(
@@ -291,8 +291,7 @@ void DrawDisplay(vtkRayCastImageDisplayHelper* helper, vtkRenderer* ren, vtkVolu
     nearest = std::min(nearest, depth);
   }
   const float requestedDepth = static_cast<float>(std::min(std::max(nearest, 1e-6), 1.0));
-  helper->RenderTexture(
-    vol, ren, imageSize, viewport, inUse, imageOrigin, requestedDepth, display.data());
+  displayPass->Draw(ren, drawn[0], drawn[1], width, height, display.data(), requestedDepth);
 }
 
 std::vector<vg::ShadingLight> CollectLights(vtkRenderer* ren, vtkCamera* camera)

@@ -23,11 +23,11 @@ class vtkDataArray;
 class vtkFloatArray;
 class vtkImageData;
 class vtkMatrix4x4;
-class vtkRayCastImageDisplayHelper;
 class vtkRenderer;
 class vtkVolume;
 class vtkVolumeMapper;
 class vtkVolumeProperty;
+class vtkVGImageDisplay;
 
 namespace vgmapper
 {
@@ -64,14 +64,13 @@ int RenderToImage(vtkObject* mapper, vtkImageData* out, int width, int height,
   const std::function<bool(float* rgba, float* depth)>& render, double& seconds);
 
 /**
- * What every mapper's Render() does around its own renderer: the display helper must exist
- * (else an error on `mapper`), the image covers the renderer's tiled viewport, render(size,
- * origin, rgba) fills it (a zeroed float image; timed into `seconds`), and a successful frame is
- * converted (ToDisplayByte) and drawn with DrawDisplay; a failed one draws nothing rather than a
- * partial volume.
+ * What every mapper's Render() does around its own renderer: the image covers the renderer's
+ * tiled viewport, one pixel per viewport pixel, render(size, origin, rgba) fills it (a zeroed
+ * float image; timed into `seconds`), and a successful frame is converted (ToDisplayByte) and
+ * drawn with DrawDisplay; a failed one draws nothing rather than a partial volume.
  */
-void RenderInViewport(vtkObject* mapper, vtkRayCastImageDisplayHelper* helper, vtkRenderer* ren,
-  vtkVolume* vol, std::vector<float>& image, std::vector<unsigned char>& display,
+void RenderInViewport(vtkObject* mapper, vtkVGImageDisplay* display, vtkRenderer* ren,
+  vtkVolume* vol, std::vector<float>& image, std::vector<unsigned char>& bytes,
   const std::function<bool(const int size[2], const int origin[2], float* rgba)>& render,
   double& seconds);
 
@@ -82,8 +81,8 @@ void RenderInViewport(vtkObject* mapper, vtkRayCastImageDisplayHelper* helper, v
  * every pixel transparent: only that rectangle is drawn (DrawDisplay), and nothing when it is
  * empty (x0 > x1 or y0 > y1). `drawn` is left as drawn, empty after a failed frame.
  */
-void RenderBytesInViewport(vtkObject* mapper, vtkRayCastImageDisplayHelper* helper,
-  vtkRenderer* ren, vtkVolume* vol, std::vector<unsigned char>& display,
+void RenderBytesInViewport(vtkObject* mapper, vtkVGImageDisplay* displayPass, vtkRenderer* ren,
+  vtkVolume* vol, std::vector<unsigned char>& display,
   const std::function<bool(
     const int size[2], const int origin[2], unsigned char* rgba8, int drawn[4])>& render,
   double& seconds, int drawn[4]);
@@ -101,15 +100,13 @@ std::vector<glm::dvec4> ClipPlanes(vtkPlaneCollection* planes);
 
 /**
  * Draws premultiplied 8-bit RGBA display bytes of size[0] x size[1] over the renderer's
- * viewport through the display helper, at the depth of the volume's nearest bounding-box corner
- * (so that opaque geometry inside or behind the volume does not hide it). Only the rectangle
- * `drawn` (x0, y0, x1, y1; every pixel outside it transparent, so blending it would change
- * nothing) is uploaded and drawn: its rows are packed to the front of `display` first. An
- * empty rectangle draws nothing. The helper resamples its image by (n - 1)/n about the drawn
- * rectangle's centre (its texture coordinates run from the first to the last texel centre),
- * as it does vtkFixedPointVolumeRayCastMapper's image, which covers the volume's projection.
+ * viewport, pixel for pixel (vtkVGImageDisplay), at the depth of the volume's nearest
+ * bounding-box corner (so that opaque geometry inside or behind the volume does not hide it).
+ * Only the rectangle `drawn` (x0, y0, x1, y1; every pixel outside it transparent, so blending
+ * it would change nothing) is uploaded and drawn: its rows are packed to the front of
+ * `display` first. An empty rectangle draws nothing.
  */
-void DrawDisplay(vtkRayCastImageDisplayHelper* helper, vtkRenderer* ren, vtkVolume* vol,
+void DrawDisplay(vtkVGImageDisplay* displayPass, vtkRenderer* ren, vtkVolume* vol,
   const int size[2], std::vector<unsigned char>& display, const int drawn[4]);
 
 /**

@@ -1,6 +1,7 @@
 #include "vtkVGRayCastMapper.h"
 #include "vgDispatchArrays.h"
 #include "vgMapperSupport.h"
+#include "vtkVGImageDisplay.h"
 #include "vtkVGTransferTable.h"
 
 #include "vgBlockGrid.h"
@@ -26,7 +27,6 @@
 #include "vtkPlane.h"
 #include "vtkPlaneCollection.h"
 #include "vtkPointData.h"
-#include "vtkRayCastImageDisplayHelper.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkSMPTools.h"
@@ -41,8 +41,8 @@
 #include <type_traits>
 #include <vector>
 
-// vtkRayCastImageDisplayHelper is an abstract factory product: make sure the OpenGL2
-// implementation is registered for every user of this library (C++ and Python alike).
+// VTK's OpenGL2 factories (the render window, VTK's own volume mappers beside ours) registered
+// for every user of this library, C++ and Python alike: `import volumegraphics` is enough.
 VTK_MODULE_INIT(vtkRenderingVolumeOpenGL2);
 
 vtkStandardNewMacro(vtkVGRayCastMapper);
@@ -302,20 +302,13 @@ struct vtkVGRayCastMapper::Internals
 vtkVGRayCastMapper::vtkVGRayCastMapper()
   : Internal(new Internals)
 {
-  this->ImageDisplayHelper = vtkRayCastImageDisplayHelper::New();
-  if (this->ImageDisplayHelper)
-  {
-    this->ImageDisplayHelper->PreMultipliedColorsOn();
-  }
+  this->DisplayPass = vtkVGImageDisplay::New();
 }
 
 //------------------------------------------------------------------------------
 vtkVGRayCastMapper::~vtkVGRayCastMapper()
 {
-  if (this->ImageDisplayHelper)
-  {
-    this->ImageDisplayHelper->Delete();
-  }
+  this->DisplayPass->Delete();
 }
 
 //------------------------------------------------------------------------------
@@ -700,7 +693,7 @@ void vtkVGRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   Internals& in = *this->Internal;
   // The tiles write the display bytes directly: the window path keeps no float image.
   vgmapper::RenderBytesInViewport(
-    this, this->ImageDisplayHelper, ren, vol, in.Display,
+    this, this->DisplayPass, ren, vol, in.Display,
     [&](const int size[2], const int origin[2], unsigned char* rgba8, int drawn[4])
     {
       // Opaque geometry is drawn before volumes: its depth buffer stops the rays (intermixing).
@@ -726,10 +719,7 @@ void vtkVGRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 //------------------------------------------------------------------------------
 void vtkVGRayCastMapper::ReleaseGraphicsResources(vtkWindow* window)
 {
-  if (this->ImageDisplayHelper)
-  {
-    this->ImageDisplayHelper->ReleaseGraphicsResources(window);
-  }
+  this->DisplayPass->ReleaseGraphicsResources(window);
 }
 
 //------------------------------------------------------------------------------

@@ -57,8 +57,9 @@
  *
  * RenderToImage() renders into a vtkImageData without OpenGL; Render() runs the same code at
  * the renderer's size, stops rays at the depth of opaque geometry already in the window's
- * depth buffer (intermixing), and draws the result through vtkRayCastImageDisplayHelper. The image
- * does not depend on the number of threads.
+ * depth buffer (intermixing), and shows the result pixel for pixel (vtkVGImageDisplay): every
+ * window pixel is the pixel RenderToImage computes for it, rounded to 8 bits and composited over
+ * the window. The image does not depend on the number of threads.
  *
  * @sa vtkFixedPointVolumeRayCastMapper vtkGPUVolumeRayCastMapper
  */
@@ -72,8 +73,8 @@
 
 class vtkDataArray;
 class vtkImageData;
-class vtkRayCastImageDisplayHelper;
 class vtkRenderer;
+class vtkVGImageDisplay;
 class vtkVolume;
 class vtkVolumeProperty;
 
@@ -260,7 +261,7 @@ protected:
   vtkIdType LastSampleCount = 0;
   int LastDisplayRectangle[4] = { 0, 0, -1, -1 };
 
-  vtkRayCastImageDisplayHelper* ImageDisplayHelper = nullptr;
+  vtkVGImageDisplay* DisplayPass = nullptr; // draws the window image pixel for pixel
 
 private:
   vtkVGRayCastMapper(const vtkVGRayCastMapper&) = delete;

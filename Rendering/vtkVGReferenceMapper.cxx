@@ -1,6 +1,7 @@
 #include "vtkVGReferenceMapper.h"
 #include "vgDispatchArrays.h"
 #include "vgMapperSupport.h"
+#include "vtkVGImageDisplay.h"
 #include "vtkVGTransferTable.h"
 
 #include "vgRayGeneration.h"
@@ -109,9 +110,12 @@ struct ReferenceWorker
           {
             rgba[4 * index + c] = static_cast<float>(r.RGBA[c]);
           }
-          depth[index] = std::isnan(r.HitT) ? 1.0f
-                                            : static_cast<float>(frame.Rays.DepthOfPoint(
-                                                worldRay.Origin + r.HitT * worldRay.Direction));
+          if (depth)
+          {
+            depth[index] = std::isnan(r.HitT) ? 1.0f
+                                              : static_cast<float>(frame.Rays.DepthOfPoint(
+                                                  worldRay.Origin + r.HitT * worldRay.Direction));
+          }
           rowSamples += r.Samples;
           rowUnconverged += r.Converged ? 0 : 1;
           rowMax = std::max(rowMax, r.Refinements);
@@ -131,8 +135,15 @@ struct ReferenceWorker
 } // namespace
 
 //------------------------------------------------------------------------------
-vtkVGReferenceMapper::vtkVGReferenceMapper() = default;
-vtkVGReferenceMapper::~vtkVGReferenceMapper() = default;
+vtkVGReferenceMapper::vtkVGReferenceMapper()
+  : DisplayPass(vtkVGImageDisplay::New())
+{
+}
+
+vtkVGReferenceMapper::~vtkVGReferenceMapper()
+{
+  this->DisplayPass->Delete();
+}
 
 //------------------------------------------------------------------------------
 bool vtkVGReferenceMapper::Cast(
@@ -292,9 +303,22 @@ int vtkVGReferenceMapper::RenderToImage(
 }
 
 //------------------------------------------------------------------------------
-void vtkVGReferenceMapper::Render(vtkRenderer*, vtkVolume*)
+void vtkVGReferenceMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 {
-  vtkErrorMacro("vtkVGReferenceMapper renders offscreen only: use RenderToImage().");
+  this->LastSampleCount = 0;
+  this->LastUnconvergedPixelCount = 0;
+  this->LastMaxRefinementsUsed = 0;
+  vgmapper::RenderInViewport(
+    this, this->DisplayPass, ren, vol, this->Image, this->Display,
+    [&](const int size[2], const int*, float* rgba)
+    { return this->Cast(ren, vol, size[0], size[1], rgba, nullptr); },
+    this->LastRenderTimeInSeconds);
+}
+
+//------------------------------------------------------------------------------
+void vtkVGReferenceMapper::ReleaseGraphicsResources(vtkWindow* window)
+{
+  this->DisplayPass->ReleaseGraphicsResources(window);
 }
 
 //------------------------------------------------------------------------------

@@ -23,8 +23,9 @@
  *
  * RenderToImage() writes the same outputs as vtkVGRayCastMapper: 4-component float
  * premultiplied RGBA and a "Depth" array (window depth of the first contribution, 1 for none).
- * Render() is not supported: this mapper is meant for offscreen comparisons (it reports an
- * error and draws nothing).
+ * Render() computes the same image at the renderer's size and shows it pixel for pixel, as the
+ * other mappers do (so a window capture can be compared like theirs); it does not intermix
+ * with opaque geometry. It is as slow as RenderToImage: it is meant for comparisons.
  *
  * @sa vtkVGRayCastMapper vtkVGImageMetrics
  */
@@ -34,9 +35,13 @@
 #include "VolumeGraphicsModule.h" // For export macro
 #include "vtkVolumeMapper.h"
 
+#include <vector> // For the window path's images
+
 class vtkImageData;
 class vtkRenderer;
+class vtkVGImageDisplay;
 class vtkVolume;
+class vtkWindow;
 
 class VOLUMEGRAPHICS_EXPORT vtkVGReferenceMapper : public vtkVolumeMapper
 {
@@ -76,11 +81,14 @@ public:
    */
   int RenderToImage(vtkRenderer* ren, vtkVolume* vol, int width, int height, vtkImageData* out);
 
-  /** Not supported (offscreen only): reports an error. */
+  /** Renders at the renderer's size and shows the image in its viewport, pixel for pixel. */
   void Render(vtkRenderer* ren, vtkVolume* vol) override;
 
+  /** Frees the display's texture and shader. */
+  void ReleaseGraphicsResources(vtkWindow* window) override;
+
   ///@{
-  /** Statistics of the last RenderToImage. */
+  /** Statistics of the last RenderToImage or Render. */
   vtkGetMacro(LastRenderTimeInSeconds, double);
   vtkGetMacro(LastSampleCount, vtkIdType);
   /** Pixels that had not converged after MaxRefinements halvings. */
@@ -101,6 +109,10 @@ protected:
   vtkIdType LastSampleCount = 0;
   vtkIdType LastUnconvergedPixelCount = 0;
   int LastMaxRefinementsUsed = 0;
+
+  vtkVGImageDisplay* DisplayPass = nullptr; // draws the window image pixel for pixel
+  std::vector<float> Image;                 // the window path's float image
+  std::vector<unsigned char> Display;       // ... and its 8-bit display bytes
 
 private:
   vtkVGReferenceMapper(const vtkVGReferenceMapper&) = delete;

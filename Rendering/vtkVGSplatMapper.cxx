@@ -1,6 +1,7 @@
 #include "vtkVGSplatMapper.h"
 #include "vgDispatchArrays.h"
 #include "vgMapperSupport.h"
+#include "vtkVGImageDisplay.h"
 #include "vtkVGTransferTable.h"
 
 #include "vgSplatKernel.h"
@@ -15,7 +16,6 @@
 #include "vtkImageData.h"
 #include "vtkObjectFactory.h"
 #include "vtkPlaneCollection.h"
-#include "vtkRayCastImageDisplayHelper.h"
 #include "vtkRenderer.h"
 #include "vtkSMPTools.h"
 #include "vtkTimerLog.h"
@@ -26,7 +26,7 @@
 #include <limits>
 #include <vector>
 
-// vtkRayCastImageDisplayHelper is an abstract factory product (see vtkVGRayCastMapper.cxx).
+// VTK's OpenGL2 factories for every user of this library (see vtkVGRayCastMapper.cxx).
 VTK_MODULE_INIT(vtkRenderingVolumeOpenGL2);
 
 vtkStandardNewMacro(vtkVGSplatMapper);
@@ -86,20 +86,13 @@ struct vtkVGSplatMapper::Internals
 vtkVGSplatMapper::vtkVGSplatMapper()
   : Internal(new Internals)
 {
-  this->ImageDisplayHelper = vtkRayCastImageDisplayHelper::New();
-  if (this->ImageDisplayHelper)
-  {
-    this->ImageDisplayHelper->PreMultipliedColorsOn();
-  }
+  this->DisplayPass = vtkVGImageDisplay::New();
 }
 
 //------------------------------------------------------------------------------
 vtkVGSplatMapper::~vtkVGSplatMapper()
 {
-  if (this->ImageDisplayHelper)
-  {
-    this->ImageDisplayHelper->Delete();
-  }
+  this->DisplayPass->Delete();
 }
 
 //------------------------------------------------------------------------------
@@ -283,7 +276,7 @@ void vtkVGSplatMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   this->LastFragmentCount = 0;
   Internals& in = *this->Internal;
   vgmapper::RenderInViewport(
-    this, this->ImageDisplayHelper, ren, vol, in.Image, in.Display,
+    this, this->DisplayPass, ren, vol, in.Image, in.Display,
     [&](const int size[2], const int*, float* rgba) {
       return this->SplatImage(
         ren, vol, size[0], size[1], ren->GetTiledAspectRatio(), rgba, nullptr);
@@ -294,10 +287,7 @@ void vtkVGSplatMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 //------------------------------------------------------------------------------
 void vtkVGSplatMapper::ReleaseGraphicsResources(vtkWindow* window)
 {
-  if (this->ImageDisplayHelper)
-  {
-    this->ImageDisplayHelper->ReleaseGraphicsResources(window);
-  }
+  this->DisplayPass->ReleaseGraphicsResources(window);
 }
 
 //------------------------------------------------------------------------------

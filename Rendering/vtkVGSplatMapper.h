@@ -51,8 +51,8 @@
 #include <memory> // For std::unique_ptr
 
 class vtkImageData;
-class vtkRayCastImageDisplayHelper;
 class vtkRenderer;
+class vtkVGImageDisplay;
 class vtkVolume;
 
 class VOLUMEGRAPHICS_EXPORT vtkVGSplatMapper : public vtkVolumeMapper
@@ -195,7 +195,7 @@ protected:
   vtkIdType VoxelListSize = 0;
   vtkIdType NumberOfVoxelListBuilds = 0;
 
-  vtkRayCastImageDisplayHelper* ImageDisplayHelper = nullptr;
+  vtkVGImageDisplay* DisplayPass = nullptr; // draws the window image pixel for pixel
 
 private:
   vtkVGSplatMapper(const vtkVGSplatMapper&) = delete;

@@ -6,7 +6,8 @@ list(APPEND vg_filters_classes vtkVGLabelClassifier)
 list(APPEND vg_filters_classes vtkVGClassifier)
 # Module-private classes: compiled in, neither installed nor wrapped (they may expose the core).
 set(vg_private_classes
-  "${VG_SOURCE_DIR}/Filters/vtkVGTransferTable")
+  "${VG_SOURCE_DIR}/Filters/vtkVGTransferTable"
+  "${VG_SOURCE_DIR}/Rendering/vtkVGImageDisplay")
 set(vg_rendering_classes
   vtkVGRayCastMapper
   vtkVGReferenceMapper

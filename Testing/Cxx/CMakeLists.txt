@@ -47,6 +47,12 @@ foreach (projection IN ITEMS ortho persp)
     ARGS ${projection})
 endforeach ()
 
+# Every mapper's window shows the pixels its RenderToImage computes (viewports, sizes, cameras,
+# backgrounds, opaque geometry).
+vg_add_test_executable(TestVGWindowDisplay)
+target_link_libraries(TestVGWindowDisplay PRIVATE VTK::FiltersSources)
+vg_add_test(VG.WindowDisplay TestVGWindowDisplay LABELS "rendering;render")
+
 vg_add_test_executable(TestVGRayCastMapperBadInput)
 vg_add_test(VG.RayCastBadInput TestVGRayCastMapperBadInput LABELS "rendering;sanitize")
 

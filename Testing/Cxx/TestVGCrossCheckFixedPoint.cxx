@@ -2,22 +2,22 @@
 // the same vtkVolume, vtkVolumeProperty and camera must give the same picture. A wrong ray
 // setup (axis order, origin/spacing, camera convention, pixel centre), a wrong opacity unit
 // distance or a wrong colour table shows up here as a large difference even when our own
-// baseline still matches. It also checks that the normal Render() path (display helper in
-// the window) shows what RenderToImage computes.
+// baseline still matches. It also checks that the normal Render() path (the window) shows what
+// RenderToImage computes.
 //
 // The bound. The two mappers differ by design: VTK's samples on its own lattice with 15-bit
 // fixed-point colour and opacity and its own opacity-correction tables; ours samples each step
-// at its midpoint in double precision. Both window images pass through the same
-// vtkRayCastImageDisplayHelper, so they are compared as displayed. Each draws only a rectangle
-// around the volume's projection (VTK's its in-use image, ours the box's projection with a
-// pixel or two of slack, GetLastDisplayRectangle), which the helper resamples about its own
-// centre, so the two resamplings differ by about a pixel at the rectangles' edges. Measured on
-// this scene (Marschner–Lobb 41³, trilinear, sample distance 0.02 world = 0.4 voxel for both,
-// VTK's auto-adjust off), per channel over the covered pixels, llvmpipe, 2026-12:
-//   orthographic: mean 0.57/255, RMS 0.98/255, max 14/255, 0.15% of pixels off by > 8/255
-//   perspective:  mean 0.61/255, RMS 1.08/255, max 18/255, 0.41% of pixels off by > 8/255
-// (0.60/0.97/11/0.06% and 0.66/1.07/13/0.26% when ours drew the whole viewport; before the
-// midpoint rule, with each step sampled at its start: RMS 1.45 and 1.40). The test
+// at its midpoint in double precision. VTK's window image passes through
+// vtkRayCastImageDisplayHelper, which resamples its in-use rectangle about its centre; ours is
+// shown pixel for pixel. So ours is passed through the same resampling model over VTK's
+// rectangle (vgtest::AsDisplayed, vgtest::FixedPointDrawn) and the renderings are compared.
+// Measured on this scene (Marschner–Lobb 41³, trilinear, sample distance 0.02 world = 0.4 voxel
+// for both, VTK's auto-adjust off), per channel over the covered pixels, llvmpipe, 2026-12:
+//   orthographic: mean 0.55/255, RMS 0.96/255, max 14/255, 0.16% of pixels off by > 8/255
+//   perspective:  mean 0.59/255, RMS 1.07/255, max 18/255, 0.41% of pixels off by > 8/255
+// (when both were compared as displayed, each through the helper over its own rectangle:
+// 0.57/0.98/14/0.15% and 0.61/1.08/18/0.41%; before the midpoint rule, with each step sampled
+// at its start: RMS 1.45 and 1.40). The test
 // asserts mean <= 0.9/255, RMS <= 1.4/255 and < 1% of pixels off by > 8/255: about a third
 // above the measurement, for rounding differences between machines, while a real
 // disagreement in geometry or opacity (a shift of one voxel, a 20% opacity-unit error) moves
@@ -86,10 +86,12 @@ int main(int argc, char* argv[])
   vgtest::ObliqueCamera(renderer, parallel);
   renderer->ResetCameraClippingRange();
 
-  // VTK's mapper, in the window.
+  // VTK's mapper, in the window, and the rectangle its display helper resampled.
   volume->SetMapper(theirs);
   window->Render();
   auto vtkImage = vgtest::Capture(window);
+  int vtkDrawn[4];
+  vgtest::FixedPointDrawn(theirs, vtkDrawn);
 
   // Ours, through the window (display helper) ...
   volume->SetMapper(ours);
@@ -125,18 +127,17 @@ int main(int argc, char* argv[])
     }
   }
 
-  // Render() must show exactly what RenderToImage computes, up to the display helper's known
-  // resampling (AsDisplayed) and the GPU's 8-bit texture filtering: 1/255 plus rounding.
-  const vgtest::Difference display =
-    vgtest::Compare(oursWindow, vgtest::AsDisplayed(oursImage, drawn));
-  std::cout << "window vs RenderToImage as displayed: mean " << display.Mean << " rms "
-            << display.RMS << " max " << display.Max << " (/255) over " << display.Covered
-            << " pixels\n";
+  // Render() shows exactly what RenderToImage computes, to 8-bit rounding.
+  const vgtest::Difference display = vgtest::Compare(oursWindow, oursImage);
+  std::cout << "window vs RenderToImage: mean " << display.Mean << " rms " << display.RMS << " max "
+            << display.Max << " (/255) over " << display.Covered << " pixels\n";
   expect(display.Covered > w * h / 10, "the volume covers the image");
-  expect(display.Max <= 2.0, "Render() shows what RenderToImage computes (max <= 2/255)");
+  expect(display.Max <= 1.0, "Render() shows what RenderToImage computes (max <= 1/255)");
 
-  // Both mappers' window images went through the same display helper: compare those.
-  const vgtest::Difference cross = vgtest::Compare(oursWindow, vtkImage);
+  // VTK's window image went through its display helper, which resamples it over its rectangle:
+  // ours through the same model, so that the two renderings are compared.
+  const vgtest::Difference cross =
+    vgtest::Compare(vgtest::AsDisplayed(oursImage, vtkDrawn), vtkImage);
   std::cout << "ours vs vtkFixedPointVolumeRayCastMapper: mean " << cross.Mean << " rms "
             << cross.RMS << " max " << cross.Max << " (/255), " << 100 * cross.FractionOver8
             << "% of " << cross.Covered << " pixels off by > 8/255\n";

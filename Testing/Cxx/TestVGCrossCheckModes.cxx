@@ -194,6 +194,11 @@ int main(int argc, char* argv[])
   volume->SetMapper(theirs);
   window->Render();
   auto theirImage = vgtest::Capture(window);
+  int theirDrawn[4] = { 0, 0, w - 1, h - 1 };
+  if (!gpuReference)
+  {
+    vgtest::FixedPointDrawn(vtkFixedPointVolumeRayCastMapper::SafeDownCast(theirs), theirDrawn);
+  }
   volume->SetMapper(ours);
   window->Render(); // same lights as VTK's frame (the renderer created its headlight)
   auto oursWindow = vgtest::Capture(window);
@@ -211,11 +216,16 @@ int main(int argc, char* argv[])
     }
   }
 
+  // Our window shows RenderToImage's pixels.
+  const vgtest::Difference shown = vgtest::Compare(oursWindow, oursImage);
+  expect(shown.Max <= 1, "the window shows RenderToImage's pixels (max difference <= 1/255)");
   // The GPU mapper draws straight into the framebuffer at pixel centres: compare with
-  // RenderToImage. The fixed-point mapper's image passes through the display helper: compare
-  // window with window.
-  const vgtest::Difference d =
-    gpuReference ? vgtest::Compare(oursImage, theirImage) : vgtest::Compare(oursWindow, theirImage);
+  // RenderToImage. The fixed-point mapper's image passes through its display helper, which
+  // resamples it (vgtest::AsDisplayed): compare it with ours through the same resampling, so
+  // that the renderings are compared, not the displays.
+  const vgtest::Difference d = gpuReference
+    ? vgtest::Compare(oursImage, theirImage)
+    : vgtest::Compare(vgtest::AsDisplayed(oursImage, theirDrawn), theirImage);
   const Bound& bound = kBounds.at(key);
   std::cout << "ours vs "
             << (gpuReference ? "vtkGPUVolumeRayCastMapper" : "vtkFixedPointVolumeRayCastMapper")

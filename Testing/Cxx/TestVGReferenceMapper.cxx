@@ -293,9 +293,10 @@ void BadInput()
   Expect(mapper->RenderToImage(ren, volume, 8, 8, out) == 0 && errors->ErrorContains("Cropping"),
     "cropping is refused");
   mapper->CroppingOff();
+  // Render() draws in a window (TestVGWindowDisplay checks its pixels); without one it says so.
   mapper->Render(ren, volume);
-  Expect(
-    errors->ErrorContains("offscreen"), "Render() reports that only RenderToImage is supported");
+  Expect(errors->ErrorContains("render window"),
+    "Render() with a renderer in no window reports an error instead of drawing");
 }
 } // namespace
 

@@ -8,7 +8,8 @@
 // field), and its kernels reach 3 voxels beyond the box. So the two agree on the broad shape
 // and opacity and differ on the Marschner–Lobb rings (4 voxels long on this 33³ grid) and at the
 // silhouette. The fixed-point image is compared as displayed by its display helper, the
-// splatter's RenderToImage through the same resampling model (vgtest::AsDisplayed). Measured
+// splatter's RenderToImage through the same resampling model over the same rectangle
+// (vgtest::AsDisplayed, vgtest::FixedPointDrawn), so the renderings are compared. Measured
 // RMS per channel over covered pixels (/255), per mode and projection, are in kMeasured: 17–18,
 // about half of the covered pixels off by more than 8/255, the same size as the splatter's
 // difference to our own ray caster (VG.Splat.*: 13.4 at RMS) and so a difference of
@@ -44,8 +45,8 @@ int main(int argc, char* argv[])
   }
   const std::string mode = argv[1], projection = argv[2];
   // RMS /255 measured on llvmpipe, 2026-12 (see the file comment).
-  const std::map<std::string, double> kMeasured = { { "ewa ortho", 16.8 },
-    { "ewa persp", 18.1 }, { "axis ortho", 16.6 }, { "axis persp", 17.8 }, { "image ortho", 16.6 },
+  const std::map<std::string, double> kMeasured = { { "ewa ortho", 16.8 }, { "ewa persp", 18.1 },
+    { "axis ortho", 16.6 }, { "axis persp", 17.8 }, { "image ortho", 16.6 },
     { "image persp", 17.8 } };
   const double bound = 1.25 * kMeasured.at(mode + " " + projection);
 
@@ -55,9 +56,9 @@ int main(int argc, char* argv[])
   source->Update();
   vtkNew<vtkVGSplatMapper> splatter;
   splatter->SetInputConnection(source->GetOutputPort());
-  splatter->SetSplatMode(mode == "axis"   ? vtkVGSplatMapper::AXIS_ALIGNED_SHEETS
-      : mode == "image"                   ? vtkVGSplatMapper::IMAGE_ALIGNED_SHEETS
-                                          : vtkVGSplatMapper::EWA);
+  splatter->SetSplatMode(mode == "axis" ? vtkVGSplatMapper::AXIS_ALIGNED_SHEETS
+      : mode == "image"                 ? vtkVGSplatMapper::IMAGE_ALIGNED_SHEETS
+                                        : vtkVGSplatMapper::EWA);
   vtkNew<vtkFixedPointVolumeRayCastMapper> theirs;
   theirs->SetInputConnection(source->GetOutputPort());
   theirs->SetSampleDistance(0.5 * 2.0 / 32); // half a voxel
@@ -75,6 +76,8 @@ int main(int argc, char* argv[])
   volume->SetMapper(theirs);
   window->Render();
   auto vtkImage = vgtest::Capture(window);
+  int vtkDrawn[4];
+  vgtest::FixedPointDrawn(theirs, vtkDrawn);
   volume->SetMapper(splatter);
   vtkNew<vtkImageData> splatted;
   if (!splatter->RenderToImage(renderer, volume, w, h, splatted))
@@ -82,7 +85,7 @@ int main(int argc, char* argv[])
     return EXIT_FAILURE;
   }
   const vgtest::Difference d =
-    vgtest::Compare(vgtest::AsDisplayed(vgtest::ToRGB8(splatted)), vtkImage);
+    vgtest::Compare(vgtest::AsDisplayed(vgtest::ToRGB8(splatted), vtkDrawn), vtkImage);
   std::cout << mode << " " << projection << " against vtkFixedPointVolumeRayCastMapper: RMS "
             << d.RMS << "/255, mean " << d.Mean << ", max " << d.Max << ", "
             << 100 * d.FractionOver8 << "% of " << d.Covered << " pixels off by > 8/255 (bound RMS "

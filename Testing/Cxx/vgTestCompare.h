@@ -7,6 +7,8 @@
 #ifndef vgTestCompare_h
 #define vgTestCompare_h
 
+#include "vtkFixedPointRayCastImage.h"
+#include "vtkFixedPointVolumeRayCastMapper.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
@@ -71,8 +73,11 @@ inline Difference Compare(vtkImageData* a, vtkImageData* b)
 // while its texture coordinates run from the first to the last texel centre, so the
 // rectangle's pixel p samples its texel position (p + 0.5)(N - 1)/N (a scale of (N-1)/N about
 // the rectangle's centre: no shift in the middle, half a pixel at the borders), linearly
-// filtered; pixels outside it keep their (transparent) values. vtkFixedPointVolumeRayCastMapper's
-// images go through the same helper, over the volume's projected bounds.
+// filtered; pixels outside it keep their (transparent) values. vtkFixedPointVolumeRayCastMapper
+// draws its images through that helper, over the rectangle FixedPointDrawn gives; the
+// cross-check tests pass our image through the same model to compare the two renderings, not
+// VTK's display with ours (our mappers show their pixels unchanged). The benchmark does not use
+// it: there VTK's display error is VTK's error, as a user sees it.
 inline vtkSmartPointer<vtkImageData> AsDisplayed(vtkImageData* rgb8, const int* drawn = nullptr)
 {
   int dims[3];
@@ -110,6 +115,19 @@ inline vtkSmartPointer<vtkImageData> AsDisplayed(vtkImageData* rgb8, const int* 
     }
   }
   return out;
+}
+
+/// The viewport pixels (x0, y0, x1, y1) of vtkFixedPointVolumeRayCastMapper's last image (its
+/// in-use image at its origin; image sample distance 1), which its display helper resampled.
+inline void FixedPointDrawn(vtkFixedPointVolumeRayCastMapper* mapper, int drawn[4])
+{
+  vtkFixedPointRayCastImage* image = mapper->GetRayCastImage();
+  const int* origin = image->GetImageOrigin();
+  const int* inUse = image->GetImageInUseSize();
+  drawn[0] = origin[0];
+  drawn[1] = origin[1];
+  drawn[2] = origin[0] + inUse[0] - 1;
+  drawn[3] = origin[1] + inUse[1] - 1;
 }
 
 /// An offscreen window of w x h pixels without multisampling (so captures compare pixel for

@@ -97,9 +97,13 @@ public:
   ///@{
   /**
    * Front-to-back compositing stops a ray once its accumulated opacity reaches this value
-   * (default 0.99, like VTK's CPU mapper; 1 disables it, so the image is the full integral).
-   * What is left out is weighted by at most 1 - threshold, so a threshold τ changes no channel
-   * by more than 1 - τ (2.55/255 at the default). Ignored when compositing back to front.
+   * (1 disables it, so the image is the full integral). What is left out is weighted by at
+   * most 1 - threshold, so a threshold τ changes no channel by more than 1 - τ. The default,
+   * 0.999, bounds that by 0.26/255, below half an 8-bit level: a displayed pixel moves by at
+   * most one level, and only where the full integral lies within 0.26 of a rounding boundary.
+   * VTK's CPU mappers stop at 0.99 (up to 2.55/255, which a user sees on thin or faint
+   * material). docs/defaults.md has what each default costs, measured. Ignored when
+   * compositing back to front.
    */
   vtkSetClampMacro(EarlyRayTerminationOpacity, double, 0.0, 1.0);
   vtkGetMacro(EarlyRayTerminationOpacity, double);
@@ -249,7 +253,7 @@ protected:
   ~vtkVGRayCastMapper() override;
 
   double SampleDistance = 0.0;
-  double EarlyRayTerminationOpacity = 0.99;
+  double EarlyRayTerminationOpacity = 0.999;
   int CompositeOrder = FRONT_TO_BACK;
   int OpacityModel = EXACT;
   int NumberOfThreads = 0;

@@ -114,9 +114,10 @@ public:
   ///@}
 
   ///@{
-  /** A pixel whose accumulated opacity reaches this takes no more splats (default 0.99; 1
-   * disables: then only pixels of opacity exactly 1 skip, which changes nothing). What is left
-   * out is weighted by at most 1 - threshold. Composite only. */
+  /** A pixel whose accumulated opacity reaches this takes no more splats (default 0.999, as
+   * the ray caster's termination: what is left out is weighted by at most 1 - threshold, below
+   * half an 8-bit level; 1 disables: then only pixels of opacity exactly 1 skip, which changes
+   * nothing). Composite only. */
   vtkSetClampMacro(EarlySplatTerminationOpacity, double, 0.0, 1.0);
   vtkGetMacro(EarlySplatTerminationOpacity, double);
   ///@}
@@ -183,7 +184,7 @@ protected:
   double KernelRadius = 3.0;
   int FootprintResolution = 1024;
   double OpacityThreshold = 0.0;
-  double EarlySplatTerminationOpacity = 0.99;
+  double EarlySplatTerminationOpacity = 0.999;
   double LowPassVariance = 1.0;
   double SheetSpacing = 1.0;
   int NumberOfThreads = 0;

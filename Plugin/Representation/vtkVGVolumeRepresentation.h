@@ -67,7 +67,7 @@ public:
   ///@}
 
   ///@{
-  /** Ray caster: front-to-back early termination threshold (default 0.99; 1 disables). */
+  /** Ray caster: front-to-back early termination threshold (default 0.999; 1 disables). */
   vtkSetClampMacro(EarlyRayTerminationOpacity, double, 0.0, 1.0);
   vtkGetMacro(EarlyRayTerminationOpacity, double);
   ///@}
@@ -125,7 +125,7 @@ protected:
   int Technique = RAY_CAST;
   int VGBlendMode = 0;
   double SampleDistance = 0.0;
-  double EarlyRayTerminationOpacity = 0.99;
+  double EarlyRayTerminationOpacity = 0.999;
   int OpacityModel = 0;
   int CompositeOrder = 0;
   bool ExactExtremum = false;

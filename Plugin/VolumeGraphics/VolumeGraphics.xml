@@ -326,11 +326,12 @@
       <DoubleVectorProperty name="EarlyRayTerminationOpacity"
                             command="SetEarlyRayTerminationOpacity"
                             number_of_elements="1"
-                            default_values="0.99">
+                            default_values="0.999">
         <DoubleRangeDomain name="range" min="0" max="1" />
         <Documentation>
           Ray Cast, front to back: a ray stops once its opacity reaches this value; what is left
-          out changes a channel by at most 1 minus the value. 1 disables it.
+          out changes a channel by at most 1 minus the value (0.26/255 at the default 0.999,
+          below what an 8-bit display shows). 1 disables it.
         </Documentation>
       </DoubleVectorProperty>
 

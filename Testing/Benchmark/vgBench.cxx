@@ -7,11 +7,13 @@
 // classification, nearest/trilinear, space leaping — for vtkVGRayCastMapper, and the sample
 // distance for vtkFixedPointVolumeRayCastMapper (auto-adjust off) and vtkGPUVolumeRayCastMapper
 // (jitter and auto-adjust off). Every configuration is timed in the one window (a warm-up, then
-// the median and minimum of N >= 7 frames) and its image compared with the reference:
-// - our mapper: its RenderToImage float image (the pixels it computes, before 8-bit display);
-// - the fixed-point mapper: its window against the reference as vtkRayCastImageDisplayHelper
-//   shows an image (vgtest::AsDisplayed), so its error is its rendering's, not the helper's;
-// - the GPU mapper: its window against the reference rounded to 8 bits.
+// the median and minimum of N >= 7 frames) and its image compared with the reference the same
+// way for every mapper, ours and VTK's: the 8-bit window capture of the last timed frame against
+// the reference rounded to 8 bits, which is what a user sees (VTK's own display flaws included).
+// For our mappers the float RenderToImage image (what the pipeline hands on) is also compared
+// with the float reference, as a second set of columns (float_*); the headline, the plots and
+// every ratio at equal error use the window. Per scene, the 8-bit floor is the error of the
+// rounded reference itself against the float one.
 // Output in the output folder (default out/bench): results.csv, results.md (all rows, the
 // headline table, the convergence study), one plot_<scene>.png per scene (time against RMSE,
 // Pareto front), convergence.csv.
@@ -151,7 +153,8 @@ struct Row
   bool SpaceLeaping = true;
   double MedianMs = 0, MinMs = 0;
   int Frames = 0;
-  double RMSE = 0, PSNR = 0, MaxAbs = 0, Over1 = 0, Over4 = 0, SSIM = 0;
+  double RMSE = 0, PSNR = 0, MaxAbs = 0, Over1 = 0, Over4 = 0, SSIM = 0; // the window's
+  double FloatRMSE = -1, FloatPSNR = -1, FloatMaxAbs = -1; // RenderToImage's (ours; else -1)
   double IsoMismatch = -1, IsoDepthRMS = -1;
   double PeakMB = 0;
   long long Samples = 0;
@@ -236,6 +239,7 @@ std::string Format(const char* format, double v)
   return text;
 }
 
+/// The window's error: `image` (an 8-bit capture) against the 8-bit reference.
 void Measure(Row& row, vtkVGImageMetrics* metrics, vtkImageData* reference, vtkImageData* image)
 {
   metrics->Compare(reference, image);
@@ -247,12 +251,22 @@ void Measure(Row& row, vtkVGImageMetrics* metrics, vtkImageData* reference, vtkI
   row.SSIM = metrics->GetSSIM();
 }
 
+/// The float error of our RenderToImage `image` against the float reference.
+void MeasureFloat(
+  Row& row, vtkVGImageMetrics* metrics, vtkImageData* reference, vtkImageData* image)
+{
+  metrics->Compare(reference, image);
+  row.FloatRMSE = metrics->GetRMSE();
+  row.FloatPSNR = metrics->GetPSNR();
+  row.FloatMaxAbs = metrics->GetMaxAbsError();
+}
+
 /// One configuration of our ray caster.
 struct CasterConfig
 {
   std::string Label;
   double SampleVoxels = 0.5;
-  double ERT = 0.99;
+  double ERT = -1; ///< early termination; -1: the mapper's default
   bool Taylor = false, Pre = false, Nearest = false, SpaceLeaping = true;
   bool ExactExtremum = false; ///< MIP / MinIP: the exact search (the sample distance is unused)
   int Refinement = 0;         ///< MIP / MinIP: halvings of the step about the extreme sample
@@ -341,8 +355,22 @@ public:
       return image;
     };
     vtkImageData* linearReference = referenceFor(scene.Linear);
-    auto reference8 = vgtest::ToRGB8(linearReference);
-    auto referenceDisplayed = vgtest::AsDisplayed(reference8);
+    std::map<bool, vtkSmartPointer<vtkImageData>> references8;
+    auto reference8For = [&](bool linear) -> vtkImageData*
+    {
+      auto& image = references8[linear];
+      if (!image)
+      {
+        image = vgtest::ToRGB8(referenceFor(linear));
+      }
+      return image;
+    };
+    vtkImageData* reference8 = reference8For(scene.Linear);
+    // The 8-bit floor: the rounded reference against the float one.
+    this->Metrics->Compare(linearReference, reference8);
+    this->Floors[{ scene.Name, projection }] = this->Metrics->GetPSNR();
+    std::printf(
+      "8-bit floor (the reference rounded to 8 bits): PSNR %.2f dB\n", this->Metrics->GetPSNR());
 
     const double voxel = SmallestSpacing(scene.Data);
     const bool composite = scene.Blend == vtkVolumeMapper::COMPOSITE_BLEND;
@@ -369,8 +397,12 @@ public:
     }
     if (composite && !this->Opt.Smoke)
     {
-      configs.push_back(CasterConfig{ "sd 1 taylor", 1.0, 0.99, true });
-      configs.push_back(CasterConfig{ "sd 0.5 taylor", 0.5, 0.99, true });
+      configs.push_back(CasterConfig{ "sd 1 taylor", 1.0, -1, true });
+      configs.push_back(CasterConfig{ "sd 0.5 taylor", 0.5, -1, true });
+      // The previous default termination (0.99), which drops up to 1 % of a pixel's intensity.
+      configs.push_back(CasterConfig{ "sd 2 ert 0.99", 2.0, 0.99 });
+      configs.push_back(CasterConfig{ "sd 1 ert 0.99", 1.0, 0.99 });
+      configs.push_back(CasterConfig{ "sd 0.5 ert 0.99", 0.5, 0.99 });
       configs.push_back(CasterConfig{ "sd 2 ert 0.997", 2.0, 0.997 });
       configs.push_back(CasterConfig{ "sd 1 ert 0.997", 1.0, 0.997 });
       configs.push_back(CasterConfig{ "sd 1 ert 1", 1.0, 1.0 });
@@ -379,18 +411,17 @@ public:
       configs.push_back(CasterConfig{ "sd 0.5 ert 0.95", 0.5, 0.95 });
       configs.push_back(CasterConfig{ "sd 1 ert 0.95", 1.0, 0.95 });
       configs.push_back(CasterConfig{ "sd 2 ert 0.95", 2.0, 0.95 });
-      configs.push_back(CasterConfig{ "sd 0.5 pre", 0.5, 0.99, false, true });
+      configs.push_back(CasterConfig{ "sd 0.5 pre", 0.5, -1, false, true });
     }
-    configs.push_back(CasterConfig{ "sd 0.5 no leaping", 0.5, 0.99, false, false, false, false });
+    configs.push_back(CasterConfig{ "sd 0.5 no leaping", 0.5, -1, false, false, false, false });
     if (scene.NearestSweep && !this->Opt.Smoke)
     {
-      configs.push_back(CasterConfig{ "sd 0.5 nearest", 0.5, 0.99, false, false, true });
+      configs.push_back(CasterConfig{ "sd 0.5 nearest", 0.5, -1, false, false, true });
     }
     if (scene.Blend == vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND ||
       scene.Blend == vtkVolumeMapper::MINIMUM_INTENSITY_BLEND)
     {
-      configs.push_back(
-        CasterConfig{ "exact extremum", 1.0, 0.99, false, false, false, true, true });
+      configs.push_back(CasterConfig{ "exact extremum", 1.0, -1, false, false, false, true, true });
       if (!this->Opt.Smoke)
       {
         // The sampled search refined about its extreme sample (vtkVGRayCastMapper::
@@ -410,12 +441,13 @@ public:
     vtkNew<vtkVGRayCastMapper> ours;
     ours->SetInputData(scene.Data);
     ours->SetBlendMode(scene.Blend);
+    const double defaultERT = ours->GetEarlyRayTerminationOpacity();
     double leapingRMSE = -1, noLeapingRMSE = -1;
     for (const CasterConfig& c : configs)
     {
       Row row = this->NewRow(scene, projection, "vtkVGRayCastMapper", c.Label);
       row.SampleVoxels = c.SampleVoxels;
-      row.ERT = c.ERT;
+      row.ERT = c.ERT < 0 ? defaultERT : c.ERT;
       row.Opacity = c.Taylor ? "taylor" : "exact";
       row.Classification = c.Pre ? "pre" : "post";
       row.Interpolation = c.Nearest ? "nearest" : (scene.Linear ? "linear" : "nearest");
@@ -423,15 +455,17 @@ public:
       const bool linear = c.Nearest ? false : scene.Linear;
       row.SceneReference = linear == scene.Linear;
       vtkImageData* ref = referenceFor(linear);
+      vtkImageData* ref8 = reference8For(linear);
+      const double ert = row.ERT;
       // The configuration, as a function: the sweep applies it now, --paired again later.
       vtkSmartPointer<vtkVGRayCastMapper> mapper = ours.GetPointer();
       vtkSmartPointer<vtkVolumeProperty> used =
         linear == scene.Linear ? property : MakeProperty(scene, linear);
       vtkVolume* v = volume;
-      std::function<void()> setup = [mapper, used, v, c, voxel]()
+      std::function<void()> setup = [mapper, used, v, c, voxel, ert]()
       {
         mapper->SetSampleDistance(c.SampleVoxels * voxel);
-        mapper->SetEarlyRayTerminationOpacity(c.ERT);
+        mapper->SetEarlyRayTerminationOpacity(ert);
         mapper->SetOpacityModel(c.Taylor ? vtkVGRayCastMapper::TAYLOR : vtkVGRayCastMapper::EXACT);
         mapper->SetClassifyBeforeInterpolation(c.Pre);
         mapper->SetSpaceLeaping(c.SpaceLeaping);
@@ -442,10 +476,11 @@ public:
       };
       this->Apply(setup);
       this->Time(row);
+      row.Samples = ours->GetLastSampleCount();
+      Measure(row, this->Metrics, ref8, vgexample::Capture(this->Window));
       vtkNew<vtkImageData> image;
       ours->RenderToImage(this->Renderer, volume, size, size, image);
-      row.Samples = ours->GetLastSampleCount();
-      Measure(row, this->Metrics, ref, image);
+      MeasureFloat(row, this->Metrics, ref, image);
       if (scene.Blend == vtkVolumeMapper::ISOSURFACE_BLEND)
       {
         this->Metrics->SetVoxelSize(voxel);
@@ -453,9 +488,9 @@ public:
         row.IsoMismatch = this->Metrics->GetHitMaskMismatch();
         row.IsoDepthRMS = this->Metrics->GetSameSurfaceDepthRMS();
       }
-      if (c.SampleVoxels == 0.5 && c.ERT == 0.99 && !c.Taylor && !c.Pre && !c.Nearest)
+      if (c.SampleVoxels == 0.5 && c.ERT < 0 && !c.Taylor && !c.Pre && !c.Nearest)
       {
-        (c.SpaceLeaping ? leapingRMSE : noLeapingRMSE) = row.RMSE;
+        (c.SpaceLeaping ? leapingRMSE : noLeapingRMSE) = row.FloatRMSE;
       }
       volume->SetProperty(property);
       this->Print(row);
@@ -506,11 +541,12 @@ public:
             v->SetMapper(mapper);
           });
         this->Time(row);
-        vtkNew<vtkImageData> image;
-        splatter->RenderToImage(this->Renderer, volume, size, size, image);
         row.Samples = splatter->GetLastSampleCount();
         row.Skipped = splatter->GetLastSkippedSplatCount();
-        Measure(row, this->Metrics, linearReference, image);
+        Measure(row, this->Metrics, reference8, vgexample::Capture(this->Window));
+        vtkNew<vtkImageData> image;
+        splatter->RenderToImage(this->Renderer, volume, size, size, image);
+        MeasureFloat(row, this->Metrics, linearReference, image);
         this->Print(row);
       }
     }
@@ -537,7 +573,7 @@ public:
             v->SetProperty(property);
             v->SetMapper(mapper);
           });
-        this->RunVTK(scene, projection, "vtkFixedPointVolumeRayCastMapper", d, referenceDisplayed);
+        this->RunVTK(scene, projection, "vtkFixedPointVolumeRayCastMapper", d, reference8);
       }
     }
     if (this->Opt.GPU)
@@ -669,6 +705,12 @@ public:
       r.PeakMB = std::atof(f[21].c_str());
       r.Samples = std::atoll(f[22].c_str());
       r.Skipped = f.size() > 23 ? std::atoll(f[23].c_str()) : 0;
+      if (f.size() > 26)
+      {
+        r.FloatRMSE = std::atof(f[24].c_str());
+        r.FloatPSNR = std::atof(f[25].c_str());
+        r.FloatMaxAbs = std::atof(f[26].c_str());
+      }
       // The nearest sweep of a trilinear scene is labelled so (RunScene) and measured against
       // the nearest reference.
       r.SceneReference = r.Config.find(" nearest") == std::string::npos;
@@ -678,6 +720,16 @@ public:
         this->SceneKeys.push_back(key);
       }
       this->Rows.push_back(r);
+    }
+    std::ifstream floors(dir + "/floors.csv");
+    std::getline(floors, line);
+    while (std::getline(floors, line))
+    {
+      const std::vector<std::string> f = split(line);
+      if (f.size() >= 3)
+      {
+        this->Floors[{ f[0], f[1] }] = std::atof(f[2].c_str());
+      }
     }
     std::ifstream conv(dir + "/convergence.csv");
     std::getline(conv, line);
@@ -738,7 +790,8 @@ private:
     csv << "scene,projection,technique,config,sample_distance_voxels,early_termination,"
            "opacity_model,classification,interpolation,space_leaping,median_ms,min_ms,frames,"
            "rmse,psnr_db,max_abs,frac_over_1,frac_over_4,ssim,iso_mask_mismatch,"
-           "iso_depth_rms_voxels,peak_mb,samples,skipped_splats\n";
+           "iso_depth_rms_voxels,peak_mb,samples,skipped_splats,float_rmse,float_psnr_db,"
+           "float_max_abs\n";
     for (const Row& r : this->Rows)
     {
       csv << r.Scene << "," << r.Projection << "," << r.Technique << "," << r.Config << ","
@@ -746,7 +799,15 @@ private:
           << r.Interpolation << "," << (r.SpaceLeaping ? 1 : 0) << "," << r.MedianMs << ","
           << r.MinMs << "," << r.Frames << "," << r.RMSE << "," << r.PSNR << "," << r.MaxAbs << ","
           << r.Over1 << "," << r.Over4 << "," << r.SSIM << "," << r.IsoMismatch << ","
-          << r.IsoDepthRMS << "," << r.PeakMB << "," << r.Samples << "," << r.Skipped << "\n";
+          << r.IsoDepthRMS << "," << r.PeakMB << "," << r.Samples << "," << r.Skipped << ","
+          << r.FloatRMSE << "," << r.FloatPSNR << "," << r.FloatMaxAbs << "\n";
+    }
+    std::ofstream floors(dir + "floors.csv");
+    floors.precision(17);
+    floors << "scene,projection,floor_psnr_db\n";
+    for (const auto& f : this->Floors)
+    {
+      floors << f.first.first << "," << f.first.second << "," << f.second << "\n";
     }
     std::ofstream conv(dir + "convergence.csv");
     conv << "scene,opacity_model,sample_distance_voxels,rmse,max_abs,order\n";
@@ -930,10 +991,14 @@ private:
 
   void Print(const Row& r)
   {
-    std::printf("%-34s %-20s %9.1f ms (min %7.1f)  RMSE %7.3f/255  max %7.2f/255  >1: %5.3f  "
-                "SSIM %.4f  peak +%.0f MB",
+    std::printf("%-34s %-20s %9.1f ms (min %7.1f)  window RMSE %7.3f/255  max %7.2f/255  PSNR "
+                "%5.1f dB  >1: %5.3f  SSIM %.4f  peak +%.0f MB",
       r.Technique.c_str(), r.Config.c_str(), r.MedianMs, r.MinMs, 255 * r.RMSE, 255 * r.MaxAbs,
-      r.Over1, r.SSIM, r.PeakMB);
+      r.PSNR, r.Over1, r.SSIM, r.PeakMB);
+    if (r.FloatRMSE >= 0)
+    {
+      std::printf("  float RMSE %7.3f/255 PSNR %5.1f dB", 255 * r.FloatRMSE, r.FloatPSNR);
+    }
     if (r.Technique == "vtkVGSplatMapper")
     {
       std::printf("  splats %lld drawn, %lld skipped on opaque pixels", r.Samples, r.Skipped);
@@ -1015,6 +1080,7 @@ private:
       }
       md << " |\n";
     }
+    this->WriteWindowTables(md);
     // Per scene and VTK mapper: the ratio at the mapper's most accurate configuration (lowest
     // RMSE), the range over all its configurations, and in how many of them ours is at least
     // 2x faster (issue 4's target) — what the README's table shows.
@@ -1144,9 +1210,10 @@ private:
       }
     }
     md << "\n## All configurations\n\n| scene | proj | technique | config | median ms | min ms | "
-          "RMSE /255 | max /255 | >1/255 | >4/255 | SSIM | PSNR dB | iso mask / depth RMS vox | "
-          "peak MB | samples (splats) | splats skipped |\n"
-          "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+          "RMSE /255 | max /255 | >1/255 | >4/255 | SSIM | PSNR dB | float RMSE /255 | float max "
+          "/255 | float PSNR dB | iso mask / depth RMS vox | peak MB | samples (splats) | splats "
+          "skipped |\n"
+          "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const Row& r : this->Rows)
     {
       md << "| " << r.Scene << " | " << r.Projection << " | " << r.Technique << " | " << r.Config
@@ -1154,6 +1221,10 @@ private:
          << Format("%.3f", 255 * r.RMSE) << " | " << Format("%.2f", 255 * r.MaxAbs) << " | "
          << Format("%.4f", r.Over1) << " | " << Format("%.4f", r.Over4) << " | "
          << Format("%.4f", r.SSIM) << " | " << Format("%.1f", r.PSNR) << " | "
+         << (r.FloatRMSE >= 0 ? Format("%.3f", 255 * r.FloatRMSE) + " | " +
+                  Format("%.2f", 255 * r.FloatMaxAbs) + " | " + Format("%.1f", r.FloatPSNR)
+                              : std::string("- | - | -"))
+         << " | "
          << (r.IsoMismatch >= 0
                 ? Format("%.4f", r.IsoMismatch) + " / " + Format("%.2e", r.IsoDepthRMS)
                 : std::string("-"))
@@ -1173,6 +1244,123 @@ private:
     if (this->LossyLeaping)
     {
       md << "\n**Space leaping changed the error in some scene (see the log).**\n";
+    }
+  }
+
+  /// The row of `technique` in a scene with configuration `config`, or null.
+  const Row* Find(const std::pair<std::string, std::string>& key, const std::string& technique,
+    const std::string& config) const
+  {
+    for (const Row& r : this->Rows)
+    {
+      if (r.Scene == key.first && r.Projection == key.second && r.Technique == technique &&
+        r.Config == config)
+      {
+        return &r;
+      }
+    }
+    return nullptr;
+  }
+
+  /// What a user sees: per scene, the window's PSNR of each mapper at each sample distance (ours
+  /// at its default settings but the step), and the time each technique needs to reach the best
+  /// error VTK's two mappers reach in the run.
+  void WriteWindowTables(std::ofstream& md) const
+  {
+    md << "\n## Window PSNR per sample distance\n\n"
+          "PSNR (dB) of the 8-bit window capture against the reference rounded to 8 bits, every "
+          "mapper measured the same way; ours at its default settings except the sample "
+          "distance (configurations `sd N`), with its float RenderToImage PSNR against the float "
+          "reference in brackets. The 8-bit floor is the PSNR of the rounded reference against "
+          "the float one: what a perfect 8-bit image scores against the exact image.\n";
+    const char* vtkMappers[2] = { "vtkFixedPointVolumeRayCastMapper", "vtkGPUVolumeRayCastMapper" };
+    for (const auto& key : this->SceneKeys)
+    {
+      std::vector<double> steps;
+      for (const Row& r : this->Rows)
+      {
+        if (r.Scene == key.first && r.Projection == key.second &&
+          r.Config == "sd " + Format("%g", r.SampleVoxels) &&
+          std::find(steps.begin(), steps.end(), r.SampleVoxels) == steps.end())
+        {
+          steps.push_back(r.SampleVoxels);
+        }
+      }
+      std::sort(steps.rbegin(), steps.rend());
+      auto floor = this->Floors.find(key);
+      md << "\n### " << key.first << ", " << key.second;
+      if (floor != this->Floors.end())
+      {
+        md << " (8-bit floor " << Format("%.1f", floor->second) << " dB)";
+      }
+      md << "\n\n| sample distance (voxels) | ours window [float] | FixedPoint window | GPU "
+            "window |\n|---|---|---|---|\n";
+      for (const double d : steps)
+      {
+        const std::string config = "sd " + Format("%g", d);
+        md << "| " << Format("%g", d) << " | ";
+        if (const Row* o = this->Find(key, "vtkVGRayCastMapper", config))
+        {
+          md << Format("%.1f", o->PSNR) << " [" << Format("%.1f", o->FloatPSNR) << "]";
+        }
+        else
+        {
+          md << "-";
+        }
+        for (const char* mapper : vtkMappers)
+        {
+          const Row* v = this->Find(key, mapper, config);
+          md << " | " << (v ? Format("%.1f", v->PSNR) : std::string("-"));
+        }
+        md << " |\n";
+      }
+    }
+
+    md << "\n## Time to reach the best error of VTK's mappers\n\n"
+          "Per scene: the most accurate configuration of either VTK mapper in this run (lowest "
+          "window RMSE), and for each technique the fastest configuration whose window RMSE and "
+          "maximum error are both at most that one's.\n\n"
+          "| scene | proj | VTK's best | RMSE /255 | max /255 | PSNR dB | raycast | splat | "
+          "FixedPoint | GPU |\n|---|---|---|---|---|---|---|---|---|---|\n";
+    const char* techniques[4] = { "vtkVGRayCastMapper", "vtkVGSplatMapper", vtkMappers[0],
+      vtkMappers[1] };
+    for (const auto& key : this->SceneKeys)
+    {
+      const Row* target = nullptr;
+      for (const Row& r : this->Rows)
+      {
+        if (r.Scene == key.first && r.Projection == key.second &&
+          (r.Technique == vtkMappers[0] || r.Technique == vtkMappers[1]) &&
+          (!target || r.RMSE < target->RMSE))
+        {
+          target = &r;
+        }
+      }
+      if (!target)
+      {
+        continue;
+      }
+      md << "| " << key.first << " | " << key.second << " | "
+         << (target->Technique == vtkMappers[1] ? "GPU " : "FixedPoint ") << target->Config << " | "
+         << Format("%.2f", 255 * target->RMSE) << " | " << Format("%.1f", 255 * target->MaxAbs)
+         << " | " << Format("%.1f", target->PSNR);
+      for (const char* technique : techniques)
+      {
+        const Row* best = nullptr;
+        for (const Row& r : this->Rows)
+        {
+          if (r.Scene == key.first && r.Projection == key.second && r.Technique == technique &&
+            r.SceneReference && r.RMSE <= target->RMSE && r.MaxAbs <= target->MaxAbs &&
+            (!best || r.MedianMs < best->MedianMs))
+          {
+            best = &r;
+          }
+        }
+        md << " | "
+           << (best ? Format("%.1f", best->MedianMs) + " ms (" + best->Config + ")"
+                    : std::string("not reached"));
+      }
+      md << " |\n";
     }
   }
 
@@ -1286,6 +1474,8 @@ private:
   std::vector<PairedRow> Paired;
   std::string ConvergenceScene;
   std::vector<std::pair<std::string, std::string>> SceneKeys;
+  /// Per scene and projection: PSNR of the reference rounded to 8 bits against the float one.
+  std::map<std::pair<std::string, std::string>, double> Floors;
   std::vector<vtkSmartPointer<vtkTable>> Tables;
 };
 

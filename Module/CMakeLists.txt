@@ -20,7 +20,8 @@ add_library(vg_core STATIC
   vgSplatter.h
   vgTransferTable.cxx
   vgTransferTable.h
-  vgTypes.h)
+  vgTypes.h
+  vgWorkBounds.h)
 
 set_target_properties(vg_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_features(vg_core PUBLIC cxx_std_17)

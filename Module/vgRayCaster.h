@@ -316,7 +316,7 @@ public:
         settings.Linear && !geometry.CropRegions)
   {
     const double span = settings.ScalarRange[1] - settings.ScalarRange[0];
-    this->NormalisedScale = span > 0 ? 1.0 / span : 0.0;
+    this->NormalisedScale = InverseScalarSpan(span); // 0 (every value 1) for a zero range
     this->PerStep = 1.0 / settings.SampleDistance;
   }
 
@@ -642,8 +642,9 @@ private:
     const double a = rgba.A;
     auto shade = [a](float premultiplied, double d, double sp)
     {
+      // Premultiplied colour in [0, alpha], whatever the coefficients and lights (NaN: 0).
       const double v = d * premultiplied + sp * a;
-      return static_cast<float>(v < a ? v : a); // keep premultiplied colour <= alpha
+      return static_cast<float>(v > 0 ? (v < a ? v : a) : 0.0);
     };
     rgba.R = shade(rgba.R, diffuse.x, specular.x);
     rgba.G = shade(rgba.G, diffuse.y, specular.y);

@@ -73,6 +73,9 @@ struct ReferenceSettings
   double InitialStep = 1.0 / 16; ///< h, world units
   double Tolerance = 1e-6;       ///< largest change of a channel that counts as converged
   int MaxRefinements = 6;        ///< halvings of h per ray at most
+  /// No pass steps finer than this (world units; vg::MaxReferenceSamplesPerRay): a halving
+  /// below it is not made, and the pixel is unconverged. InitialStep must not be below it.
+  double LeastStep = 0;
   double ScalarRange[2] = { 0, 1 };
   double AverageRange[2] = { -std::numeric_limits<double>::infinity(),
     std::numeric_limits<double>::infinity() };
@@ -122,7 +125,7 @@ public:
       stride *= dims[a];
     }
     const double span = settings.ScalarRange[1] - settings.ScalarRange[0];
-    this->NormalisedScale = span > 0 ? 1.0 / span : 0.0;
+    this->NormalisedScale = InverseScalarSpan(span); // 0 (every value 1) for a zero range
   }
 
   /**
@@ -161,6 +164,10 @@ public:
     std::int64_t samples = previous.Samples;
     for (int level = 1; level <= this->Settings.MaxRefinements; ++level)
     {
+      if (0.5 * h < this->Settings.LeastStep)
+      {
+        break; // the bound on a pass's samples: unconverged
+      }
       h *= 0.5;
       ReferenceResult next;
       this->Integrate(indexRay, cuts, view, h, next);
@@ -333,7 +340,8 @@ private:
     }
     for (int c = 0; c < 3; ++c)
     {
-      rgb[c] = std::min(diffuse[c] * rgb[c] + specular[c], 1.0);
+      const double v = diffuse[c] * rgb[c] + specular[c];
+      rgb[c] = v > 0 ? std::min(v, 1.0) : 0.0; // in [0, 1] whatever the lights (NaN: 0)
     }
   }
 

@@ -2,6 +2,7 @@
 
 #include "vgRayBox.h"
 #include "vgRayGeneration.h"
+#include "vgWorkBounds.h"
 
 #include <algorithm>
 #include <cstring>
@@ -75,6 +76,18 @@ void Splatter::Begin(const SplatFrameSettings& settings, const SplatKernel& kern
   }
   this->MajorSign = direction[this->MajorAxis] < 0 ? -1.0 : 1.0;
   this->EyeMajor = eyeIndex[this->MajorAxis];
+  // Image-aligned sheets: the requested spacing, raised so that no more than
+  // vg::MaxSamplesPerRay sheets cross the volume's longest chord (also when it is not a
+  // positive number).
+  double spacingWorld = std::numeric_limits<double>::infinity();
+  for (int a = 0; a < 3; ++a)
+  {
+    spacingWorld = std::min(spacingWorld, glm::length(this->IndexToWorldLinear[a]));
+  }
+  const double least = LeastStep(
+    std::max(LongestChord(settings.IndexToWorld, settings.Dims), spacingWorld), MaxSamplesPerRay);
+  const double requested = settings.SheetSpacingVoxels * spacingWorld;
+  this->SheetSpacingWorld = requested >= least ? requested : least;
   this->Splats.resize(voxels.size());
   this->Order.clear();
   this->Fragments = 0;
@@ -483,18 +496,18 @@ void Splatter::CompositeSheets(TileView& t) const
   // Image-aligned sheets: slabs [b, b + Δ) of eye depth on one global lattice (no seams between
   // tiles); each splat's kernel is cut into the slabs it overlaps (SlabFraction of its depth
   // profile), so sheets never depend on the volume's axes and nothing pops when they change.
-  double spacingWorld = std::numeric_limits<double>::infinity();
-  for (int a = 0; a < 3; ++a)
-  {
-    spacingWorld = std::min(spacingWorld, glm::length(this->IndexToWorldLinear[a]));
-  }
-  const double delta = s.SheetSpacingVoxels * spacingWorld;
+  const double delta = this->SheetSpacingWorld;
   const double reach = this->MaxDepthExtent;
   const double radius = kernel.GetRadius();
   const std::uint32_t* lo = t.Begin;
   const std::uint32_t* hi = t.Begin;
-  double b = std::floor((this->Splats[*t.Begin].EyeDepth - reach) / delta) * delta;
-  while (lo != t.End && t.Opaque < count)
+  // Slab k is [kΔ, (k + 1)Δ): counted by k, so that every step moves to the next slab even
+  // where kΔ is so large that adding Δ to it would not change it.
+  double slab = std::floor((this->Splats[*t.Begin].EyeDepth - reach) / delta);
+  double b = slab * delta;
+  // Where slab + 1 == slab (a volume 2^53 sheets away from the eye) no sheet can be told from
+  // the next: nothing more is drawn rather than looping.
+  while (lo != t.End && t.Opaque < count && slab + 1 > slab)
   {
     while (hi != t.End && this->Splats[*hi].EyeDepth - reach < b + delta)
     {
@@ -510,7 +523,8 @@ void Splatter::CompositeSheets(TileView& t) const
       {
         break;
       }
-      b = std::floor((this->Splats[*hi].EyeDepth - reach) / delta) * delta; // skip empty slabs
+      slab = std::max(slab + 1, std::floor((this->Splats[*hi].EyeDepth - reach) / delta));
+      b = slab * delta; // empty slabs skipped
       continue;
     }
     for (const std::uint32_t* it = lo; it != hi; ++it)
@@ -529,7 +543,8 @@ void Splatter::CompositeSheets(TileView& t) const
       }
     }
     flush();
-    b += delta;
+    slab += 1;
+    b = slab * delta;
   }
 }
 

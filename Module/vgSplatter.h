@@ -106,7 +106,7 @@ void CollectSplatVoxels(const T* data, const std::int64_t dims[3], const Transfe
         {
           continue;
         }
-        const double normalised = span > 0 ? (v - scalarRange[0]) / span : 1.0;
+        const double normalised = span >= SmallestScalarSpan ? (v - scalarRange[0]) / span : 1.0;
         const double mu = std::min(ExtinctionFromUnitOpacity(c.A) * perUnit, 1e30);
         voxels.push_back(SplatVoxel{ static_cast<std::int32_t>(i), static_cast<std::int32_t>(j),
           static_cast<std::int32_t>(k), static_cast<float>(c.R), static_cast<float>(c.G),
@@ -174,6 +174,13 @@ public:
   {
     return this->GetVisibleCount() - this->GetDrawnCount();
   }
+  /// Image-aligned sheets: the distance between sheets this frame uses, world units (the
+  /// requested SheetSpacingVoxels, raised to the bound of vg::MaxSamplesPerRay sheets across
+  /// the volume's longest chord). Set by Begin.
+  double GetSheetSpacingWorld() const
+  {
+    return this->SheetSpacingWorld;
+  }
   /// Footprint evaluations (splat × pixel) of the last frame.
   std::int64_t GetFragmentCount() const
   {
@@ -207,8 +214,9 @@ private:
   glm::dmat3 IndexToWorldLinear{ 1.0 };
   int MajorAxis = 2;
   double MajorSign = 1;
-  double EyeMajor = 0;       // the eye's index coordinate along the major axis (perspective)
-  double MaxDepthExtent = 0; // largest R / DepthToIndex over visible splats (eye-depth units)
+  double EyeMajor = 0;          // the eye's index coordinate along the major axis (perspective)
+  double MaxDepthExtent = 0;    // largest R / DepthToIndex over visible splats (eye-depth units)
+  double SheetSpacingWorld = 1; // image-aligned sheets' spacing, bounded (Begin)
   std::vector<Splat> Splats;
   std::vector<std::uint32_t> Order; // visible splats, front to back
   int TilesX = 0, TilesY = 0;

@@ -49,6 +49,22 @@ inline unsigned char UnitToByte(double v)
 }
 
 /**
+ * The narrowest scalar range that tables and normalisations resolve: 2^-960 (about 1e-289).
+ * Only denormal or nearly denormal data (values such as 1e-311) has a narrower non-zero range;
+ * the reciprocal of such a span overflows (0·∞ = NaN in the normalised scalar, an infinite
+ * table step), so it is treated as a zero range: every value classifies as the range's minimum
+ * and normalises to 1, as in a constant volume (docs/input-policy.md). At 2^-960 a table of
+ * 2^26 entries still has a finite step.
+ */
+constexpr double SmallestScalarSpan = 0x1p-960;
+
+/// 1 / span for a span the tables resolve (SmallestScalarSpan), else 0 (a zero range).
+inline double InverseScalarSpan(double span)
+{
+  return span >= SmallestScalarSpan ? 1.0 / span : 0.0; // also 0 for NaN; 1/inf is 0
+}
+
+/**
  * Entries e = 0 … N-1 sit at scalar s_e = ScalarMin + e (ScalarMax - ScalarMin) / (N - 1),
  * exactly ScalarMin and ScalarMax at the ends. A lookup between entries interpolates linearly.
  * When the entries sit on every integer of an integer scalar type's range the table is exact
@@ -79,7 +95,7 @@ public:
     this->ScalarMin = scalarMin;
     this->ScalarMax = scalarMax;
     const double span = scalarMax - scalarMin;
-    this->IndexPerScalar = (n > 1 && span > 0) ? static_cast<double>(n - 1) / span : 0.0;
+    this->IndexPerScalar = n > 1 ? static_cast<double>(n - 1) * InverseScalarSpan(span) : 0.0;
     this->HasBelow = false;
     this->HasAbove = false;
     this->HasAtMin = false;

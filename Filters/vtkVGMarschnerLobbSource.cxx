@@ -1,4 +1,5 @@
 #include "vtkVGMarschnerLobbSource.h"
+#include "vgSetters.h"
 
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
@@ -13,6 +14,10 @@
 #include <cmath>
 
 vtkStandardNewMacro(vtkVGMarschnerLobbSource);
+
+// Non-finite values are refused, finite ones clamped (docs/input-policy.md).
+vgSetFiniteMacro(vtkVGMarschnerLobbSource, Alpha);
+vgSetFiniteMacro(vtkVGMarschnerLobbSource, Frequency);
 
 //------------------------------------------------------------------------------
 vtkVGMarschnerLobbSource::vtkVGMarschnerLobbSource()

@@ -30,13 +30,13 @@ public:
 
   ///@{
   /** α, the weight of the radial ripple (default 0.25). */
-  vtkSetMacro(Alpha, double);
+  virtual void SetAlpha(double value);
   vtkGetMacro(Alpha, double);
   ///@}
 
   ///@{
   /** f_M, the ripple frequency (default 6). */
-  vtkSetMacro(Frequency, double);
+  virtual void SetFrequency(double value);
   vtkGetMacro(Frequency, double);
   ///@}
 

@@ -1,4 +1,5 @@
 #include "vtkVGTransferTable.h"
+#include "vgSetters.h"
 
 #include "vtkColorTransferFunction.h"
 #include "vtkObjectFactory.h"
@@ -12,6 +13,9 @@
 #include <vector>
 
 vtkStandardNewMacro(vtkVGTransferTable);
+
+// Non-finite values are refused, finite ones clamped (docs/input-policy.md).
+vgSetFiniteClampMacro(vtkVGTransferTable, Tolerance, 1e-9, 1.0);
 
 namespace
 {
@@ -30,6 +34,42 @@ bool IsPlaceholder(vtkColorTransferFunction* f)
   return f && f->GetSize() == 2 && f->GetNodeValue(0, a) == 1 && f->GetNodeValue(1, b) == 1 &&
     a[0] == 0 && a[1] == 0 && a[2] == 0 && a[3] == 0 && b[0] == 1024 && b[1] == 1 && b[2] == 1 &&
     b[3] == 1;
+}
+
+// The first node of f with a non-finite position, value, midpoint or sharpness, described for
+// an error message ("node 2 (0.5, nan)"); empty when every node is finite.
+std::string NonFiniteNode(vtkPiecewiseFunction* f)
+{
+  double node[4];
+  for (int i = 0; f && i < f->GetSize(); ++i)
+  {
+    if (f->GetNodeValue(i, node) == 1 &&
+      !(std::isfinite(node[0]) && std::isfinite(node[1]) && std::isfinite(node[2]) &&
+        std::isfinite(node[3])))
+    {
+      std::ostringstream text;
+      text << "node " << i << " (" << node[0] << ", " << node[1] << ", midpoint " << node[2]
+           << ", sharpness " << node[3] << ")";
+      return text.str();
+    }
+  }
+  return std::string();
+}
+std::string NonFiniteNode(vtkColorTransferFunction* f)
+{
+  double node[6];
+  for (int i = 0; f && i < f->GetSize(); ++i)
+  {
+    if (f->GetNodeValue(i, node) == 1 &&
+      !std::all_of(node, node + 6, [](double v) { return std::isfinite(v); }))
+    {
+      std::ostringstream text;
+      text << "node " << i << " (" << node[0] << "; " << node[1] << ", " << node[2] << ", "
+           << node[3] << ", midpoint " << node[4] << ", sharpness " << node[5] << ")";
+      return text.str();
+    }
+  }
+  return std::string();
 }
 
 double Clamp01(double v)
@@ -133,6 +173,26 @@ std::string vtkVGTransferTable::CheckProperty(vtkVolumeProperty* property)
     error << "ScalarOpacityUnitDistance must be positive, not " << unitDistance << ".";
     return error.str();
   }
+  // A NaN or infinite node has no colour or opacity to give: refused here, so the classifier and
+  // every mapper (the reference too) agree, instead of each rendering it in its own way.
+  std::string node = NonFiniteNode(opacity);
+  const char* function = "scalar opacity";
+  if (node.empty())
+  {
+    node = gray ? NonFiniteNode(grayFunction) : NonFiniteNode(rgb);
+    function = "colour";
+  }
+  if (node.empty() && UsesGradientOpacity(property))
+  {
+    node = NonFiniteNode(property->GetStoredGradientOpacity(0));
+    function = "gradient opacity";
+  }
+  if (!node.empty())
+  {
+    error << "The " << function << " transfer function has a non-finite " << node
+          << "; every node must be finite.";
+    return error.str();
+  }
   return std::string();
 }
 
@@ -202,6 +262,10 @@ bool vtkVGTransferTable::Update(
   {
     this->LastError = "The scalar range must be finite (pass the finite range of the data).";
     return false;
+  }
+  if (range[1] - range[0] < vg::SmallestScalarSpan)
+  {
+    range[1] = range[0]; // denormal data: a range the table cannot resolve is a zero range
   }
 
   const bool gray = property->GetColorChannels(0) == 1;

@@ -118,7 +118,7 @@ public:
    * Sizing of adaptive tables (see the class description): the error to reach, the first and
    * the largest cell counts. Changing one rebuilds at the next Update.
    */
-  vtkSetClampMacro(Tolerance, double, 1e-9, 1.0);
+  virtual void SetTolerance(double value);
   vtkGetMacro(Tolerance, double);
   vtkSetClampMacro(InitialNumberOfCells, vtkIdType, 1, vtkIdType(1) << 26);
   vtkGetMacro(InitialNumberOfCells, vtkIdType);
@@ -130,7 +130,9 @@ public:
    * Checks component 0 of a property as Update does; returns the error sentence, or an empty
    * string when the property is usable. A function vtkVolumeProperty created on its own (when
    * none was set it returns a placeholder: opacity 1, or a black-to-white ramp, over
-   * [0, 1024]) counts as missing.
+   * [0, 1024]) counts as missing. A node with a non-finite position, value, midpoint or
+   * sharpness in the colour, scalar-opacity or (applied) gradient-opacity function is refused
+   * (docs/input-policy.md): every mapper and the classifier check through here.
    */
   static std::string CheckProperty(vtkVolumeProperty* property);
 

@@ -391,6 +391,27 @@ std::vector<double> IsoValues(vtkVolumeProperty* property)
   return iso;
 }
 
+std::string ShadingCoefficients(vtkVolumeProperty* property, double coefficients[4])
+{
+  const char* const names[4] = { "Ambient", "Diffuse", "Specular", "SpecularPower" };
+  const double values[4] = { property->GetAmbient(0), property->GetDiffuse(0),
+    property->GetSpecular(0), property->GetSpecularPower(0) };
+  // vtkProperty's ranges: coefficients in [0, 1], the specular power in [0, 128].
+  const double largest[4] = { 1.0, 1.0, 1.0, 128.0 };
+  for (int c = 0; c < 4; ++c)
+  {
+    if (!std::isfinite(values[c]))
+    {
+      std::ostringstream error;
+      error << "The vtkVolumeProperty's " << names[c] << " (" << values[c]
+            << ") is not finite; shading needs finite coefficients.";
+      return error.str();
+    }
+    coefficients[c] = std::min(std::max(values[c], 0.0), largest[c]);
+  }
+  return std::string();
+}
+
 namespace
 {
 /// Finite min and max of one component: fixed chunks of tuples, one result slot per chunk (so

@@ -144,6 +144,14 @@ private:
 /// The property's finite iso-surface values, ascending, without repeats.
 std::vector<double> IsoValues(vtkVolumeProperty* property);
 
+/**
+ * The property's shading coefficients of component 0 (ambient, diffuse, specular, specular
+ * power), the one place every shading mapper reads them: ambient, diffuse and specular clamped
+ * to [0, 1], the power to [0, 128] (vtkProperty's ranges; VTK's vtkVolumeProperty takes any
+ * value). Returns an empty string, or the error sentence when one is not finite.
+ */
+std::string ShadingCoefficients(vtkVolumeProperty* property, double coefficients[4]);
+
 } // namespace vgmapper
 
 #endif

@@ -1,4 +1,5 @@
 #include "vtkVGImageMetrics.h"
+#include "vgSetters.h"
 #include "vgMapperSupport.h"
 
 #include "vgImageMetrics.h"
@@ -17,6 +18,9 @@
 #include <vector>
 
 vtkStandardNewMacro(vtkVGImageMetrics);
+
+// Non-finite values are refused, finite ones clamped (docs/input-policy.md).
+vgSetFiniteClampMacro(vtkVGImageMetrics, VoxelSize, 1e-300, VTK_DOUBLE_MAX);
 
 namespace
 {

@@ -56,7 +56,7 @@ public:
 
   ///@{
   /** Length unit of the depth errors (world units per voxel; default 1). */
-  vtkSetClampMacro(VoxelSize, double, 1e-300, VTK_DOUBLE_MAX);
+  virtual void SetVoxelSize(double value);
   vtkGetMacro(VoxelSize, double);
   ///@}
 

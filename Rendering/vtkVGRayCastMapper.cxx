@@ -1,6 +1,7 @@
 #include "vtkVGRayCastMapper.h"
 #include "vgDispatchArrays.h"
 #include "vgMapperSupport.h"
+#include "vgSetters.h"
 #include "vtkVGTransferTable.h"
 
 #include "vgBlockGrid.h"
@@ -9,6 +10,7 @@
 #include "vgTileEntry.h"
 #include "vgTransferTable.h"
 #include "vgVolumeSampler.h"
+#include "vgWorkBounds.h"
 
 #include "vtkArrayDispatch.h"
 #include "vtkAutoInit.h"
@@ -46,6 +48,10 @@
 VTK_MODULE_INIT(vtkRenderingVolumeOpenGL2);
 
 vtkStandardNewMacro(vtkVGRayCastMapper);
+
+// Non-finite values are refused, finite ones clamped (docs/input-policy.md).
+vgSetFiniteClampMacro(vtkVGRayCastMapper, SampleDistance, 0.0, VTK_DOUBLE_MAX);
+vgSetFiniteClampMacro(vtkVGRayCastMapper, EarlyRayTerminationOpacity, 0.0, 1.0);
 
 namespace
 {
@@ -294,6 +300,9 @@ struct vtkVGRayCastMapper::Internals
   // Shading's x^p table (ShadingSettings::SpecularTable), rebuilt when the power changes.
   std::vector<float> SpecularTable;
   double SpecularTablePower = std::numeric_limits<double>::quiet_NaN();
+  // The SampleDistance last raised to the bound on samples per ray, and the distance it was
+  // raised to: warned once, not on every frame.
+  double RaisedSampleDistance[2] = { -1, -1 };
   std::vector<unsigned char> Display; // the window path's RGBA8 image for the display helper
   std::vector<float> DepthBuffer;     // the window's depth buffer over the viewport (Render path)
 };
@@ -465,6 +474,23 @@ bool vtkVGRayCastMapper::CastRays(vtkRenderer* ren, vtkVolume* vol, int width, i
     }
     ds = smallest < VTK_DOUBLE_MAX ? 0.5 * smallest : 1.0;
   }
+  // The bound on a frame's work: no ray takes more than vg::MaxSamplesPerRay samples, so a
+  // tiny sample distance is raised to what the volume's longest chord allows (warned once per
+  // setting and volume size).
+  const double leastDs =
+    vg::LeastStep(vg::LongestChord(indexToWorldG, frame.Dims), vg::MaxSamplesPerRay);
+  if (ds < leastDs)
+  {
+    if (in.RaisedSampleDistance[0] != this->SampleDistance || in.RaisedSampleDistance[1] != leastDs)
+    {
+      vtkWarningMacro("SampleDistance " << ds << " would take more than " << vg::MaxSamplesPerRay
+                                        << " samples along the volume's longest chord; using "
+                                        << leastDs << " instead.");
+      in.RaisedSampleDistance[0] = this->SampleDistance;
+      in.RaisedSampleDistance[1] = leastDs;
+    }
+    ds = leastDs;
+  }
   vg::RayCastSettings& settings = frame.Settings;
   settings.Mode = vgmapper::ToBlendMode(this->BlendMode);
   settings.SampleDistance = ds;
@@ -549,10 +575,17 @@ bool vtkVGRayCastMapper::CastRays(vtkRenderer* ren, vtkVolume* vol, int width, i
   {
     vg::ShadingSettings& shading = settings.Shading;
     shading.Enabled = true;
-    shading.Ambient = property->GetAmbient(0);
-    shading.Diffuse = property->GetDiffuse(0);
-    shading.Specular = property->GetSpecular(0);
-    shading.SpecularPower = property->GetSpecularPower(0);
+    double coefficients[4];
+    const std::string shadingError = vgmapper::ShadingCoefficients(property, coefficients);
+    if (!shadingError.empty())
+    {
+      vtkErrorMacro(<< shadingError);
+      return false;
+    }
+    shading.Ambient = coefficients[0];
+    shading.Diffuse = coefficients[1];
+    shading.Specular = coefficients[2];
+    shading.SpecularPower = coefficients[3];
     // A gradient below a millionth of a full-range jump per voxel has no meaningful direction.
     shading.TinyGradient = 1e-6 * span / smallestSpacing;
     shading.Lights = CollectLights(ren, camera);

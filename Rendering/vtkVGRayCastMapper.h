@@ -87,9 +87,12 @@ public:
   ///@{
   /**
    * Distance between samples along a ray, in world units. 0 (the default) means half the
-   * smallest world-space voxel spacing of the input.
+   * smallest world-space voxel spacing of the input. A frame never takes more than 2^16
+   * samples along the volume's longest chord (vg::MaxSamplesPerRay): a smaller distance is
+   * raised to that bound, with one warning. Like every double setting, a non-finite value is
+   * refused with an error and the setting kept (docs/input-policy.md).
    */
-  vtkSetClampMacro(SampleDistance, double, 0.0, VTK_DOUBLE_MAX);
+  virtual void SetSampleDistance(double value);
   vtkGetMacro(SampleDistance, double);
   ///@}
 
@@ -100,7 +103,7 @@ public:
    * What is left out is weighted by at most 1 - threshold, so a threshold τ changes no channel
    * by more than 1 - τ (2.55/255 at the default). Ignored when compositing back to front.
    */
-  vtkSetClampMacro(EarlyRayTerminationOpacity, double, 0.0, 1.0);
+  virtual void SetEarlyRayTerminationOpacity(double value);
   vtkGetMacro(EarlyRayTerminationOpacity, double);
   ///@}
 

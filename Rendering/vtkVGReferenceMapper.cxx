@@ -1,10 +1,12 @@
 #include "vtkVGReferenceMapper.h"
 #include "vgDispatchArrays.h"
 #include "vgMapperSupport.h"
+#include "vgSetters.h"
 #include "vtkVGTransferTable.h"
 
 #include "vgRayGeneration.h"
 #include "vgReferenceIntegrator.h"
+#include "vgWorkBounds.h"
 
 #include "vtkArrayDispatch.h"
 #include "vtkCamera.h"
@@ -29,6 +31,10 @@
 #include <vector>
 
 vtkStandardNewMacro(vtkVGReferenceMapper);
+
+// Non-finite values are refused, finite ones clamped (docs/input-policy.md).
+vgSetFiniteClampMacro(vtkVGReferenceMapper, InitialStepVoxels, 1e-6, 1.0 / 16.0);
+vgSetFiniteClampMacro(vtkVGReferenceMapper, Tolerance, 1e-12, 1.0);
 
 namespace
 {
@@ -208,6 +214,10 @@ bool vtkVGReferenceMapper::Cast(
   {
     range[0] = range[1] = 0; // no finite value: every sample is empty
   }
+  if (range[1] - range[0] < vg::SmallestScalarSpan)
+  {
+    range[1] = range[0]; // denormal data: a zero range, as vtkVGTransferTable makes it
+  }
   TabulateTransfer(property, range[0], range[1], frame.Transfer);
 
   vg::ReferenceSettings& s = frame.Settings;
@@ -215,6 +225,19 @@ bool vtkVGReferenceMapper::Cast(
   s.Linear = property->GetInterpolationType() == VTK_LINEAR_INTERPOLATION;
   s.UnitDistance = property->GetScalarOpacityUnitDistance(0);
   s.InitialStep = this->InitialStepVoxels * smallestSpacing;
+  // The bound on a frame's work: no pass of a ray takes more than vg::MaxReferenceSamplesPerRay
+  // samples along the volume's longest chord (plus one per cell face it crosses).
+  s.LeastStep =
+    vg::LeastStep(vg::LongestChord(indexToWorldG, frame.Dims), vg::MaxReferenceSamplesPerRay);
+  if (s.InitialStep < s.LeastStep)
+  {
+    vtkWarningMacro("InitialStepVoxels " << this->InitialStepVoxels << " would take more than "
+                                         << vg::MaxReferenceSamplesPerRay
+                                         << " samples along the volume's longest chord; the first "
+                                            "step is "
+                                         << s.LeastStep << " world units instead.");
+    s.InitialStep = s.LeastStep;
+  }
   s.Tolerance = this->Tolerance;
   s.MaxRefinements = this->MaxRefinements;
   s.ScalarRange[0] = range[0];
@@ -232,10 +255,17 @@ bool vtkVGReferenceMapper::Cast(
   if (composite && property->GetShade(0))
   {
     s.Shade = true;
-    s.Ambient = property->GetAmbient(0);
-    s.Diffuse = property->GetDiffuse(0);
-    s.Specular = property->GetSpecular(0);
-    s.SpecularPower = property->GetSpecularPower(0);
+    double coefficients[4];
+    const std::string shadingError = vgmapper::ShadingCoefficients(property, coefficients);
+    if (!shadingError.empty())
+    {
+      vtkErrorMacro(<< shadingError);
+      return false;
+    }
+    s.Ambient = coefficients[0];
+    s.Diffuse = coefficients[1];
+    s.Specular = coefficients[2];
+    s.SpecularPower = coefficients[3];
     s.TinyGradient = 1e-6 * span / smallestSpacing; // the ray caster's threshold
     s.Lights = vgmapper::CollectLights(ren, camera);
   }

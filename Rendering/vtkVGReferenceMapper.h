@@ -46,14 +46,17 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /** The first step along every ray, in voxels of the smallest spacing (default 1/16). */
-  vtkSetClampMacro(InitialStepVoxels, double, 1e-6, 1.0 / 16.0);
+  /** The first step along every ray, in voxels of the smallest spacing (default 1/16). No pass
+   * of a ray takes more than 2^20 samples along the volume's longest chord: a first step below
+   * that is raised (with a warning), and a halving below it is not made (the pixel counts as
+   * unconverged). Non-finite values of this and Tolerance are refused (docs/input-policy.md). */
+  virtual void SetInitialStepVoxels(double value);
   vtkGetMacro(InitialStepVoxels, double);
   ///@}
 
   ///@{
   /** A pixel has converged when halving the step changes no channel by more than this. */
-  vtkSetClampMacro(Tolerance, double, 1e-12, 1.0);
+  virtual void SetTolerance(double value);
   vtkGetMacro(Tolerance, double);
   ///@}
 

@@ -1,6 +1,7 @@
 #include "vtkVGSplatMapper.h"
 #include "vgDispatchArrays.h"
 #include "vgMapperSupport.h"
+#include "vgSetters.h"
 #include "vtkVGTransferTable.h"
 
 #include "vgSplatKernel.h"
@@ -30,6 +31,14 @@
 VTK_MODULE_INIT(vtkRenderingVolumeOpenGL2);
 
 vtkStandardNewMacro(vtkVGSplatMapper);
+
+// Non-finite values are refused, finite ones clamped (docs/input-policy.md).
+vgSetFiniteClampMacro(vtkVGSplatMapper, KernelSigma, 0.05, 100.0);
+vgSetFiniteClampMacro(vtkVGSplatMapper, KernelRadius, 0.1, 100.0);
+vgSetFiniteClampMacro(vtkVGSplatMapper, OpacityThreshold, 0.0, 1.0);
+vgSetFiniteClampMacro(vtkVGSplatMapper, EarlySplatTerminationOpacity, 0.0, 1.0);
+vgSetFiniteClampMacro(vtkVGSplatMapper, LowPassVariance, 0.0, 100.0);
+vgSetFiniteClampMacro(vtkVGSplatMapper, SheetSpacing, 0.05, 100.0);
 
 namespace
 {

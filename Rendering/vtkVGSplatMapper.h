@@ -89,14 +89,14 @@ public:
   ///@{
   /** Gaussian standard deviation σ in voxels (default 0.7; below 0.6 the ripple of a constant
    * field exceeds 0.5 %). */
-  vtkSetClampMacro(KernelSigma, double, 0.05, 100.0);
+  virtual void SetKernelSigma(double value);
   vtkGetMacro(KernelSigma, double);
   ///@}
 
   ///@{
   /** Truncation radius R in voxels (default 3 = 4.3 σ: mass lost at the cut 3.7e-4, put back
    * by renormalisation; ripple 5e-4). Larger costs (R · pixels per voxel)² pixels per splat. */
-  vtkSetClampMacro(KernelRadius, double, 0.1, 100.0);
+  virtual void SetKernelRadius(double value);
   vtkGetMacro(KernelRadius, double);
   ///@}
 
@@ -109,7 +109,7 @@ public:
   ///@{
   /** Voxels whose classified opacity (per unit distance) is not above this are not splatted
    * (default 0: exactly the voxels that can contribute). */
-  vtkSetClampMacro(OpacityThreshold, double, 0.0, 1.0);
+  virtual void SetOpacityThreshold(double value);
   vtkGetMacro(OpacityThreshold, double);
   ///@}
 
@@ -117,20 +117,22 @@ public:
   /** A pixel whose accumulated opacity reaches this takes no more splats (default 0.99; 1
    * disables: then only pixels of opacity exactly 1 skip, which changes nothing). What is left
    * out is weighted by at most 1 - threshold. Composite only. */
-  vtkSetClampMacro(EarlySplatTerminationOpacity, double, 0.0, 1.0);
+  virtual void SetEarlySplatTerminationOpacity(double value);
   vtkGetMacro(EarlySplatTerminationOpacity, double);
   ///@}
 
   ///@{
   /** EWA's screen-space low-pass variance in pixels² per axis (default 1, Zwicker et al.). */
-  vtkSetClampMacro(LowPassVariance, double, 0.0, 100.0);
+  virtual void SetLowPassVariance(double value);
   vtkGetMacro(LowPassVariance, double);
   ///@}
 
   ///@{
   /** Image-aligned sheets: distance between sheets in units of the smallest world voxel
-   * spacing (default 1). */
-  vtkSetClampMacro(SheetSpacing, double, 0.05, 100.0);
+   * spacing (default 1), raised where more than 2^16 sheets would cross the volume's longest
+   * chord. Like every double setting, a non-finite value is refused with an error and the
+   * setting kept (docs/input-policy.md). */
+  virtual void SetSheetSpacing(double value);
   vtkGetMacro(SheetSpacing, double);
   ///@}
 

@@ -32,6 +32,7 @@ vtk_module_add_module(VolumeGraphics::VolumeGraphics
   SOURCES ${vg_core_files} "${VG_SOURCE_DIR}/Rendering/vgMapperSupport.cxx"
   PRIVATE_HEADERS
     "${VG_SOURCE_DIR}/Filters/vgDispatchArrays.h"
+    "${VG_SOURCE_DIR}/Filters/vgSetters.h"
     "${VG_SOURCE_DIR}/Rendering/vgMapperSupport.h")
 
 vtk_module_include(VolumeGraphics::VolumeGraphics

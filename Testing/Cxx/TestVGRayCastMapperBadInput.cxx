@@ -6,6 +6,7 @@
 
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
+#include "vtkContourValues.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
@@ -80,6 +81,158 @@ void ExpectRefused(Scene& scene, const std::string& part, const std::string& wha
     std::cout << "  result " << result << ", errors: " << scene.Observer->AllErrors << "\n";
   }
 }
+}
+
+// Issue 23 ("Hostile input"): settings that used to hang a frame, slip NaN through the clamp,
+// give NaN pixels or negative colour. Each case must now be refused with an error naming the
+// setting, or be rendered within the documented bounds (docs/input-policy.md).
+void HostileSettings()
+{
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  // Non-finite settings: refused with an error naming them, the value kept, the frame renders.
+  for (const double bad : { nan, inf, -inf })
+  {
+    Scene scene;
+    scene.Mapper->SetInputData(vgtest::FloatCube(5, 0.5));
+    scene.Observer->Reset();
+    scene.Mapper->SetSampleDistance(bad);
+    const bool sdRefused = scene.Observer->ErrorContains("SetSampleDistance") &&
+      scene.Mapper->GetSampleDistance() == 0.25;
+    scene.Observer->Reset();
+    scene.Mapper->SetEarlyRayTerminationOpacity(bad);
+    const bool ertRefused = scene.Observer->ErrorContains("SetEarlyRayTerminationOpacity") &&
+      scene.Mapper->GetEarlyRayTerminationOpacity() == 0.99;
+    vtkNew<vtkImageData> out;
+    const int result = scene.Render(out);
+    Expect(sdRefused && ertRefused && result == 1 && vgtest::MaxAbs(out) > 0.1,
+      "SetSampleDistance / SetEarlyRayTerminationOpacity(" + std::to_string(bad) +
+        "): refused with an error, the value kept, the image renders");
+  }
+
+  // A sample distance far below a voxel: raised so that no ray takes more than 2^16 samples
+  // (with a warning), in every mode, sampled and exact extremum, iso-surface included.
+  struct Case
+  {
+    int Blend;
+    bool Exact;
+    bool Linear;
+    const char* Name;
+  };
+  const Case cases[] = { { vtkVolumeMapper::COMPOSITE_BLEND, false, true, "composite" },
+    { vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND, false, false, "MIP sampled, nearest" },
+    { vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND, false, true, "MIP sampled, trilinear" },
+    { vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND, true, true, "MIP exact" },
+    { vtkVolumeMapper::MINIMUM_INTENSITY_BLEND, true, true, "MinIP exact" },
+    { vtkVolumeMapper::AVERAGE_INTENSITY_BLEND, false, true, "average" },
+    { vtkVolumeMapper::ADDITIVE_BLEND, false, true, "additive" },
+    { vtkVolumeMapper::ISOSURFACE_BLEND, false, true, "iso-surface" } };
+  for (const Case& c : cases)
+  {
+    Scene scene;
+    vtkNew<vgtest::MessageObserver> warnings;
+    scene.Mapper->AddObserver(vtkCommand::WarningEvent, warnings);
+    auto ramp = vgtest::FloatCube(5, 0.0);
+    auto* values = vtkFloatArray::SafeDownCast(ramp->GetPointData()->GetScalars());
+    for (vtkIdType i = 0; i < values->GetNumberOfValues(); ++i)
+    {
+      values->SetValue(i, static_cast<float>(i % 5) / 4.0f);
+    }
+    scene.Mapper->SetInputData(ramp);
+    scene.Volume->SetProperty(vgtest::WhiteRampProperty(0, 0.0, 1, 0.5, 1.0, c.Linear));
+    scene.Volume->GetProperty()->GetIsoSurfaceValues()->SetValue(0, 0.5);
+    scene.Mapper->SetBlendMode(c.Blend);
+    scene.Mapper->SetExactExtremum(c.Exact);
+    scene.Mapper->SetExtremumRefinement(c.Exact ? 0 : 2);
+    scene.Mapper->SetSampleDistance(1e-7);
+    vtkNew<vtkImageData> out;
+    const int result = scene.Render(out);
+    // 16 x 12 rays, each at most 2^16 + 1 lattice samples plus 4 refinement samples.
+    const vtkIdType bound = 16 * 12 * ((vtkIdType(1) << 16) + 5);
+    const vtkIdType samples = scene.Mapper->GetLastSampleCount();
+    Expect(result == 1 && scene.Observer->Errors == 0 && warnings->Warnings == 1 && samples > 0 &&
+        samples <= bound && vgtest::FiniteUnitPremultiplied(out),
+      std::string("SetSampleDistance(1e-7), ") + c.Name + ": " + std::to_string(samples) +
+        " samples (at most " + std::to_string(bound) + "), one warning, finite pixels");
+    // A second frame: the same bound, no second warning.
+    scene.Render(out);
+    Expect(warnings->Warnings == 1, std::string(c.Name) + ": the raised step is warned once");
+  }
+
+  // Shading coefficients: negative ones are clamped to 0 (colour never negative), non-finite
+  // ones refused.
+  {
+    Scene scene;
+    scene.Mapper->SetInputData(vgtest::FloatCube(5, 0.5));
+    auto* values = vtkFloatArray::SafeDownCast(
+      vtkImageData::SafeDownCast(scene.Mapper->GetInput())->GetPointData()->GetScalars());
+    for (vtkIdType i = 0; i < values->GetNumberOfValues(); ++i)
+    {
+      values->SetValue(i, static_cast<float>(i % 25) / 24.0f); // a gradient to shade
+    }
+    vtkVolumeProperty* property = scene.Volume->GetProperty();
+    property->ShadeOn();
+    property->SetInterpolationTypeToLinear();
+    property->SetAmbient(-1);
+    property->SetDiffuse(-0.5);
+    property->SetSpecular(-2);
+    vtkNew<vtkImageData> out;
+    int result = scene.Render(out);
+    Expect(result == 1 && scene.Observer->Errors == 0 && vgtest::FiniteUnitPremultiplied(out),
+      "negative ambient, diffuse and specular: colour in [0, alpha]");
+    property->SetAmbient(0.1);
+    property->SetDiffuse(0.7);
+    property->SetSpecular(0.2);
+    for (const double bad : { nan, inf })
+    {
+      property->SetSpecularPower(bad);
+      ExpectRefused(scene, "SpecularPower", "specular power " + std::to_string(bad));
+    }
+    property->SetSpecularPower(10);
+    property->SetAmbient(nan);
+    ExpectRefused(scene, "Ambient", "ambient NaN");
+  }
+
+  // A NaN node in a transfer function: refused (vtkVGTransferTable decides for every mapper).
+  for (const bool colour : { false, true })
+  {
+    Scene scene;
+    scene.Mapper->SetInputData(vgtest::FloatCube(5, 0.5));
+    auto property = vgtest::WhiteRampProperty(0, 0.0, 1, 0.5, 1.0, true);
+    if (colour)
+    {
+      property->GetRGBTransferFunction(0)->AddRGBPoint(0.5, nan, 1, 1);
+    }
+    else
+    {
+      property->GetScalarOpacity(0)->AddPoint(0.5, nan);
+    }
+    scene.Volume->SetProperty(property);
+    scene.Mapper->SetBlendModeToMaximumIntensity();
+    ExpectRefused(scene, "non-finite node", colour ? "NaN colour node" : "NaN opacity node");
+  }
+
+  // A float64 volume whose values are all denormal (~1e-311: the range's reciprocal
+  // overflows): every mode gives finite pixels in [0, 1].
+  for (const int blend :
+    { vtkVolumeMapper::COMPOSITE_BLEND, vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND,
+      vtkVolumeMapper::AVERAGE_INTENSITY_BLEND, vtkVolumeMapper::ADDITIVE_BLEND })
+  {
+    Scene scene;
+    auto denormal = vgtest::DenormalCube(16);
+    double range[2];
+    denormal->GetPointData()->GetScalars()->GetRange(range);
+    scene.Mapper->SetInputData(denormal);
+    scene.Volume->SetProperty(vgtest::WhiteRampProperty(range[0], 0.2, range[1], 0.8, 1.0, true));
+    scene.Mapper->SetBlendMode(blend);
+    scene.Renderer->GetActiveCamera()->SetFocalPoint(7.5, 7.5, 7.5);
+    scene.Renderer->GetActiveCamera()->SetPosition(7.5, 7.5, 60);
+    vtkNew<vtkImageData> out;
+    const int result = scene.Render(out);
+    Expect(result == 1 && scene.Observer->Errors == 0 && vgtest::FiniteUnitPremultiplied(out) &&
+        vgtest::MaxAbs(out) > 0.1,
+      "denormal float64 volume, blend " + std::to_string(blend) + ": finite pixels in [0, 1]");
+  }
 }
 
 int main()
@@ -292,6 +445,7 @@ int main()
       "polydata input: refused with an error, blank image");
   }
 
+  HostileSettings();
   std::cout << (failures ? "FAILED" : "passed") << "\n";
   return failures ? EXIT_FAILURE : EXIT_SUCCESS;
 }

@@ -28,6 +28,7 @@
 
 #include <cmath>
 #include <iostream>
+#include <limits>
 #include <string>
 
 namespace
@@ -297,6 +298,88 @@ void BadInput()
   Expect(
     errors->ErrorContains("offscreen"), "Render() reports that only RenderToImage is supported");
 }
+// Issue 23 ("Hostile input") for the reference: a NaN opacity node gave NaN pixels in MIP (the
+// ray caster did not), denormal float64 data gave NaN averages, and nothing bounded the
+// refinement's samples per ray. Now: the NaN node is refused as by every mapper, denormal data
+// renders finite pixels in [0, 1], a pass of a ray takes at most 2^20 samples, and non-finite
+// settings are refused.
+void HostileInput()
+{
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  vtkNew<vtkRenderer> ren;
+  vtkCamera* camera = ren->GetActiveCamera();
+  camera->SetFocalPoint(7.5, 7.5, 7.5);
+  camera->SetPosition(7.5, 7.5, 60);
+  camera->SetClippingRange(1, 200);
+  vtkNew<vtkVolume> volume;
+  vtkNew<vtkVGReferenceMapper> mapper;
+  volume->SetMapper(mapper);
+  vtkNew<vgtest::MessageObserver> messages;
+  mapper->AddObserver(vtkCommand::ErrorEvent, messages);
+  mapper->AddObserver(vtkCommand::WarningEvent, messages);
+  {
+    auto property = vgtest::WhiteRampProperty(0, 0.0, 1, 0.5, 1.0, true);
+    property->GetScalarOpacity(0)->AddPoint(0.5, nan);
+    volume->SetProperty(property);
+    mapper->SetInputData(vgtest::FloatCube(16, 0.5));
+    mapper->SetBlendModeToMaximumIntensity();
+    vtkNew<vtkImageData> out;
+    messages->Reset();
+    const int ok = mapper->RenderToImage(ren, volume, 8, 8, out);
+    Expect(ok == 0 && messages->ErrorContains("non-finite node") && vgtest::MaxAbs(out) == 0,
+      "reference, MIP with a NaN opacity node: refused, blank image");
+  }
+  for (const int blend :
+    { vtkVolumeMapper::COMPOSITE_BLEND, vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND,
+      vtkVolumeMapper::AVERAGE_INTENSITY_BLEND, vtkVolumeMapper::ADDITIVE_BLEND })
+  {
+    auto denormal = vgtest::DenormalCube(16);
+    double range[2];
+    denormal->GetPointData()->GetScalars()->GetRange(range);
+    volume->SetProperty(vgtest::WhiteRampProperty(range[0], 0.2, range[1], 0.8, 1.0, true));
+    mapper->SetInputData(denormal);
+    mapper->SetBlendMode(blend);
+    vtkNew<vtkImageData> out;
+    messages->Reset();
+    const int ok = mapper->RenderToImage(ren, volume, 8, 8, out);
+    Expect(ok == 1 && messages->Errors == 0 && vgtest::FiniteUnitPremultiplied(out) &&
+        vgtest::MaxAbs(out) > 0.1,
+      "reference, denormal float64 volume, blend " + std::to_string(blend) +
+        ": finite pixels in [0, 1]");
+  }
+  {
+    // The finest first step and 20 halvings at a tolerance no pass reaches: every pass of a ray
+    // stays within 2^20 samples (plus one per cell face), and the pixels are unconverged.
+    volume->SetProperty(vgtest::WhiteRampProperty(0, 0.0, 1, 0.5, 1.0, true));
+    auto ramp = vgtest::FloatCube(16, 0.0);
+    auto* values = vtkFloatArray::SafeDownCast(ramp->GetPointData()->GetScalars());
+    for (vtkIdType i = 0; i < values->GetNumberOfValues(); ++i)
+    {
+      values->SetValue(i, static_cast<float>(i % 16) / 15.0f);
+    }
+    mapper->SetInputData(ramp);
+    mapper->SetBlendModeToComposite();
+    mapper->SetInitialStepVoxels(1e-6);
+    mapper->SetMaxRefinements(20);
+    mapper->SetTolerance(1e-12);
+    vtkNew<vtkImageData> out;
+    messages->Reset();
+    const int ok = mapper->RenderToImage(ren, volume, 4, 4, out);
+    const vtkIdType bound = 4 * 4 * ((vtkIdType(1) << 20) + 3 * 16 + 1);
+    const vtkIdType samples = mapper->GetLastSampleCount();
+    Expect(ok == 1 && messages->Errors == 0 && messages->Warnings == 1 && samples > 0 &&
+        samples <= bound && vgtest::FiniteUnitPremultiplied(out),
+      "reference refinement bounded: " + std::to_string(samples) + " samples (at most " +
+        std::to_string(bound) + "), one warning");
+    messages->Reset();
+    mapper->SetInitialStepVoxels(nan);
+    mapper->SetTolerance(nan);
+    Expect(messages->ErrorContains("SetInitialStepVoxels") &&
+        messages->ErrorContains("SetTolerance") && mapper->GetInitialStepVoxels() == 1e-6 &&
+        mapper->GetTolerance() == 1e-12,
+      "reference: non-finite InitialStepVoxels and Tolerance refused, the values kept");
+  }
+}
 } // namespace
 
 int main()
@@ -306,6 +389,7 @@ int main()
   MarschnerLobb();
   UnupdatedPipeline();
   BadInput();
+  HostileInput();
   std::cout << (failures ? "FAILED" : "PASSED") << " (" << failures << " failures)\n";
   return failures ? 1 : 0;
 }

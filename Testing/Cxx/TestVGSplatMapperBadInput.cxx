@@ -237,6 +237,77 @@ int main()
     Expect(wide >= 10 && wide <= 13 && tall >= 200,
       "anisotropic footprint " + std::to_string(wide) + " x " + std::to_string(tall) + " pixels");
   }
+  {
+    // Issue 23: non-finite settings slipped through vtkSetClampMacro. SheetSpacing NaN hung the
+    // image-aligned sheets (16³ volume, 32² image); OpacityThreshold and LowPassVariance NaN gave
+    // a blank image without an error. Each is now refused with an error naming it, the value
+    // kept, and the frame renders.
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const double inf = std::numeric_limits<double>::infinity();
+    for (const double bad : { nan, inf, -inf })
+    {
+      Scene s;
+      s.mapper->SetInputData(Cube(16, 0.5));
+      s.Look(false);
+      s.mapper->SetSplatModeToImageAlignedSheets();
+      s.observer->Reset();
+      s.mapper->SetSheetSpacing(bad);
+      s.mapper->SetOpacityThreshold(bad);
+      s.mapper->SetLowPassVariance(bad);
+      s.mapper->SetKernelSigma(bad);
+      s.mapper->SetKernelRadius(bad);
+      s.mapper->SetEarlySplatTerminationOpacity(bad);
+      const bool refused = s.observer->Errors == 6 &&
+        s.observer->ErrorContains("SetSheetSpacing") &&
+        s.observer->ErrorContains("SetOpacityThreshold") &&
+        s.observer->ErrorContains("SetLowPassVariance") && s.mapper->GetSheetSpacing() == 1.0 &&
+        s.mapper->GetOpacityThreshold() == 0.0 && s.mapper->GetLowPassVariance() == 1.0 &&
+        s.mapper->GetKernelSigma() == 0.7 && s.mapper->GetKernelRadius() == 3.0 &&
+        s.mapper->GetEarlySplatTerminationOpacity() == 0.99;
+      for (int mode : { 0, 1, 2 })
+      {
+        s.mapper->SetSplatMode(mode);
+        vtkNew<vtkImageData> out;
+        s.observer->Reset();
+        const int ok = s.mapper->RenderToImage(s.ren, s.volume, 32, 32, out);
+        Expect(refused && ok == 1 && s.observer->Errors == 0 &&
+            vgtest::FiniteUnitPremultiplied(out) && vgtest::MaxAbs(out) > 0.1,
+          "non-finite settings (" + std::to_string(bad) + ") refused, the values kept; mode " +
+            std::to_string(mode) + " renders");
+      }
+    }
+  }
+  {
+    // Issue 23: a float64 volume whose values are all denormal (~1e-311): finite pixels in
+    // [0, 1] in every blend mode and splat mode.
+    for (const int blend :
+      { vtkVolumeMapper::COMPOSITE_BLEND, vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND,
+        vtkVolumeMapper::AVERAGE_INTENSITY_BLEND, vtkVolumeMapper::ADDITIVE_BLEND })
+    {
+      for (int mode : { 0, 1, 2 })
+      {
+        Scene s;
+        auto denormal = vgtest::DenormalCube(16);
+        double range[2];
+        denormal->GetPointData()->GetScalars()->GetRange(range);
+        s.color->RemoveAllPoints();
+        s.color->AddRGBPoint(range[0], 1, 1, 1);
+        s.color->AddRGBPoint(range[1], 1, 1, 1);
+        s.opacity->RemoveAllPoints();
+        s.opacity->AddPoint(range[0], 0.2);
+        s.opacity->AddPoint(range[1], 0.8);
+        s.mapper->SetInputData(denormal);
+        s.mapper->SetBlendMode(blend);
+        s.mapper->SetSplatMode(mode);
+        s.Look(false);
+        const int ok = s.Render();
+        Expect(ok == 1 && s.observer->Errors == 0 && vgtest::FiniteUnitPremultiplied(s.out) &&
+            vgtest::MaxAbs(s.out) > 0.05,
+          "denormal float64 volume, blend " + std::to_string(blend) + ", mode " +
+            std::to_string(mode) + ": finite pixels in [0, 1]");
+      }
+    }
+  }
   if (failures)
   {
     std::cout << failures << " check(s) failed\n";

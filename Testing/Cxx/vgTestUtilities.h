@@ -124,6 +124,42 @@ inline double MaxAbs(vtkImageData* image)
   return m;
 }
 
+/// True when every component of every pixel is finite and in [0, 1] (and, for 4 components,
+/// each premultiplied colour channel at most its alpha, up to rounding).
+inline bool FiniteUnitPremultiplied(vtkImageData* image)
+{
+  vtkDataArray* a = image->GetPointData()->GetScalars();
+  for (vtkIdType t = 0; t < a->GetNumberOfTuples(); ++t)
+  {
+    const int n = a->GetNumberOfComponents();
+    const double alpha = n == 4 ? a->GetComponent(t, 3) : 1.0;
+    for (int c = 0; c < n; ++c)
+    {
+      const double v = a->GetComponent(t, c);
+      if (!(std::isfinite(v) && v >= 0.0 && v <= 1.0 && (c == 3 || v <= alpha + 1e-6)))
+      {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+/// An n³ double volume whose values are all denormal: 1e-311 plus up to 2e-311 in a ramp
+/// along x (a span whose reciprocal overflows).
+inline vtkSmartPointer<vtkImageData> DenormalCube(int n)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(n, n, n);
+  image->AllocateScalars(VTK_DOUBLE, 1);
+  vtkDataArray* values = image->GetPointData()->GetScalars();
+  for (vtkIdType i = 0; i < values->GetNumberOfTuples(); ++i)
+  {
+    values->SetComponent(i, 0, 1e-311 + 2e-311 * static_cast<double>(i % n) / (n - 1));
+  }
+  return image;
+}
+
 } // namespace vgtest
 
 #endif

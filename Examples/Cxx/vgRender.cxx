@@ -19,6 +19,7 @@
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkImageReader2.h"
+#include "vtkInformation.h"
 #include "vtkLogger.h"
 #include "vtkMetaImageReader.h"
 #include "vtkNIFTIImageReader.h"
@@ -31,6 +32,7 @@
 #include "vtkPointData.h"
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkTimerLog.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkVolume.h"
@@ -45,7 +47,11 @@
 #include <cstdio>
 #include <cstring>
 #include <functional>
+#include <iomanip>
 #include <mutex>
+#include <new>
+#include <sstream>
+#include <stdexcept>
 #include <string>
 #include <sys/stat.h>
 #include <thread>
@@ -137,9 +143,178 @@ bool EndsWith(const std::string& s, const std::string& suffix)
     s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
+/// Size of a regular file in bytes, or -1.
+double FileBytes(const std::string& fileName)
+{
+  struct stat info;
+  return stat(fileName.c_str(), &info) == 0 && S_ISREG(info.st_mode)
+    ? static_cast<double>(info.st_size)
+    : -1.0;
+}
+
+/// The physical memory of this machine in bytes (0 if unknown).
+double PhysicalMemoryBytes()
+{
+  const long pages = sysconf(_SC_PHYS_PAGES);
+  const long pageSize = sysconf(_SC_PAGESIZE);
+  return pages > 0 && pageSize > 0 ? static_cast<double>(pages) * static_cast<double>(pageSize)
+                                   : 0.0;
+}
+
+/**
+ * Where a header says its voxels are and how they are stored: the file holding them (empty
+ * when unknown, e.g. a list of slice files) and how many file bytes one voxel byte needs at
+ * least (1 raw; 1/1032, deflate's largest ratio, compressed; 0.5 for text, which needs at
+ * least "v " per value of one byte).
+ */
+struct VoxelStorage
+{
+  std::string DataFile;
+  double MinimumFileBytesPerByte = 1.0;
+};
+
+std::string Trim(const std::string& s)
+{
+  const auto first = s.find_first_not_of(" \t\r");
+  const auto last = s.find_last_not_of(" \t\r");
+  return first == std::string::npos ? std::string() : s.substr(first, last - first + 1);
+}
+
+/// Reads the text header of a MetaImage or NRRD file (at most its first 64 KiB) for
+/// VoxelStorage; a NIfTI file is one header and its voxels, deflated when it ends in .gz.
+VoxelStorage StorageOf(const std::string& fileName, const std::string& format)
+{
+  constexpr double deflateRatio = 1.0 / 1032.0;
+  VoxelStorage storage;
+  storage.DataFile = fileName;
+  if (format == "NIfTI")
+  {
+    storage.MinimumFileBytesPerByte = EndsWith(Lowercase(fileName), ".gz") ? deflateRatio : 1.0;
+    return storage;
+  }
+  FILE* file = std::fopen(fileName.c_str(), "rb");
+  if (!file)
+  {
+    return storage;
+  }
+  std::string header(65536, '\0');
+  header.resize(std::fread(&header[0], 1, header.size(), file));
+  std::fclose(file);
+  const std::string directory =
+    fileName.find('/') == std::string::npos ? "" : fileName.substr(0, fileName.rfind('/') + 1);
+  size_t start = 0;
+  while (start < header.size())
+  {
+    size_t end = header.find('\n', start);
+    end = end == std::string::npos ? header.size() : end;
+    const std::string line = header.substr(start, end - start);
+    start = end + 1;
+    const auto separator = line.find(format == "MetaImage" ? '=' : ':');
+    if (format == "NRRD" && Trim(line).empty())
+    {
+      break; // the end of a NRRD header
+    }
+    if (separator == std::string::npos)
+    {
+      continue;
+    }
+    const std::string key = Lowercase(Trim(line.substr(0, separator)));
+    std::string value = Trim(line.substr(separator + 1));
+    if (format == "NRRD" && !value.empty() && value[0] == '=')
+    {
+      continue; // "key:=value" is a key/value pair, not a field
+    }
+    const std::string lower = Lowercase(value);
+    if (format == "MetaImage" && key == "compresseddata" && lower == "true")
+    {
+      storage.MinimumFileBytesPerByte = deflateRatio;
+    }
+    else if (format == "MetaImage" && key == "elementdatafile")
+    {
+      const bool local = lower == "local";
+      const bool several = lower.find("list") == 0 || value.find('%') != std::string::npos ||
+        value.find(' ') != std::string::npos;
+      storage.DataFile = local ? fileName
+        : several              ? std::string()
+                               : (value[0] == '/' ? value : directory + value);
+      break; // the last field of a MetaImage header
+    }
+    else if (format == "NRRD" && key == "encoding")
+    {
+      storage.MinimumFileBytesPerByte = lower == "raw"                              ? 1.0
+        : (lower == "ascii" || lower == "text" || lower == "txt" || lower == "hex") ? 0.5
+                                                                                    : deflateRatio;
+    }
+    else if (format == "NRRD" && (key == "data file" || key == "datafile"))
+    {
+      const bool several = lower.find("list") == 0 || value.find('%') != std::string::npos ||
+        value.find(' ') != std::string::npos;
+      storage.DataFile = several ? std::string() : (value[0] == '/' ? value : directory + value);
+    }
+  }
+  return storage;
+}
+
+/**
+ * The header's claim checked before anything is allocated: `reader` has read its header
+ * (UpdateInformation). Refuses an empty or negative size, voxels that need more bytes than the
+ * machine has, and voxels that need more than their file can hold (see VoxelStorage). Returns
+ * false with `error` set.
+ */
+bool CheckClaimedSize(vtkImageReader2* reader, const std::string& fileName,
+  const std::string& format, std::string& error)
+{
+  int extent[6];
+  reader->GetDataExtent(extent);
+  vtkInformation* info = reader->GetOutputInformation(0);
+  if (info && info->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  {
+    info->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent);
+  }
+  double dims[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    dims[a] = static_cast<double>(extent[2 * a + 1]) - static_cast<double>(extent[2 * a]) + 1.0;
+  }
+  std::ostringstream claim;
+  claim << "the header claims " << dims[0] << " x " << dims[1] << " x " << dims[2] << " voxels";
+  if (!(dims[0] >= 1 && dims[1] >= 1 && dims[2] >= 1))
+  {
+    error = "'" + fileName + "': " + claim.str() + "; every dimension must be positive";
+    return false;
+  }
+  const int components = std::max(reader->GetNumberOfScalarComponents(), 1);
+  const int typeSize = vtkDataArray::GetDataTypeSize(reader->GetDataScalarType());
+  const double bytes =
+    dims[0] * dims[1] * dims[2] * components * static_cast<double>(std::max(typeSize, 1));
+  claim << " of " << components * std::max(typeSize, 1) << " bytes (" << std::setprecision(3)
+        << bytes / 1e9 << " GB)";
+  const double memory = PhysicalMemoryBytes();
+  if (memory > 0 && bytes > memory)
+  {
+    error = "'" + fileName + "': " + claim.str() + ", more than this machine's memory (" +
+      std::to_string(static_cast<long long>(memory / 1e9)) + " GB)";
+    return false;
+  }
+  const VoxelStorage storage = StorageOf(fileName, format);
+  const double fileBytes = storage.DataFile.empty() ? -1.0 : FileBytes(storage.DataFile);
+  if (fileBytes >= 0 && bytes * storage.MinimumFileBytesPerByte > fileBytes)
+  {
+    std::ostringstream text;
+    text << "'" << fileName << "': " << claim.str() << ", more than "
+         << (storage.DataFile == fileName ? "the file" : "'" + storage.DataFile + "'") << " ("
+         << static_cast<long long>(fileBytes) << " bytes"
+         << (storage.MinimumFileBytesPerByte < 1 ? ", compressed or text" : "") << ") can hold";
+    error = text.str();
+    return false;
+  }
+  return true;
+}
+
 /**
  * Reads `fileName` with the reader its extension names, after that reader's CanReadFile
- * accepts it, and checks that the result is a volume of single-component scalars.
+ * accepts it and the size its header claims fits the file and the machine (CheckClaimedSize),
+ * and checks that the result is a volume of single-component scalars.
  */
 bool ReadVolume(
   const std::string& fileName, vtkSmartPointer<vtkImageData>& volume, std::string& error)
@@ -208,6 +383,19 @@ bool ReadVolume(
   // read here, never a silently wrong picture.
   const size_t errorsBefore = Captured()->Errors.size();
   const size_t warningsBefore = Captured()->Warnings.size();
+  if (auto* imageReader = vtkImageReader2::SafeDownCast(reader))
+  {
+    imageReader->UpdateInformation();
+    if (Captured()->Errors.size() > errorsBefore || imageReader->GetErrorCode() != 0)
+    {
+      error = "'" + fileName + "': " + FirstErrorSince(errorsBefore, "cannot read the header");
+      return false;
+    }
+    if (!CheckClaimedSize(imageReader, fileName, format, error))
+    {
+      return false;
+    }
+  }
   reader->Update();
   volume = vtkImageData::SafeDownCast(reader->GetOutputDataObject(0));
   if (Captured()->Errors.size() > errorsBefore || reader->GetErrorCode() != 0 || !volume)
@@ -589,14 +777,9 @@ int Run(const Options& options)
   }
   return vgrender::ExitSuccess;
 }
-} // namespace
 
-int main(int argc, char* argv[])
+int Main(int argc, char* argv[])
 {
-  vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
-  vtkNew<vgCapturedOutputWindow> output;
-  vtkOutputWindow::SetInstance(output);
-
   Options options;
   std::string error;
   if (!vgrender::ParseOptions(argc, argv, options, error))
@@ -609,4 +792,30 @@ int main(int argc, char* argv[])
     return vgrender::ExitSuccess;
   }
   return Run(options);
+}
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
+  vtkNew<vgCapturedOutputWindow> output;
+  vtkOutputWindow::SetInstance(output);
+  // Whatever escapes a reader or a mapper (std::bad_alloc from a size no check foresaw) is one
+  // error line too, never an abort.
+  try
+  {
+    return Main(argc, argv);
+  }
+  catch (const std::bad_alloc&)
+  {
+    return Fail(vgrender::ExitBadInput, "out of memory");
+  }
+  catch (const std::exception& e)
+  {
+    return Fail(vgrender::ExitBadInput, std::string("unexpected failure: ") + e.what());
+  }
+  catch (...)
+  {
+    return Fail(vgrender::ExitBadInput, "unexpected failure");
+  }
 }

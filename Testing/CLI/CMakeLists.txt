@@ -121,7 +121,8 @@ vg_add_cli_test(bad-garbage-nifti ARGS "${cli_data}/garbage.nii" ${out}
 vg_add_cli_test(bad-empty-nifti ARGS "${cli_work}/empty.nii" ${out}
   EXPECT_EXIT 1 EXPECT_ERROR "is not a readable NIfTI file" FIXTURES_REQUIRED cli_volumes)
 vg_add_cli_test(bad-truncated-nrrd ARGS "${cli_work}/truncated.nrrd" ${out}
-  EXPECT_EXIT 1 EXPECT_ERROR "truncated.nrrd': .*File operation failed" FIXTURES_REQUIRED cli_volumes)
+  EXPECT_EXIT 1 EXPECT_ERROR "truncated.nrrd': the header claims 181 x 217 x 191 voxels .*more than the file"
+  FIXTURES_REQUIRED cli_volumes)
 vg_add_cli_test(bad-slice ARGS "${cli_work}/slice.vti" ${out}
   EXPECT_EXIT 1 EXPECT_ERROR "at least 2 samples along each axis" FIXTURES_REQUIRED cli_volumes)
 vg_add_cli_test(bad-components ARGS "${cli_work}/rgb.vti" ${out}
@@ -183,3 +184,24 @@ if (VG_ENABLE_PYTHON AND TARGET VolumeGraphics::Python AND VG_PVPYTHON_FOR_CLI)
     ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${VG_PYTHON_DESTINATION}")
   set_tests_properties(VG.Python.RenderHead PROPERTIES LABELS "python")
 endif ()
+
+# --- Hostile input (issue 23). Headers that claim more voxels than their file holds or the
+# machine has, or a negative size, are refused before anything is allocated (they used to abort
+# with std::bad_alloc); a sample distance far below a voxel is raised to the bound on samples per
+# ray with a warning, instead of a render that never ends.
+vg_add_cli_test(bad-huge-nifti ARGS "${cli_data}/huge.nii" ${out}
+  EXPECT_EXIT 1 EXPECT_ERROR "huge.nii': the header claims 32767 x 32767 x 32767 voxels")
+vg_add_cli_test(bad-huge-metaimage ARGS "${cli_data}/huge.mha" ${out}
+  EXPECT_EXIT 1 EXPECT_ERROR "the header claims 100000 x 100000 x 100000 voxels")
+vg_add_cli_test(bad-huge-nrrd ARGS "${cli_data}/huge.nrrd" ${out}
+  EXPECT_EXIT 1 EXPECT_ERROR "the header claims 100000 x 100000 x 100000 voxels")
+vg_add_cli_test(bad-negative-metaimage ARGS "${cli_data}/negative.mha" ${out}
+  EXPECT_EXIT 1 EXPECT_ERROR "negative.mha': .*every dimension must be positive")
+vg_add_cli_test(bad-short-metaimage ARGS "${cli_data}/short.mha" ${out}
+  EXPECT_EXIT 1 EXPECT_ERROR "64 x 64 x 64 voxels of 4 bytes .*more than the file \\(160 bytes\\)")
+add_test(NAME VG.CLI.tiny-sample-distance
+  COMMAND "${CMAKE_COMMAND}" "-DRENDER=$<TARGET_FILE:vgRender>"
+    "-DOUTPUT=${cli_work}/tiny-sample-distance.png" "-DEXPECT_WARNING=SampleDistance 1e-09"
+    "-DARGS=${cli_data}/ramp8.mha|--sample-distance|1e-9|--size|16x16|-o|${cli_work}/tiny-sample-distance.png"
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/RunRender.cmake")
+set_tests_properties(VG.CLI.tiny-sample-distance PROPERTIES LABELS "cli;sanitize" TIMEOUT 300)

@@ -3,7 +3,8 @@
 #   ARGS          its arguments, separated by "|"
 #   EXPECT_EXIT   the exit status wanted (default 0)
 # When EXPECT_EXIT is 0: OUTPUT (the PNG named in ARGS) must be written and stdout must report
-# the sample count; then COMPARE (TestVGRenderCompare) runs with OUTPUT and COMPARE_ARGS ("|").
+# the sample count, and stderr a "vg render: warning:" line matching EXPECT_WARNING if it is
+# given; then COMPARE (TestVGRenderCompare) runs with OUTPUT and COMPARE_ARGS ("|").
 # Otherwise: stderr must be exactly one line, "vg render: error: ..." matching EXPECT_ERROR, and
 # the status must be EXPECT_EXIT exactly (a crash reports a signal name instead, and fails).
 if (NOT DEFINED EXPECT_EXIT)
@@ -26,6 +27,9 @@ if (EXPECT_EXIT EQUAL 0)
   endif ()
   if (NOT out MATCHES "done +[0-9.]+ s \\((ray casting|splatting) [0-9.]+ s\\), [1-9][0-9]* (samples|splats)")
     message(FATAL_ERROR "stdout does not report the time and a non-zero sample count")
+  endif ()
+  if (DEFINED EXPECT_WARNING AND NOT err MATCHES "vg render: warning: [^\n]*${EXPECT_WARNING}")
+    message(FATAL_ERROR "stderr has no warning matching '${EXPECT_WARNING}'")
   endif ()
   if (DEFINED COMPARE)
     string(REPLACE "|" ";" compare_args "${COMPARE_ARGS}")

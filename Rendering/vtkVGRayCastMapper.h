@@ -88,9 +88,12 @@ public:
   ///@{
   /**
    * Distance between samples along a ray, in world units. 0 (the default) means half the
-   * smallest world-space voxel spacing of the input.
+   * smallest world-space voxel spacing of the input. A frame never takes more than 2^16
+   * samples along the volume's longest chord (vg::MaxSamplesPerRay): a smaller distance is
+   * raised to that bound, with one warning. Like every double setting, a non-finite value is
+   * refused with an error and the setting kept (docs/input-policy.md).
    */
-  vtkSetClampMacro(SampleDistance, double, 0.0, VTK_DOUBLE_MAX);
+  virtual void SetSampleDistance(double value);
   vtkGetMacro(SampleDistance, double);
   ///@}
 
@@ -105,7 +108,7 @@ public:
    * material). docs/defaults.md has what each default costs, measured. Ignored when
    * compositing back to front.
    */
-  vtkSetClampMacro(EarlyRayTerminationOpacity, double, 0.0, 1.0);
+  virtual void SetEarlyRayTerminationOpacity(double value);
   vtkGetMacro(EarlyRayTerminationOpacity, double);
   ///@}
 

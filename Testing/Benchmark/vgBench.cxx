@@ -19,7 +19,7 @@
 // Pareto front), convergence.csv.
 //
 // usage: vgBench [--quick | --smoke] [--out DIR] [--frames N] [--size N] [--no-gpu]
-//                [--no-fixed] [--only SUBSTRING] [--ch2 FILE] [--aal FILE]
+//                [--no-fixed] [--only SUBSTRING] [--skip SUBSTRING] [--ch2 FILE] [--aal FILE]
 //        vgBench --report RUN_DIR [--out DIR]   (Markdown and plots again from RUN_DIR's CSVs)
 #include "vtkVGImageMetrics.h"
 #include "vtkVGMarschnerLobbSource.h"
@@ -122,7 +122,7 @@ struct Options
   int PairedCandidates = 3;
   double PairedSlack = 0.25;
   double PairedLimitMs = 500;
-  std::string Out = "out/bench", Only, Report, Ch2 = "/usr/share/mricron/templates/ch2.nii.gz",
+  std::string Out = "out/bench", Only, Skip, Report, Ch2 = "/usr/share/mricron/templates/ch2.nii.gz",
               AAL = "/usr/share/mricron/templates/aal.nii.gz";
 };
 
@@ -1536,6 +1536,8 @@ int main(int argc, char* argv[])
       opt.Size = std::max(8, std::atoi(next().c_str()));
     else if (a == "--only")
       opt.Only = next();
+    else if (a == "--skip")
+      opt.Skip = next();
     else if (a == "--report")
       opt.Report = next();
     else if (a == "--ch2")
@@ -1656,7 +1658,8 @@ int main(int argc, char* argv[])
   std::printf("vgBench: %s\n", machine);
   for (const Scene& scene : scenes)
   {
-    if (!opt.Only.empty() && scene.Name.find(opt.Only) == std::string::npos)
+    if ((!opt.Only.empty() && scene.Name.find(opt.Only) == std::string::npos) ||
+      (!opt.Skip.empty() && scene.Name.find(opt.Skip) != std::string::npos))
     {
       continue;
     }

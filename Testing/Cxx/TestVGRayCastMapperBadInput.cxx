@@ -100,9 +100,10 @@ void HostileSettings()
     const bool sdRefused = scene.Observer->ErrorContains("SetSampleDistance") &&
       scene.Mapper->GetSampleDistance() == 0.25;
     scene.Observer->Reset();
+    const double ert = scene.Mapper->GetEarlyRayTerminationOpacity();
     scene.Mapper->SetEarlyRayTerminationOpacity(bad);
     const bool ertRefused = scene.Observer->ErrorContains("SetEarlyRayTerminationOpacity") &&
-      scene.Mapper->GetEarlyRayTerminationOpacity() == 0.99;
+      scene.Mapper->GetEarlyRayTerminationOpacity() == ert;
     vtkNew<vtkImageData> out;
     const int result = scene.Render(out);
     Expect(sdRefused && ertRefused && result == 1 && vgtest::MaxAbs(out) > 0.1,

@@ -256,6 +256,7 @@ int main()
       s.mapper->SetLowPassVariance(bad);
       s.mapper->SetKernelSigma(bad);
       s.mapper->SetKernelRadius(bad);
+      const double termination = s.mapper->GetEarlySplatTerminationOpacity();
       s.mapper->SetEarlySplatTerminationOpacity(bad);
       const bool refused = s.observer->Errors == 6 &&
         s.observer->ErrorContains("SetSheetSpacing") &&
@@ -263,7 +264,7 @@ int main()
         s.observer->ErrorContains("SetLowPassVariance") && s.mapper->GetSheetSpacing() == 1.0 &&
         s.mapper->GetOpacityThreshold() == 0.0 && s.mapper->GetLowPassVariance() == 1.0 &&
         s.mapper->GetKernelSigma() == 0.7 && s.mapper->GetKernelRadius() == 3.0 &&
-        s.mapper->GetEarlySplatTerminationOpacity() == 0.99;
+        s.mapper->GetEarlySplatTerminationOpacity() == termination;
       for (int mode : { 0, 1, 2 })
       {
         s.mapper->SetSplatMode(mode);

@@ -4,7 +4,9 @@ ParaView colour map and opacity function), reader -> VG Label Classify with a ca
 map, and reader -> Show as 'VG Volume', compared with a committed baseline. Guards against the
 plugin's proxies not reaching the VTK objects: a property that did not arrive (transfer
 functions, blend mode, sample distance, early termination, opacity model, compositing order) or
-a representation that renders with ParaView's own mapper fails here.
+a representation that renders with ParaView's own mapper fails here. Also checks that ParaView's
+render view shows the mapper's pixels unchanged: the view's window against RenderToImage of the
+same renderer and volume, within 1/255, for both mappers and both projections.
 
 usage: pvbatch TestVGPluginPipeline.py PLUGIN_FILE HEAD.nii.gz LABELS.nii.gz -V baseline.png -T tempdir
 """
@@ -18,7 +20,8 @@ from paraview.simple import (ColorBy, CreateRenderView, GetColorTransferFunction
                              SaveScreenshot, Show)
 from vtkmodules.vtkCommonExecutionModel import vtkTrivialProducer
 from vtkmodules.vtkIOImage import vtkPNGReader
-from vtkmodules.vtkRenderingCore import vtkVolumeProperty
+from vtkmodules.vtkCommonDataModel import vtkImageData
+from vtkmodules.vtkRenderingCore import vtkVolumeProperty, vtkWindowToImageFilter
 from vtkmodules.vtkTestingRendering import vtkTesting
 
 failures = []
@@ -183,6 +186,43 @@ expect(property_used.GetRGBTransferFunction(0) is lut.GetClientSideObject() and
        property_used.GetScalarOpacity(0) is pwf.GetClientSideObject(),
        "the representation's colour map and opacity function are ParaView's")
 
+
+
+def window_matches_render_to_image(what):
+    """The view's window, as rendered, against the active mapper's RenderToImage of the same
+    renderer and volume composited over the black background and rounded to 8 bits."""
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    import numpy
+    grab = vtkWindowToImageFilter()
+    grab.SetInput(view.GetRenderWindow())
+    grab.SetInputBufferTypeToRGB()
+    grab.ReadFrontBufferOff()
+    grab.ShouldRerenderOff()
+    grab.Update()
+    shown = vtk_to_numpy(grab.GetOutput().GetPointData().GetScalars()).astype(float)
+    renderer = view.GetRenderer()
+    width, height = renderer.GetSize()
+    computed = vtkImageData()
+    active = rep.GetActor().GetMapper()
+    ok = active.RenderToImage(renderer, rep.GetActor(), width, height, computed) == 1
+    rgba = vtk_to_numpy(computed.GetPointData().GetScalars())
+    expected = numpy.floor(numpy.clip(rgba[:, :3], 0, 1) * 255 + 0.5)
+    same_size = ok and shown.shape == expected.shape
+    worst = float(numpy.abs(shown - expected).max()) if same_size else float("inf")
+    covered = int((expected.max(axis=1) > 0).sum()) if same_size else 0
+    expect(same_size and worst <= 1 and covered > 1000,
+           "%s: the render view shows the mapper's pixels (worst %g/255 over %d covered pixels)"
+           % (what, worst, covered))
+
+
+window_matches_render_to_image("ray caster, perspective")
+view.CameraParallelProjection = 1
+view.CameraParallelScale = 110
+Render(view)
+window_matches_render_to_image("ray caster, parallel")
+view.CameraParallelProjection = 0
+Render(view)
+
 shot = os.path.join(temp_dir, "VGPluginVolume.png")
 SaveScreenshot(shot, view, ImageResolution=[240, 240])
 png = vtkPNGReader()
@@ -237,6 +277,7 @@ expect(active.IsA("vtkVGSplatMapper"), "Technique Splat renders with %s" % activ
 expect(active.GetSplatMode() == 0 and abs(active.GetKernelRadius() - 2.5) < 1e-12,
        "SplatMode and KernelRadius reach the splatter")
 expect(active.GetLastSampleCount() > 0, "the splatter drew splats (%d)" % active.GetLastSampleCount())
+window_matches_render_to_image("splatter, perspective")
 display.Technique = "Ray Cast"
 Render(view)
 expect(rep.GetActor().GetMapper() is mapper and mapper.GetBlendMode() == 1,

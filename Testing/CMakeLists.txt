@@ -43,3 +43,7 @@ add_test(NAME VG.Install.Consumer
     -DLIBDIR=${CMAKE_INSTALL_LIBDIR} -DPLUGIN_SUBDIRECTORY=${vg_install_plugin_subdirectory}
     -P "${CMAKE_CURRENT_SOURCE_DIR}/Install/InstallAndConsume.cmake")
 set_tests_properties(VG.Install.Consumer PROPERTIES LABELS "install" TIMEOUT 900)
+
+# The core's fuzz targets, replaying their checked-in corpus (Testing/Fuzz/CMakeLists.txt
+# builds them with libFuzzer on its own: ./vg fuzz).
+add_subdirectory(Fuzz)

@@ -155,3 +155,9 @@ foreach (mode IN ITEMS ewa axis image)
       LABELS "rendering;render;crosscheck" ARGS ${mode} ${projection})
   endforeach ()
 endforeach ()
+
+# Soak: many frames of random changes in one process (memory flat, no errors, the last image
+# equal to a fresh render). ctest runs VG_SOAK_FRAMES frames; `TestVGSoak 10000` is the full run.
+set(VG_SOAK_FRAMES 1500 CACHE STRING "Frames the VG.Soak ctest renders")
+vg_add_test_executable(TestVGSoak)
+vg_add_test(VG.Soak TestVGSoak LABELS "rendering;render;soak" ARGS ${VG_SOAK_FRAMES})

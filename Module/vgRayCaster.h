@@ -1907,13 +1907,21 @@ private:
             continue;
           }
           const double length = s.Lattice.Length(k);
-          NeumaierAdd(sum, compensation,
-            this->Table.UnitColor(c).A * (length * perUnit) * this->Normalised(v));
+          // Every term is >= 0. One with a zero factor adds nothing even where ℓ/u overflows
+          // (0·∞ would be NaN), so only positive terms are added.
+          const double term = this->Table.UnitColor(c).A * (length * perUnit) * this->Normalised(v);
+          if (term > 0)
+          {
+            NeumaierAdd(sum, compensation, term);
+          }
         }
         return true;
       });
+    // A sum of positive terms is NaN only when it overflowed (∞ - ∞ in the compensation): it
+    // is as bright as it gets.
     const double total = sum + compensation;
-    const float grey = static_cast<float>(total < 0 ? 0 : (total > 1 ? 1 : total));
+    const float grey =
+      static_cast<float>(std::isnan(total) || total > 1 ? 1 : (total < 0 ? 0 : total));
     return RGBA{ grey, grey, grey, 1.0f };
   }
 

@@ -73,7 +73,7 @@ struct SplatVoxel
   float R, G, B;     ///< straight colour
   float UnitOpacity; ///< a, per unit distance
   float Extinction;  ///< μ = -ln(1 - a) / u, world units (capped at 1e30 for a = 1)
-  float XRayWeight;  ///< a ŝ / u, for additive and average
+  float XRayWeight;  ///< a ŝ / u, for additive and average (capped at 1e30, as Extinction)
   float Scalar;      ///< the voxel's value (maximum intensity)
 };
 
@@ -108,10 +108,13 @@ void CollectSplatVoxels(const T* data, const std::int64_t dims[3], const Transfe
         }
         const double normalised = span >= SmallestScalarSpan ? (v - scalarRange[0]) / span : 1.0;
         const double mu = std::min(ExtinctionFromUnitOpacity(c.A) * perUnit, 1e30);
+        // a ŝ / u, capped as μ is where 1 / u overflows; 0 where a ŝ is (not 0·∞ = NaN).
+        const double weight = c.A * normalised;
+        const double xray = weight > 0 ? std::min(weight * perUnit, 1e30) : 0.0;
         voxels.push_back(SplatVoxel{ static_cast<std::int32_t>(i), static_cast<std::int32_t>(j),
           static_cast<std::int32_t>(k), static_cast<float>(c.R), static_cast<float>(c.G),
           static_cast<float>(c.B), static_cast<float>(c.A), static_cast<float>(mu),
-          static_cast<float>(c.A * normalised * perUnit), static_cast<float>(v) });
+          static_cast<float>(xray), static_cast<float>(v) });
       }
     }
   }

@@ -303,7 +303,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* bytes, std::size_t siz
   s.TerminationOpacity = in.Bool() ? 1.0 : in.Unit();
   s.ExactOpacity = in.Bool();
   s.SpaceLeaping = true;
-  s.UnitDistance = in.Magnitude(-3, 3, false);
+  // Down to denormal unit distances: 1 / u overflows below about 5.6e-309.
+  s.UnitDistance = in.Int(0, 7) == 0 ? in.Magnitude(-311, -290, false) : in.Magnitude(-3, 3, false);
   // The mapper's sample distance: the setting (0: half the smallest voxel edge), raised to the
   // bound on samples per ray. A very small one costs up to 2^16 samples a ray, so that case
   // gets a tiny image.

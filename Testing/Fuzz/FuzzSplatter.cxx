@@ -37,7 +37,8 @@ void Run(vgfuzz::Input& in, const std::int64_t dims[3])
   s.Blend = static_cast<vg::SplatBlend>(in.Int(0, 3));
   s.TerminationOpacity = in.Bool() ? 1.0 : in.Unit();
   s.LowPassVariance = in.Range(0, 100);
-  s.UnitDistance = in.Magnitude(-3, 3, false);
+  // Down to denormal unit distances: 1 / u overflows below about 5.6e-309.
+  s.UnitDistance = in.Int(0, 7) == 0 ? in.Magnitude(-311, -290, false) : in.Magnitude(-3, 3, false);
   // The setter's range is [0.05, 100] voxels; the bound of 2^16 sheets applies below that.
   s.SheetSpacingVoxels = in.Range(0.05, in.Bool() ? 2 : 100);
 

@@ -81,3 +81,15 @@ if (VG_ENABLE_PLUGIN AND VG_PLUGIN_FILE AND VG_PARAVIEW_GUI)
   set_tests_properties(VG.ParaView.GUI PROPERTIES LABELS "python;render;plugin" TIMEOUT 400
     ENVIRONMENT "PYTHONPATH=${VG_PYTHONPATH}")
 endif ()
+
+# The random-case driver over the wrapped classes and `vg render` (Testing/Fuzz): a fixed seed
+# range, each batch of cases in a child process (./vg fuzz runs longer campaigns).
+if (TARGET vgRender)
+  add_test(NAME VG.FuzzDriver
+    COMMAND "${VG_PVPYTHON}" "${CMAKE_SOURCE_DIR}/Testing/Fuzz/vg_fuzz_driver.py" --seed 0
+      --cases 800 --timeout 120 --vgrender $<TARGET_FILE:vgRender>)
+  set_tests_properties(VG.FuzzDriver PROPERTIES
+    LABELS "fuzz;python"
+    ENVIRONMENT "PYTHONPATH=${VG_PYTHONPATH};VG_PVPYTHON=${VG_PVPYTHON}"
+    TIMEOUT 600)
+endif ()

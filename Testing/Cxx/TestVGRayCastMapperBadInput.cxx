@@ -102,7 +102,7 @@ void HostileSettings()
     scene.Observer->Reset();
     scene.Mapper->SetEarlyRayTerminationOpacity(bad);
     const bool ertRefused = scene.Observer->ErrorContains("SetEarlyRayTerminationOpacity") &&
-      scene.Mapper->GetEarlyRayTerminationOpacity() == 0.99;
+      scene.Mapper->GetEarlyRayTerminationOpacity() == 0.999;
     vtkNew<vtkImageData> out;
     const int result = scene.Render(out);
     Expect(sdRefused && ertRefused && result == 1 && vgtest::MaxAbs(out) > 0.1,

@@ -263,7 +263,7 @@ int main()
         s.observer->ErrorContains("SetLowPassVariance") && s.mapper->GetSheetSpacing() == 1.0 &&
         s.mapper->GetOpacityThreshold() == 0.0 && s.mapper->GetLowPassVariance() == 1.0 &&
         s.mapper->GetKernelSigma() == 0.7 && s.mapper->GetKernelRadius() == 3.0 &&
-        s.mapper->GetEarlySplatTerminationOpacity() == 0.99;
+        s.mapper->GetEarlySplatTerminationOpacity() == 0.999;
       for (int mode : { 0, 1, 2 })
       {
         s.mapper->SetSplatMode(mode);

@@ -163,7 +163,7 @@ public:
 
   ///@{
   /**
-   * Exact maximum / minimum intensity (default off). With it on, MAXIMUM_INTENSITY and
+   * Exact maximum / minimum intensity (default on). With it on, MAXIMUM_INTENSITY and
    * MINIMUM_INTENSITY with linear interpolation find the extreme of the trilinear
    * reconstruction along the whole ray, cell by cell (the field is a cubic along the ray in each
    * cell), instead of the extreme of samples SampleDistance apart: no thin feature between two
@@ -173,9 +173,10 @@ public:
    * skipped. Nearest interpolation and cropping regions other than a sub-volume keep the
    * sampled search. Each ray of the exact search, and of the sampled one with SpaceLeaping
    * on, is seeded with the extremes its neighbouring pixels found (the image does not depend
-   * on the seeds or the threads), so at coarse sample distances the sampled search is the
-   * faster one: ch2 at 512² on 2 threads took 58 ms exact, 44 ms sampled at 1.5 voxels and
-   * 68 ms at 0.5 voxels (docs/bench).
+   * on the seeds or the threads). It is the default because it trades nothing: it is exact,
+   * and measured faster than the sampled search at the default step (half a voxel); only at
+   * coarse sample distances is the sampled search (off, with a larger SampleDistance) faster,
+   * at the cost of missed peaks (docs/defaults.md).
    */
   vtkSetMacro(ExactExtremum, bool);
   vtkGetMacro(ExactExtremum, bool);
@@ -261,7 +262,7 @@ protected:
   int OpacityModel = EXACT;
   int NumberOfThreads = 0;
   bool SpaceLeaping = true;
-  bool ExactExtremum = false;
+  bool ExactExtremum = true;
   int ExtremumRefinement = 0;
   bool ClassifyBeforeInterpolation = false;
   double LastRenderTimeInSeconds = 0.0;

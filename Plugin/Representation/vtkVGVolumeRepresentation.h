@@ -86,8 +86,8 @@ public:
 
   ///@{
   /** Ray caster, maximum / minimum intensity: the exact extreme of the reconstruction along
-   * each ray instead of the extreme of samples (vtkVGRayCastMapper::SetExactExtremum; off by
-   * default). */
+   * each ray instead of the extreme of samples (vtkVGRayCastMapper::SetExactExtremum; on by
+   * default, as in the mapper). */
   vtkSetMacro(ExactExtremum, bool);
   vtkGetMacro(ExactExtremum, bool);
   ///@}
@@ -128,7 +128,7 @@ protected:
   double EarlyRayTerminationOpacity = 0.999;
   int OpacityModel = 0;
   int CompositeOrder = 0;
-  bool ExactExtremum = false;
+  bool ExactExtremum = true;
   int ExtremumRefinement = 0;
   int SplatMode = 2;         // EWA, the splatter's default
   double KernelRadius = 3.0; // the splatter's default (ripple < 0.1 %)

@@ -366,14 +366,15 @@
       <IntVectorProperty name="ExactExtremum"
                          command="SetExactExtremum"
                          number_of_elements="1"
-                         default_values="0">
+                         default_values="1">
         <BooleanDomain name="bool" />
         <Documentation>
           Ray Cast, Maximum and Minimum Intensity with linear interpolation: find the exact
           extreme of the trilinear reconstruction along each ray, cell by cell, instead of the
           extreme of samples SampleDistance apart. Thin bright (or dark) features between
           samples are not missed, the result never exceeds the true extreme, and SampleDistance
-          has no effect.
+          has no effect. On by default: it is exact and faster than the sampled search at the
+          default step; turn it off for a coarse, faster sampled search.
         </Documentation>
       </IntVectorProperty>
 

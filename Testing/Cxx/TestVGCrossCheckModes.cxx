@@ -162,6 +162,9 @@ int main(int argc, char* argv[])
   ours->SetInputConnection(source->GetOutputPort());
   ours->SetSampleDistance(0.02);
   ours->SetBlendMode(blend);
+  // The sampled search, like VTK's mappers: the exact one (the default) finds the peaks they
+  // miss between samples, which is a difference of method, not of geometry or mode.
+  ours->ExactExtremumOff();
   vtkSmartPointer<vtkVolumeMapper> theirs;
   if (gpuReference)
   {

@@ -343,6 +343,8 @@ int main()
     vtkNew<vtkVGRayCastMapper> mapper;
     mapper->SetInputData(noise);
     mapper->SetBlendModeToMaximumIntensity();
+    Expect(mapper->GetExactExtremum(), "the exact search is the default");
+    mapper->ExactExtremumOff(); // first the sampled search
     mapper->SetSampleDistance(0.37);
     vtkNew<vtkVolume> volume;
     volume->SetMapper(mapper);

@@ -238,6 +238,9 @@ else:
 
 # Each ray-cast property reaches the mapper, and a property that changes the picture does.
 before = mapper.GetLastSampleCount()
+expect(display.ExactExtremum[0] == 1 if hasattr(display.ExactExtremum, "__getitem__")
+       else display.ExactExtremum == 1, "ExactExtremum is on by default, as in the mapper")
+display.ExactExtremum = 0  # the sampled search: the sample distance matters
 display.VGBlendMode = "Maximum Intensity"
 display.SampleDistance = 1.5
 display.EarlyRayTerminationOpacity = 0.9

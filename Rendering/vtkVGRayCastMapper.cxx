@@ -732,8 +732,8 @@ void vtkVGRayCastMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       // Opaque geometry is drawn before volumes: its depth buffer stops the rays (intermixing).
       // It is read only when the renderer has drawn a prop before this volume or keeps the
       // depth of an earlier renderer (PreserveDepthBuffer); otherwise it holds the cleared far
-      // plane, which stops no ray (VTK's fixed-point mapper decides the same way). The read
-      // costs 0.85 ms per 512² frame on llvmpipe.
+      // plane, which stops no ray (VTK's fixed-point mapper decides the same way), and the
+      // read (a full-viewport glReadPixels) is skipped.
       const bool geometry = ren->GetNumberOfPropsRendered() > 0 || ren->GetPreserveDepthBuffer();
       in.DepthBuffer.resize(geometry ? static_cast<std::size_t>(size[0]) * size[1] : 0);
       const float* depthLimit = nullptr;

@@ -1014,8 +1014,7 @@ private:
         // an empty block, as with the jumps). The branch-free walk the extreme searches use
         // too (WalkBlocksWhile), not BlockWalker: the walker's construction per ray and
         // Restart per run (six divisions) and its branching Advance took the whole gain back
-        // (ch2 skin, one core, 2 voxels per step: 36 ms with this walk, 39.5 ms with
-        // BlockWalker, 39.8 ms with the jumps alone).
+        // (measured on ch2 skin; the figures are in the commit history).
         tExit = this->WalkBlocksWhile(steps, o, b, far, nearAndEmpty);
       }
       // First full step whose sample lies at or beyond tExit, and at least the next one.

@@ -15,6 +15,8 @@
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
+#include "vtkMath.h"
+#include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
 #include "vtkPlaneCollection.h"
 #include "vtkRenderer.h"
@@ -22,7 +24,9 @@
 #include "vtkTimerLog.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
+#include "vtkWeakPointer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -89,6 +93,9 @@ struct vtkVGSplatMapper::Internals
   int VoxelsDims[3] = { 0, 0, 0 };
   std::vector<float> Image;
   std::vector<unsigned char> Display;
+  vtkWeakPointer<vtkRenderer> BoundsRenderer; // whose camera GetBounds() pads for
+  vtkWeakPointer<vtkVolume> BoundsVolume;     // whose matrix places the box in the world
+  int BoundsSize[2] = { 0, 0 };               // the last frame's size, for a windowless renderer
 };
 
 //------------------------------------------------------------------------------
@@ -108,6 +115,10 @@ vtkVGSplatMapper::~vtkVGSplatMapper()
 bool vtkVGSplatMapper::SplatImage(
   vtkRenderer* ren, vtkVolume* vol, int width, int height, double aspect, float* rgba, float* depth)
 {
+  this->Internal->BoundsRenderer = ren;
+  this->Internal->BoundsVolume = vol;
+  this->Internal->BoundsSize[0] = width;
+  this->Internal->BoundsSize[1] = height;
   vtkImageData* input = nullptr;
   vtkDataArray* scalars = nullptr;
   const std::string inputError = vgmapper::CheckImageInput(this, ren, vol, input, scalars);
@@ -260,6 +271,104 @@ bool vtkVGSplatMapper::SplatImage(
   this->LastVisibleSplatCount = splatter.GetVisibleCount();
   this->LastFragmentCount = splatter.GetFragmentCount();
   return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkVGSplatMapper::SetBoundsRenderer(vtkRenderer* ren)
+{
+  this->Internal->BoundsRenderer = ren;
+}
+
+//------------------------------------------------------------------------------
+double* vtkVGSplatMapper::GetBounds()
+{
+  double* bounds = this->Superclass::GetBounds(); // the data's box, in data coordinates
+  if (bounds != this->Bounds)
+  {
+    std::copy(bounds, bounds + 6, this->Bounds);
+  }
+  auto* input = vtkImageData::SafeDownCast(this->GetDataSetInput());
+  if (!input || !(this->Bounds[0] <= this->Bounds[1]) || !(this->Bounds[2] <= this->Bounds[3]) ||
+    !(this->Bounds[4] <= this->Bounds[5]))
+  {
+    return this->Bounds; // empty: nothing to pad
+  }
+  // A voxel's kernel is cut at KernelRadius voxels: under any direction matrix its box is within
+  // R times the largest spacing of its centre, the boundary voxels' splats reach that far.
+  const double* spacing = input->GetSpacing();
+  const double largestSpacing =
+    std::max({ std::abs(spacing[0]), std::abs(spacing[1]), std::abs(spacing[2]) });
+  double pad = this->KernelRadius * largestSpacing;
+
+  // EWA's low-pass widens every footprint in screen space: its ellipse's half extent grows from
+  // (R/σ)√(σ²|J|²) to (R/σ)√(σ²|J|² + V) pixels, at most (R/σ)√V more. That width becomes a
+  // world distance with the camera of the last frame (or of SetBoundsRenderer), taken at the
+  // box corner farthest along the view direction, where a pixel is widest under perspective,
+  // and a data distance through the smallest scale of the last frame's vtkVolume matrix. One
+  // pixel more covers the perspective footprint's affine approximation (a second-order
+  // difference) and the rounding of the compositor's pixel bounds.
+  vtkRenderer* ren = this->Internal->BoundsRenderer;
+  vtkCamera* camera = ren ? ren->GetActiveCamera() : nullptr;
+  // The renderer's size in a window; the last frame's (RenderToImage's) without one.
+  const int* rendererSize = ren ? ren->GetSize() : nullptr;
+  const int* size = rendererSize && rendererSize[0] > 0 && rendererSize[1] > 0
+    ? rendererSize
+    : this->Internal->BoundsSize;
+  if (camera && size[0] > 0 && size[1] > 0)
+  {
+    vtkVolume* vol = this->Internal->BoundsVolume;
+    vtkMatrix4x4* matrix = vol ? vol->GetMatrix() : nullptr;
+    double smallestScale = 1.0;
+    if (matrix)
+    {
+      smallestScale = VTK_DOUBLE_MAX;
+      for (int c = 0; c < 3; ++c)
+      {
+        const double column[3] = { matrix->GetElement(0, c), matrix->GetElement(1, c),
+          matrix->GetElement(2, c) };
+        smallestScale = std::min(smallestScale, vtkMath::Norm(column));
+      }
+    }
+    const double lowPass = this->SplatMode == EWA ? this->LowPassVariance : 0.0;
+    const double pixels = this->KernelRadius / this->KernelSigma * std::sqrt(lowPass) + 1.0;
+    double worldPerPixel = 0;
+    if (camera->GetParallelProjection())
+    {
+      worldPerPixel = 2.0 * camera->GetParallelScale() / size[1];
+    }
+    else
+    {
+      const double* eye = camera->GetPosition();
+      const double* forward = camera->GetDirectionOfProjection();
+      double farthest = 0;
+      for (int corner = 0; corner < 8; ++corner)
+      {
+        double p[4] = { this->Bounds[(corner & 1) ? 1 : 0], this->Bounds[(corner & 2) ? 3 : 2],
+          this->Bounds[(corner & 4) ? 5 : 4], 1.0 };
+        if (matrix)
+        {
+          matrix->MultiplyPoint(p, p);
+        }
+        farthest = std::max(farthest,
+          (p[0] - eye[0]) * forward[0] + (p[1] - eye[1]) * forward[1] +
+            (p[2] - eye[2]) * forward[2]);
+      }
+      const double halfAngle = 0.5 * vtkMath::RadiansFromDegrees(camera->GetViewAngle());
+      const int across = camera->GetUseHorizontalViewAngle() ? size[0] : size[1];
+      worldPerPixel = 2.0 * (farthest + pad * smallestScale) * std::tan(halfAngle) / across;
+    }
+    const double dataPerPixel = worldPerPixel / smallestScale;
+    if (std::isfinite(dataPerPixel) && dataPerPixel > 0)
+    {
+      pad += pixels * dataPerPixel;
+    }
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    this->Bounds[2 * a] -= pad;
+    this->Bounds[2 * a + 1] += pad;
+  }
+  return this->Bounds;
 }
 
 //------------------------------------------------------------------------------

@@ -160,6 +160,29 @@ public:
 
   ///@{
   /**
+   * The box the splats can reach, not only the data's: the data's bounds grown by KernelRadius
+   * voxels (the boundary voxels' kernels) and, in EWA mode, by the low-pass's screen-space
+   * spread converted to world units with the camera of the last frame or of
+   * SetBoundsRenderer() and the vtkVolume of the last frame. Compositors that crop each
+   * piece's image to its prop bounds (IceT in ParaView's parallel view) would otherwise cut
+   * the footprints' outer pixels. Camera resets frame this box too.
+   */
+  double* GetBounds() VTK_SIZEHINT(6) override;
+  void GetBounds(double bounds[6]) override
+  {
+    this->Superclass::GetBounds(bounds);
+  }
+  ///@}
+
+  /**
+   * The renderer whose active camera GetBounds() uses for the low-pass spread. Render() and
+   * RenderToImage() set it; set it yourself when the bounds are asked for before the first
+   * frame (the VG Volume representation does). Held weakly.
+   */
+  void SetBoundsRenderer(vtkRenderer* ren);
+
+  ///@{
+  /**
    * Statistics of the last frame: wall time; splats drawn (composited into at least one pixel:
    * the "sample count"); splats skipped because every pixel they reached was already opaque;
    * splats that survived culling (drawn + skipped); footprint evaluations (splat × pixel).

@@ -2,6 +2,7 @@
 
 #include "vtkAlgorithmOutput.h"
 #include "vtkObjectFactory.h"
+#include "vtkPVRenderView.h"
 #include "vtkVGRayCastMapper.h"
 #include "vtkVolumeMapper.h"
 
@@ -58,6 +59,12 @@ void vtkVGVolumeRepresentation::UpdateMapperParameters()
   {
     splatter->SetKernelRadius(this->KernelRadius);
     splatter->SetSplatMode(this->SplatMode);
+    // IceT crops each rank's image to the props' bounds before this frame's render: the
+    // splatter's bounds need this view's camera from the first frame on.
+    if (auto* view = vtkPVRenderView::SafeDownCast(this->GetView()))
+    {
+      splatter->SetBoundsRenderer(view->GetRenderer());
+    }
   }
 }
 

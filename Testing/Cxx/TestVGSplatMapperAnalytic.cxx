@@ -5,7 +5,8 @@
 // vtkVGRayCastMapper's ADDITIVE within the kernel's measured lattice ripple; the voxel list must
 // be rebuilt on data / transfer-function / threshold changes and never on camera changes;
 // 1 and 2 threads must give bit-identical images; opaque-pixel skipping must save splats
-// without changing the composite by more than 1 - the termination opacity.
+// without changing the composite by more than 1 - the termination opacity; GetBounds() must
+// contain every pixel the splats draw (IceT crops each rank's image to the props' bounds).
 #include "vtkVGRayCastMapper.h"
 #include "vtkVGSplatMapper.h"
 
@@ -15,6 +16,7 @@
 #include "vtkColorTransferFunction.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
+#include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
@@ -352,6 +354,123 @@ void OpaqueSkippingSavesSplats()
         std::to_string(worst) + " of the full composite");
   }
 }
+
+// The pixel rectangle (pixel-centre coordinates, as the splatter's) that the 8 corners of a
+// world box project to, for an n x n image.
+void ProjectBox(vtkRenderer* ren, const double b[6], int n, double rect[4])
+{
+  vtkMatrix4x4* m = ren->GetActiveCamera()->GetCompositeProjectionTransformMatrix(1.0, -1, 1);
+  rect[0] = rect[2] = VTK_DOUBLE_MAX;
+  rect[1] = rect[3] = -VTK_DOUBLE_MAX;
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    double p[4] = { b[(corner & 1) ? 1 : 0], b[(corner & 2) ? 3 : 2], b[(corner & 4) ? 5 : 4], 1 };
+    m->MultiplyPoint(p, p);
+    const double x = (p[0] / p[3] + 1.0) * 0.5 * n - 0.5, y = (p[1] / p[3] + 1.0) * 0.5 * n - 0.5;
+    rect[0] = std::min(rect[0], x);
+    rect[1] = std::max(rect[1], x);
+    rect[2] = std::min(rect[2], y);
+    rect[3] = std::max(rect[3], y);
+  }
+}
+
+// Pixels that show (any premultiplied channel at half an 8-bit level or more) whose square lies
+// wholly outside the rectangle: what a compositor cropping to the prop's bounds would cut.
+int PixelsOutside(vtkImageData* out, int n, const double rect[4])
+{
+  vtkFloatArray* a = vtkFloatArray::SafeDownCast(out->GetPointData()->GetScalars());
+  int outside = 0;
+  for (int y = 0; y < n; ++y)
+  {
+    for (int x = 0; x < n; ++x)
+    {
+      bool shows = false;
+      for (int c = 0; c < 4; ++c)
+      {
+        shows = shows || a->GetTypedComponent(y * n + x, c) >= 0.5 / 255.0;
+      }
+      const bool inside =
+        x + 0.5 > rect[0] && x - 0.5 < rect[1] && y + 0.5 > rect[2] && y - 0.5 < rect[3];
+      outside += (shows && !inside) ? 1 : 0;
+    }
+  }
+  return outside;
+}
+
+void BoundsCoverEveryDrawnPixel()
+{
+  // IceT (ParaView's parallel view) crops each piece's image to the projection of the props'
+  // bounds. The boundary voxels' kernels, and in EWA mode the screen-space low-pass, reach
+  // beyond the data's box: GetBounds() must include them, near and far (where a voxel is a
+  // fraction of a pixel and the low-pass dominates), in every mode, projection and under a
+  // vtkVolume rotation and scale. The data's own box must miss pixels in some of these cases,
+  // or the check would pass without the padding.
+  const double spacing[3] = { 1.0, 1.5, 0.8 };
+  auto image = Zeros(6, 6, 6, spacing);
+  vtkFloatArray::SafeDownCast(image->GetPointData()->GetScalars())->FillValue(1.0f);
+  auto property = ConstantOpacity(0.6, 1.0);
+  int missedByDataBox = 0;
+  for (bool transformed : { false, true })
+  {
+    for (bool parallel : { true, false })
+    {
+      for (int mode : { 0, 1, 2 })
+      {
+        for (double span : { 20.0, 300.0 })
+        {
+          vtkNew<vtkVGSplatMapper> mapper;
+          mapper->SetInputData(image);
+          mapper->SetSplatMode(mode);
+          vtkNew<vtkVolume> volume;
+          volume->SetMapper(mapper);
+          volume->SetProperty(property);
+          if (transformed)
+          {
+            volume->RotateZ(30);
+            volume->RotateX(20);
+            volume->SetScale(0.5, 0.5, 0.5);
+          }
+          vtkNew<vtkRenderer> ren;
+          CameraAlongZ(ren, volume, parallel, span, 60.0);
+          const int n = 64;
+          vtkNew<vtkImageData> out;
+          mapper->RenderToImage(ren, volume, n, n, out);
+          double bounds[6], rect[4];
+          volume->GetBounds(bounds); // through the mapper's padded bounds
+          ProjectBox(ren, bounds, n, rect);
+          const int outside = PixelsOutside(out, n, rect);
+          // The data's box alone, placed by the volume's matrix.
+          double data[6],
+            dataWorld[6] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX,
+              VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+          image->GetBounds(data);
+          for (int corner = 0; corner < 8; ++corner)
+          {
+            double p[4] = { data[(corner & 1) ? 1 : 0], data[(corner & 2) ? 3 : 2],
+              data[(corner & 4) ? 5 : 4], 1 };
+            volume->GetMatrix()->MultiplyPoint(p, p);
+            for (int a = 0; a < 3; ++a)
+            {
+              dataWorld[2 * a] = std::min(dataWorld[2 * a], p[a]);
+              dataWorld[2 * a + 1] = std::max(dataWorld[2 * a + 1], p[a]);
+            }
+          }
+          double dataRect[4];
+          ProjectBox(ren, dataWorld, n, dataRect);
+          missedByDataBox += PixelsOutside(out, n, dataRect);
+          Expect(outside == 0 && mapper->GetLastSampleCount() > 0,
+            std::string("bounds cover the drawn pixels, ") + ModeName(mode) +
+              (parallel ? " ortho" : " persp") + (transformed ? " rotated+scaled" : "") + " span " +
+              std::to_string(span) + ": " + std::to_string(outside) +
+              " pixels outside the projected GetBounds()");
+        }
+      }
+    }
+  }
+  Expect(missedByDataBox > 0,
+    "the data's own box misses drawn pixels (" + std::to_string(missedByDataBox) +
+      "), so the check above tests the padding");
+}
 }
 
 int main()
@@ -361,6 +480,7 @@ int main()
   ThreadsAreBitIdentical();
   VoxelListFollowsDataAndTransferFunction();
   OpaqueSkippingSavesSplats();
+  BoundsCoverEveryDrawnPixel();
   if (failures)
   {
     std::cout << failures << " check(s) failed\n";

@@ -66,7 +66,8 @@ struct Scene
   }
   void Look(bool parallel)
   {
-    this->ren->ResetCamera(this->volume->GetBounds());
+    // Framed on the data's box (the volume's bounds include the kernels' reach).
+    this->ren->ResetCamera(this->mapper->GetInput()->GetBounds());
     this->ren->GetActiveCamera()->SetParallelProjection(parallel);
   }
   int Render()

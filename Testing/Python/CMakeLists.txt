@@ -39,11 +39,26 @@ if (VG_ENABLE_PLUGIN AND VG_PLUGIN_FILE)
       BASELINE "VGPluginVolume.png"
       ARGS "${VG_PLUGIN_FILE}" "${VG_HEAD_VOLUME}" "${VG_AAL_LABEL_MAP}")
     set_property(TEST VG.Python.PluginPipeline APPEND PROPERTY LABELS plugin)
-    # The pvbatch tests now and then abort under ctest -j2 (SIGABRT at window creation; never
-    # reproduced alone). They take one lock, so no two of them run at once. That is not the
-    # whole cause: a C++ cross-check test (VG.CrossCheck.average.ortho) aborted the same way once
-    # beside them; the abort is an X/GL failure at window creation under parallel load.
-    set_property(TEST VG.Python.PluginPipeline PROPERTY RESOURCE_LOCK vg_pvbatch)
+    # The pvbatch tests used to abort now and then under ctest -j2 ("bad X server connection"
+    # at window creation). The cause was the X server resetting when its last client left and
+    # dropping the connections being set up meanwhile; `./vg test` starts Xvfb with -noreset.
+    # Run the suite under an X server that does not reset.
+
+    # ParaView's parallel engine: 2 MPI ranks, IceT compositing (rank 0 holds the head, both
+    # ranks hold pieces of opaque geometry). Open MPI's mpirun (Debian's), as root too.
+    find_program(VG_MPIRUN NAMES mpirun)
+    if (VG_MPIRUN)
+      add_test(NAME VG.Python.PluginParallel
+        COMMAND "${VG_MPIRUN}" -np 2 --oversubscribe "${VG_PVBATCH}" --force-offscreen-rendering
+          "${CMAKE_CURRENT_SOURCE_DIR}/TestVGPluginParallel.py" "${VG_PLUGIN_FILE}"
+          "${VG_HEAD_VOLUME}")
+      set_tests_properties(VG.Python.PluginParallel PROPERTIES
+        LABELS "python;render;plugin;mpi"
+        ENVIRONMENT "PYTHONPATH=${VG_PYTHONPATH};OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
+        TIMEOUT 600)
+    else ()
+      message(WARNING "mpirun not found: VG.Python.PluginParallel is not added.")
+    endif ()
 
     # Examples/Python/: ParaView-style pipeline scripts (reader -> filter -> representation ->
     # screenshot), each run by pvbatch; the script checks its screenshot shows data. The plugin
@@ -59,7 +74,6 @@ if (VG_ENABLE_PLUGIN AND VG_PLUGIN_FILE)
       set_tests_properties(VG.Example.${script} PROPERTIES
         LABELS "python;render;plugin;example"
         ENVIRONMENT "VG_PLUGIN=${VG_PLUGIN_FILE}"
-        RESOURCE_LOCK vg_pvbatch
         TIMEOUT 600)
     endforeach ()
   else ()

@@ -87,6 +87,7 @@ void Splatter::Begin(const SplatFrameSettings& settings, const SplatKernel& kern
   const double least = LeastStep(
     std::max(LongestChord(settings.IndexToWorld, settings.Dims), spacingWorld), MaxSamplesPerRay);
   const double requested = settings.SheetSpacingVoxels * spacingWorld;
+  this->RequestedSheetSpacingWorld = requested;
   this->SheetSpacingWorld = requested >= least ? requested : least;
   this->Splats.resize(voxels.size());
   this->Order.clear();

@@ -184,6 +184,12 @@ public:
   {
     return this->SheetSpacingWorld;
   }
+  /// The spacing SheetSpacingVoxels asked for, in world units (the smallest index step's length
+  /// times it), before the bound.
+  double GetRequestedSheetSpacingWorld() const
+  {
+    return this->RequestedSheetSpacingWorld;
+  }
   /// Footprint evaluations (splat × pixel) of the last frame.
   std::int64_t GetFragmentCount() const
   {
@@ -220,6 +226,7 @@ private:
   double EyeMajor = 0;          // the eye's index coordinate along the major axis (perspective)
   double MaxDepthExtent = 0;    // largest R / DepthToIndex over visible splats (eye-depth units)
   double SheetSpacingWorld = 1; // image-aligned sheets' spacing, bounded (Begin)
+  double RequestedSheetSpacingWorld = 1; // what was asked for, before the bound (Begin)
   std::vector<Splat> Splats;
   std::vector<std::uint32_t> Order; // visible splats, front to back
   int TilesX = 0, TilesY = 0;

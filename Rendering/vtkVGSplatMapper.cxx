@@ -7,6 +7,7 @@
 
 #include "vgSplatKernel.h"
 #include "vgSplatter.h"
+#include "vgWorkBounds.h"
 
 #include "vtkAlgorithm.h"
 #include "vtkArrayDispatch.h"
@@ -96,6 +97,8 @@ struct vtkVGSplatMapper::Internals
   vtkWeakPointer<vtkRenderer> BoundsRenderer; // whose camera GetBounds() pads for
   vtkWeakPointer<vtkVolume> BoundsVolume;     // whose matrix places the box in the world
   int BoundsSize[2] = { 0, 0 };               // the last frame's size, for a windowless renderer
+  // The SheetSpacing last raised to the bound on sheets, and the world spacing used: warned once.
+  double RaisedSheetSpacing[2] = { -1, -1 };
 };
 
 //------------------------------------------------------------------------------
@@ -249,6 +252,22 @@ bool vtkVGSplatMapper::SplatImage(
 
   vg::Splatter& splatter = in.Splatter;
   splatter.Begin(settings, in.Kernel, in.Voxels);
+  // The bound on a frame's work (vgWorkBounds.h): image-aligned sheets more finely spaced than
+  // vg::MaxSamplesPerRay across the volume's longest chord are spread out; warned once per
+  // setting and resulting spacing, not on every frame.
+  if (settings.Mode == vg::SplatMode::ImageAlignedSheets &&
+    splatter.GetSheetSpacingWorld() > splatter.GetRequestedSheetSpacingWorld())
+  {
+    const double used = splatter.GetSheetSpacingWorld();
+    if (in.RaisedSheetSpacing[0] != this->SheetSpacing || in.RaisedSheetSpacing[1] != used)
+    {
+      vtkWarningMacro("SheetSpacing "
+        << this->SheetSpacing << " voxels would take more than " << vg::MaxSamplesPerRay
+        << " sheets across the volume's longest chord; using " << used << " world units instead.");
+      in.RaisedSheetSpacing[0] = this->SheetSpacing;
+      in.RaisedSheetSpacing[1] = used;
+    }
+  }
   // ParaView's VTK defaults to the Sequential SMP backend: ask for threads explicitly.
   vtkSMPTools::LocalScope(vtkSMPTools::Config{ this->NumberOfThreads, "STDThread", false },
     [&]()

@@ -239,6 +239,29 @@ int main()
       "anisotropic footprint " + std::to_string(wide) + " x " + std::to_string(tall) + " pixels");
   }
   {
+    // The bound on sheets (vgWorkBounds.h): a 2 x 2 x 2 volume 4000 units long in z has a chord
+    // of about 4000 smallest spacings, so SheetSpacing 0.05 would ask for 8e4 image-aligned
+    // sheets. They are spread to 2^16, with one warning (not one per frame), and it renders.
+    Scene s;
+    auto tall = Cube(2, 0.5);
+    tall->SetSpacing(1, 1, 4e3);
+    s.mapper->SetInputData(tall);
+    s.mapper->AddObserver(vtkCommand::WarningEvent, s.observer);
+    s.Look(false);
+    s.mapper->SetSplatModeToImageAlignedSheets();
+    s.mapper->SetSheetSpacing(0.05);
+    s.observer->Reset();
+    vtkNew<vtkImageData> first, second;
+    const int ok = s.mapper->RenderToImage(s.ren, s.volume, 16, 16, first);
+    const int warnings = s.observer->Warnings;
+    const bool named = s.observer->WarningContains("SheetSpacing 0.05");
+    const int ok2 = s.mapper->RenderToImage(s.ren, s.volume, 16, 16, second);
+    Expect(ok == 1 && ok2 == 1 && warnings == 1 && named && s.observer->Warnings == 1 &&
+        s.observer->Errors == 0 && vgtest::FiniteUnitPremultiplied(second),
+      "image-aligned sheets beyond the bound: spread, warned once (" + std::to_string(warnings) +
+        " then " + std::to_string(s.observer->Warnings - warnings) + ")");
+  }
+  {
     // Issue 23: non-finite settings slipped through vtkSetClampMacro. SheetSpacing NaN hung the
     // image-aligned sheets (16³ volume, 32² image); OpacityThreshold and LowPassVariance NaN gave
     // a blank image without an error. Each is now refused with an error naming it, the value

@@ -92,21 +92,30 @@ public:
     else
     {
       ++this->Warnings;
+      this->AllWarnings += text;
+      this->AllWarnings += "\n";
     }
   }
   void Reset()
   {
     this->Errors = this->Warnings = 0;
     this->AllErrors.clear();
+    this->AllWarnings.clear();
   }
   /// True when some error message contains `part`.
   bool ErrorContains(const std::string& part) const
   {
     return this->AllErrors.find(part) != std::string::npos;
   }
+  /// True when some warning contains `part`.
+  bool WarningContains(const std::string& part) const
+  {
+    return this->AllWarnings.find(part) != std::string::npos;
+  }
   int Errors = 0;
   int Warnings = 0;
   std::string AllErrors;
+  std::string AllWarnings;
 };
 
 /// Largest |value| over all components of a float image: 0 for a blank (transparent) frame.

@@ -130,7 +130,7 @@ void AddCheckPoints(vtkColorTransferFunction* f, std::vector<double>& points)
 } // namespace
 
 //------------------------------------------------------------------------------
-std::string vtkVGTransferTable::CheckProperty(vtkVolumeProperty* property)
+std::string vtkVGTransferTable::CheckProperty(vtkVolumeProperty* property, bool needsColor)
 {
   if (!property)
   {
@@ -150,7 +150,8 @@ std::string vtkVGTransferTable::CheckProperty(vtkVolumeProperty* property)
   vtkColorTransferFunction* rgb = gray ? nullptr : property->GetRGBTransferFunction(0);
   vtkPiecewiseFunction* grayFunction = gray ? property->GetGrayTransferFunction(0) : nullptr;
   const bool noOpacity = IsPlaceholder(opacity, 1.0, 1.0);
-  const bool noColor = gray ? IsPlaceholder(grayFunction, 0.0, 1.0) : IsPlaceholder(rgb);
+  const bool noColor =
+    needsColor && (gray ? IsPlaceholder(grayFunction, 0.0, 1.0) : IsPlaceholder(rgb));
   std::ostringstream error;
   if (noOpacity || noColor)
   {
@@ -163,7 +164,8 @@ std::string vtkVGTransferTable::CheckProperty(vtkVolumeProperty* property)
   {
     return "The scalar opacity function has no points.";
   }
-  if ((rgb && rgb->GetSize() == 0) || (grayFunction && grayFunction->GetSize() == 0))
+  if (needsColor &&
+    ((rgb && rgb->GetSize() == 0) || (grayFunction && grayFunction->GetSize() == 0)))
   {
     return "The colour transfer function has no points.";
   }
@@ -177,7 +179,7 @@ std::string vtkVGTransferTable::CheckProperty(vtkVolumeProperty* property)
   // every mapper (the reference too) agree, instead of each rendering it in its own way.
   std::string node = NonFiniteNode(opacity);
   const char* function = "scalar opacity";
-  if (node.empty())
+  if (node.empty() && needsColor)
   {
     node = gray ? NonFiniteNode(grayFunction) : NonFiniteNode(rgb);
     function = "colour";

@@ -132,9 +132,11 @@ public:
    * none was set it returns a placeholder: opacity 1, or a black-to-white ramp, over
    * [0, 1024]) counts as missing. A node with a non-finite position, value, midpoint or
    * sharpness in the colour, scalar-opacity or (applied) gradient-opacity function is refused
-   * (docs/input-policy.md): every mapper and the classifier check through here.
+   * (docs/input-policy.md): every mapper and the classifier check through here. With
+   * `needsColor` false (dependent RGBA input, whose colour is the data's) the colour function is
+   * not checked: it is not used.
    */
-  static std::string CheckProperty(vtkVolumeProperty* property);
+  static std::string CheckProperty(vtkVolumeProperty* property, bool needsColor = true);
 
   /**
    * True when component 0's gradient opacity applies: a gradient opacity function was set

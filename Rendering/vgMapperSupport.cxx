@@ -102,6 +102,29 @@ std::string CheckImageInput(vtkVolumeMapper* mapper, vtkRenderer* ren, vtkVolume
   return std::string();
 }
 
+std::string CheckThickness(vtkImageData* image)
+{
+  int dims[3];
+  image->GetDimensions(dims);
+  if (dims[0] >= 2 && dims[1] >= 2 && dims[2] >= 2)
+  {
+    return std::string();
+  }
+  std::ostringstream error;
+  error << "The volume is flat (dimensions " << dims[0] << " x " << dims[1] << " x " << dims[2]
+        << "): with one point along an axis its box has no thickness, every ray crosses it in "
+           "zero length and nothing would be drawn. Give it at least 2 points per axis, or show "
+           "a slice with vtkImageSlice (vtkVGSplatMapper draws such volumes, one kernel per "
+           "voxel).";
+  return error.str();
+}
+
+double SmallestSpacing(const glm::dmat4& indexToWorld)
+{
+  return std::min({ glm::length(glm::dvec3(indexToWorld[0])),
+    glm::length(glm::dvec3(indexToWorld[1])), glm::length(glm::dvec3(indexToWorld[2])) });
+}
+
 std::string IndexToWorld(vtkVolume* volume, vtkImageData* image, glm::dmat4& indexToWorld)
 {
   vtkNew<vtkMatrix4x4> m;

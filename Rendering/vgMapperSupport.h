@@ -45,10 +45,27 @@ std::string CheckImageInput(vtkVolumeMapper* mapper, vtkRenderer* ren, vtkVolume
   vtkImageData*& image, vtkDataArray*& scalars);
 
 /**
+ * The ray caster's and the reference's extra rule: a volume needs two points along every axis.
+ * With one (a single slice, a line of voxels, a point) its box is flat, every ray crosses it in
+ * zero length and the integral is zero everywhere: an image that would be blank for a reason
+ * the user cannot see, so it is refused instead. Returns an empty string, or the error sentence.
+ * (The splatter draws such volumes: each voxel's kernel has its own extent.)
+ */
+std::string CheckThickness(vtkImageData* image);
+
+/**
  * Index → world: the vtkVolume's matrix after the image's origin, direction and spacing. Returns
  * an empty string, or the error sentence when the transform is singular.
  */
 std::string IndexToWorld(vtkVolume* volume, vtkImageData* image, glm::dmat4& indexToWorld);
+
+/**
+ * The world length of the shortest index step under indexToWorld (the smallest voxel edge, the
+ * vtkVolume's scale, the direction matrix included): the one rule behind the ray caster's default
+ * sample distance (half of it) and the reference's first step (InitialStepVoxels times it). Every
+ * axis counts: flat volumes are refused before this is asked (CheckThickness).
+ */
+double SmallestSpacing(const glm::dmat4& indexToWorld);
 
 /// The output of RenderToImage: width x height x 1, float RGBA (all zero) as scalars and the
 /// "Depth" array (all 1). The two arrays are returned for filling.

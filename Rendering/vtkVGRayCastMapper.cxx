@@ -327,7 +327,11 @@ bool vtkVGRayCastMapper::CastRays(vtkRenderer* ren, vtkVolume* vol, int width, i
 {
   vtkImageData* input = nullptr;
   vtkDataArray* scalars = nullptr;
-  const std::string inputError = vgmapper::CheckImageInput(this, ren, vol, input, scalars);
+  std::string inputError = vgmapper::CheckImageInput(this, ren, vol, input, scalars);
+  if (inputError.empty())
+  {
+    inputError = vgmapper::CheckThickness(input);
+  }
   if (!inputError.empty())
   {
     vtkErrorMacro(<< inputError);
@@ -457,15 +461,7 @@ bool vtkVGRayCastMapper::CastRays(vtkRenderer* ren, vtkVolume* vol, int width, i
   double ds = this->SampleDistance;
   if (ds <= 0)
   {
-    double smallest = VTK_DOUBLE_MAX;
-    for (int a = 0; a < 3; ++a)
-    {
-      if (dims[a] > 1)
-      {
-        smallest = std::min(smallest, glm::length(glm::dvec3(indexToWorldG[a])));
-      }
-    }
-    ds = smallest < VTK_DOUBLE_MAX ? 0.5 * smallest : 1.0;
+    ds = 0.5 * vgmapper::SmallestSpacing(indexToWorldG);
   }
   // The bound on a frame's work: no ray takes more than vg::MaxSamplesPerRay samples, so a
   // tiny sample distance is raised to what the volume's longest chord allows (warned once per
@@ -487,6 +483,7 @@ bool vtkVGRayCastMapper::CastRays(vtkRenderer* ren, vtkVolume* vol, int width, i
   vg::RayCastSettings& settings = frame.Settings;
   settings.Mode = vgmapper::ToBlendMode(this->BlendMode);
   settings.SampleDistance = ds;
+  this->LastSampleDistance = ds;
   settings.UnitDistance = unitDistance;
   settings.ExactOpacity = this->OpacityModel == EXACT;
   settings.Linear = property->GetInterpolationType() == VTK_LINEAR_INTERPOLATION;
@@ -553,15 +550,9 @@ bool vtkVGRayCastMapper::CastRays(vtkRenderer* ren, vtkVolume* vol, int width, i
     settings.Mode == vg::BlendMode::Composite || settings.Mode == vg::BlendMode::Isosurface;
   if (settings.Mode == vg::BlendMode::Isosurface)
   {
-    settings.IsoValues = vgmapper::IsoValues(property);
-    settings.IsoValues.erase(
-      std::unique(settings.IsoValues.begin(), settings.IsoValues.end()), settings.IsoValues.end());
+    settings.IsoValues = vgmapper::IsoValues(property); // finite, sorted, without repeats
   }
-  double smallestSpacing = VTK_DOUBLE_MAX;
-  for (int a = 0; a < 3; ++a)
-  {
-    smallestSpacing = std::min(smallestSpacing, glm::length(glm::dvec3(indexToWorldG[a])));
-  }
+  const double smallestSpacing = vgmapper::SmallestSpacing(indexToWorldG);
   const double span = std::max(range[1] - range[0], 0.0);
   settings.Shading.IndexGradientToWorld = glm::transpose(frame.Geometry.WorldToIndexLinear);
   if (composite && property->GetShade(0))
@@ -669,17 +660,15 @@ bool vtkVGRayCastMapper::UpdateAlphaTable(
   vtkVolumeProperty* property, vtkDataArray* scalars, const double range[2])
 {
   Internals& in = *this->Internal;
+  // The one property check, without the colour function (the colour is the data's): a missing
+  // or empty opacity function, a non-finite node, a unit distance not positive and finite.
+  const std::string propertyError = vtkVGTransferTable::CheckProperty(property, false);
+  if (!propertyError.empty())
+  {
+    vtkErrorMacro(<< propertyError);
+    return false;
+  }
   vtkPiecewiseFunction* opacity = property->GetScalarOpacity(0);
-  if (opacity->GetSize() == 0)
-  {
-    vtkErrorMacro("The scalar opacity function has no points.");
-    return false;
-  }
-  if (!(property->GetScalarOpacityUnitDistance(0) > 0))
-  {
-    vtkErrorMacro("ScalarOpacityUnitDistance must be positive.");
-    return false;
-  }
   double lo = range[0], hi = range[1];
   if (!(lo <= hi))
   {
@@ -774,6 +763,7 @@ void vtkVGRayCastMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "LastRenderTimeInSeconds: " << this->LastRenderTimeInSeconds << "\n";
   os << indent << "LastSampleCount: " << this->LastSampleCount << "\n";
+  os << indent << "LastSampleDistance: " << this->LastSampleDistance << "\n";
   os << indent << "LastDisplayRectangle: " << this->LastDisplayRectangle[0] << " "
      << this->LastDisplayRectangle[1] << " " << this->LastDisplayRectangle[2] << " "
      << this->LastDisplayRectangle[3] << "\n";

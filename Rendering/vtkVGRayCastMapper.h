@@ -49,7 +49,8 @@
  *
  * Non-finite samples (NaN or ±Inf voxels, or samples interpolated from them) are empty: they
  * add nothing to the ray. Everything not supported (other multi-component layouts, SLICE blend)
- * is refused with an error and a blank image.
+ * is refused with an error and a blank image, and so is a flat volume (one point along an axis:
+ * its box has no thickness, every ray would cross it in zero length).
  *
  * Cropping (vtkVolumeMapper's regions: the sub-volume exactly per ray, any other region
  * combination per sample) and clipping planes (the half-space normal·(x - origin) >= 0 is kept,
@@ -237,9 +238,14 @@ public:
   void ReleaseGraphicsResources(vtkWindow*) override;
 
   ///@{
-  /** Statistics of the last frame: wall time of the ray casting, and samples taken. */
+  /**
+   * Statistics of the last frame: wall time of the ray casting, samples taken, and the
+   * world-space sample distance used (SampleDistance, or its default of half the smallest
+   * voxel edge in world units, raised where the bound on samples per ray requires).
+   */
   vtkGetMacro(LastRenderTimeInSeconds, double);
   vtkGetMacro(LastSampleCount, vtkIdType);
+  vtkGetMacro(LastSampleDistance, double);
   ///@}
 
   /**
@@ -267,6 +273,7 @@ protected:
   bool ClassifyBeforeInterpolation = false;
   double LastRenderTimeInSeconds = 0.0;
   vtkIdType LastSampleCount = 0;
+  double LastSampleDistance = 0.0;
   int LastDisplayRectangle[4] = { 0, 0, -1, -1 };
 
   vtkVGImageDisplay* DisplayPass = nullptr; // draws the window image pixel for pixel

@@ -157,7 +157,11 @@ bool vtkVGReferenceMapper::Cast(
 {
   vtkImageData* input = nullptr;
   vtkDataArray* scalars = nullptr;
-  const std::string inputError = vgmapper::CheckImageInput(this, ren, vol, input, scalars);
+  std::string inputError = vgmapper::CheckImageInput(this, ren, vol, input, scalars);
+  if (inputError.empty())
+  {
+    inputError = vgmapper::CheckThickness(input);
+  }
   if (!inputError.empty())
   {
     vtkErrorMacro(<< inputError);
@@ -202,20 +206,12 @@ bool vtkVGReferenceMapper::Cast(
   }
   frame.Geometry.WorldToIndex = glm::inverse(indexToWorldG);
   frame.Geometry.WorldToIndexLinear = glm::dmat3(frame.Geometry.WorldToIndex);
-  double smallestSpacing = VTK_DOUBLE_MAX;
   for (int a = 0; a < 3; ++a)
   {
     frame.Dims[a] = dims[a];
     frame.Geometry.BoxMax[a] = dims[a] - 1;
-    if (dims[a] > 1)
-    {
-      smallestSpacing = std::min(smallestSpacing, glm::length(glm::dvec3(indexToWorldG[a])));
-    }
   }
-  if (smallestSpacing == VTK_DOUBLE_MAX)
-  {
-    smallestSpacing = glm::length(glm::dvec3(indexToWorldG[0]));
-  }
+  const double smallestSpacing = vgmapper::SmallestSpacing(indexToWorldG);
   // vtkPlane: the half-space normal·(x - origin) >= 0 is kept, as for VTK's mappers.
   frame.Geometry.ClipPlanes = vgmapper::ClipPlanes(this->ClippingPlanes);
 

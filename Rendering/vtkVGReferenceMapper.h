@@ -19,7 +19,8 @@
  * (two-sided Blinn–Phong, white ambient, the renderer's lights as directional lights, central-
  * difference gradients) and gradient opacity, and clipping planes. Cropping, RGBA input and
  * pre-classification are not modelled (refused with an error, or ignored for
- * ClassifyBeforeInterpolation-style technique knobs it does not have).
+ * ClassifyBeforeInterpolation-style technique knobs it does not have). A flat volume (one point
+ * along an axis) is refused, as by the ray caster.
  *
  * RenderToImage() writes the same outputs as vtkVGRayCastMapper: 4-component float
  * premultiplied RGBA and a "Depth" array (window depth of the first contribution, 1 for none).

@@ -332,14 +332,52 @@ int main()
       "NaN/Inf voxels: no error, finite pixels, the rest of the volume still renders");
   }
   {
-    // A 1-voxel volume is a point: rays hit it with zero length, so the image is blank, with
-    // no error.
+    // The default sample distance (SampleDistance 0) is half the smallest voxel edge in world
+    // units, every axis counting, the vtkVolume's scale and the direction matrix included: one
+    // rule (vgmapper::SmallestSpacing), which the reference's first step uses too.
     Scene scene;
-    scene.Mapper->SetInputData(vgtest::FloatCube(1, 0.5));
+    auto box = vgtest::FloatCube(6, 0.5);
+    box->SetSpacing(2.0, 0.5, 3.0);
+    const double rotation[9] = { 0, -1, 0, 1, 0, 0, 0, 0, 1 };
+    box->SetDirectionMatrix(rotation);
+    scene.Mapper->SetInputData(box);
+    scene.Mapper->SetSampleDistance(0);
     vtkNew<vtkImageData> out;
-    const int result = scene.Render(out);
-    Expect(result == 1 && scene.Observer->Errors == 0 && vgtest::MaxAbs(out) == 0,
-      "1-voxel volume: blank image, no error");
+    const int plain = scene.Render(out);
+    const double unscaled = scene.Mapper->GetLastSampleDistance();
+    scene.Volume->SetScale(3.0, 4.0, 0.2);
+    const int scaled = scene.Render(out);
+    // Index axes after the rotation and scale: x-steps 2 -> world y (x4: 8), y-steps 0.5 ->
+    // world x (x3: 1.5), z-steps 3 (x0.2: 0.6); half the smallest is 0.3.
+    Expect(plain == 1 && scaled == 1 && std::abs(unscaled - 0.25) < 1e-12 &&
+        std::abs(scene.Mapper->GetLastSampleDistance() - 0.3) < 1e-12,
+      "default sample distance: half the smallest world voxel edge (" + std::to_string(unscaled) +
+        ", scaled " + std::to_string(scene.Mapper->GetLastSampleDistance()) + ")");
+  }
+  {
+    // A volume with one point along an axis (a point, a line, a single slice) has a flat box:
+    // every ray would cross it in zero length and draw nothing. Refused with a message naming
+    // the dimensions, in every blend mode (the fuzzing found these silently blank).
+    const int shapes[][3] = { { 1, 1, 1 }, { 16, 16, 1 }, { 16, 1, 16 }, { 1, 16, 16 },
+      { 5, 1, 1 } };
+    for (const auto& shape : shapes)
+    {
+      for (int blend : { vtkVolumeMapper::COMPOSITE_BLEND, vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND,
+             vtkVolumeMapper::ADDITIVE_BLEND })
+      {
+        Scene scene;
+        auto flat = vtkSmartPointer<vtkImageData>::New();
+        flat->SetDimensions(shape[0], shape[1], shape[2]);
+        flat->AllocateScalars(VTK_FLOAT, 1);
+        vtkFloatArray::SafeDownCast(flat->GetPointData()->GetScalars())->FillValue(1.0f);
+        scene.Mapper->SetInputData(flat);
+        scene.Mapper->SetBlendMode(blend);
+        const std::string dims = std::to_string(shape[0]) + " x " + std::to_string(shape[1]) +
+          " x " + std::to_string(shape[2]);
+        ExpectRefused(scene, "is flat (dimensions " + dims + ")",
+          "flat volume " + dims + ", blend " + std::to_string(blend));
+      }
+    }
   }
   {
     // A constant volume (zero scalar range) uses one table entry for every sample.
@@ -364,7 +402,7 @@ int main()
   }
   {
     // The exact maximum / minimum search on the same hard inputs: NaN/Inf voxels (cells with a
-    // non-finite corner are empty), a 1-voxel volume (zero-length rays: blank), a constant
+    // non-finite corner are empty), a constant
     // volume and a camera inside it (both: the sampled search's image, white at opacity 0.5).
     // Guards against a cell walk that reads past the array, loops, or lets a non-finite value
     // through.
@@ -414,8 +452,6 @@ int main()
       bool finite = false, sampledFinite = false;
       bool ok = run(cube, false, true, exact, finite);
       Expect(ok && finite && largest(exact) > 0, name + ": NaN/Inf voxels, finite pixels");
-      ok = run(vgtest::FloatCube(1, 0.5), false, true, exact, finite);
-      Expect(ok && largest(exact) == 0, name + ": 1-voxel volume, blank image, no error");
       for (bool inside : { false, true })
       {
         auto constant = vgtest::FloatCube(inside ? 9 : 5, 1.0);

@@ -4,7 +4,8 @@
 // classifier's rounding to 8 bits (0.5/255 in colour and opacity), so the images agree to a
 // few levels. A wrong channel order, a colour not taken from components 0–2, an opacity not
 // taken through the opacity function from component 3, or a missing step correction each
-// moves most pixels by far more. Also: RGBA input in a mode other than COMPOSITE is refused.
+// moves most pixels by far more. Also: RGBA input in a mode other than COMPOSITE is refused, and
+// its property is checked as every other path's (NaN nodes, unit distance, missing opacity).
 #include "vtkVGClassifier.h"
 #include "vtkVGMarschnerLobbSource.h"
 #include "vtkVGRayCastMapper.h"
@@ -24,6 +25,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
+#include <limits>
 #include <string>
 
 int main()
@@ -97,6 +99,51 @@ int main()
   expect(rgbaMapper->RenderToImage(renderer, rgbaVolume, 16, 16, refused) == 0 &&
       observer->ErrorContains("COMPOSITE mode only"),
     "RGBA input in MIP mode is refused");
+
+  // The RGBA path checks its property as every other path does (it skipped the check, so a
+  // NaN opacity node reached the table and an infinite unit distance got through): a NaN node,
+  // an infinite or zero unit distance, and a never-set opacity function are refused with a
+  // message and a blank image; the colour function, which RGBA input does not use, may be unset.
+  rgbaMapper->SetBlendModeToComposite();
+  auto refusedWith = [&](vtkVolumeProperty* property, const std::string& part)
+  {
+    rgbaVolume->SetProperty(property);
+    observer->Reset();
+    vtkNew<vtkImageData> out;
+    const int ok = rgbaMapper->RenderToImage(renderer, rgbaVolume, 16, 16, out);
+    return ok == 0 && observer->ErrorContains(part) && vgtest::MaxAbs(out) == 0;
+  };
+  {
+    vtkNew<vtkPiecewiseFunction> nanNode;
+    nanNode->AddPoint(0, 0.0);
+    nanNode->AddPoint(128, std::nan(""));
+    nanNode->AddPoint(255, 1.0);
+    vtkNew<vtkVolumeProperty> property;
+    property->DeepCopy(rgbaProperty);
+    property->SetScalarOpacity(nanNode);
+    expect(refusedWith(property, "non-finite node"), "RGBA input, a NaN opacity node: refused");
+  }
+  for (double unit : { std::numeric_limits<double>::infinity(), 0.0 })
+  {
+    vtkNew<vtkVolumeProperty> property;
+    property->DeepCopy(rgbaProperty);
+    property->SetScalarOpacityUnitDistance(unit);
+    expect(refusedWith(property, "ScalarOpacityUnitDistance must be positive"),
+      "RGBA input, unit distance " + std::to_string(unit) + ": refused");
+  }
+  {
+    vtkNew<vtkVolumeProperty> property;
+    property->SetScalarOpacityUnitDistance(1.0);
+    property->IndependentComponentsOff();
+    expect(refusedWith(property, "no scalar opacity transfer function"),
+      "RGBA input, no opacity function set: refused");
+  }
+  rgbaVolume->SetProperty(rgbaProperty);
+  observer->Reset();
+  vtkNew<vtkImageData> again;
+  expect(rgbaMapper->RenderToImage(renderer, rgbaVolume, 16, 16, again) == 1 &&
+      observer->Errors == 0 && vgtest::MaxAbs(again) > 0,
+    "RGBA input without a colour function renders (the colour is the data's)");
 
   std::cout << (failures ? "FAILED" : "passed") << "\n";
   return failures ? EXIT_FAILURE : EXIT_SUCCESS;

@@ -330,6 +330,23 @@ void HostileInput()
     Expect(ok == 0 && messages->ErrorContains("non-finite node") && vgtest::MaxAbs(out) == 0,
       "reference, MIP with a NaN opacity node: refused, blank image");
   }
+  for (const int shape : { 0, 1, 2 })
+  {
+    // One point along an axis: the box is flat, refused as by the ray caster.
+    volume->SetProperty(vgtest::WhiteRampProperty(0, 0.0, 1, 0.5, 1.0, true));
+    auto flat = vtkSmartPointer<vtkImageData>::New();
+    flat->SetDimensions(shape == 0 ? 1 : 16, shape == 1 ? 1 : 16, shape == 2 ? 1 : 16);
+    flat->AllocateScalars(VTK_FLOAT, 1);
+    vtkFloatArray::SafeDownCast(flat->GetPointData()->GetScalars())->FillValue(1.0f);
+    mapper->SetInputData(flat);
+    mapper->SetBlendModeToComposite();
+    vtkNew<vtkImageData> out;
+    messages->Reset();
+    const int ok = mapper->RenderToImage(ren, volume, 8, 8, out);
+    Expect(ok == 0 && messages->ErrorContains("is flat") && vgtest::MaxAbs(out) == 0,
+      "reference, a volume one point thick along axis " + std::to_string(shape) +
+        ": refused, blank image");
+  }
   for (const int blend :
     { vtkVolumeMapper::COMPOSITE_BLEND, vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND,
       vtkVolumeMapper::AVERAGE_INTENSITY_BLEND, vtkVolumeMapper::ADDITIVE_BLEND })

@@ -72,7 +72,9 @@ def make_volume(rng, case, visible):
     from vtkmodules.vtkCommonDataModel import vtkImageData
     types = ["uint8", "int8", "int16", "uint16", "int32", "uint32", "int64", "float32", "float64"]
     dtype = rng.choice(types) if not visible else rng.choice(["uint8", "int16", "float32"])
-    lo_dim = 2 if visible else 1
+    # Visible cases too may be flat (one point along an axis): the ray caster and the
+    # reference must refuse them with a message, the splatter draws them.
+    lo_dim = 1 if not visible or rng.randrange(6) == 0 else 2
     dims = [rng.randint(lo_dim, 16) for _ in range(3)]
     n = dims[0] * dims[1] * dims[2]
     style = rng.randrange(4)

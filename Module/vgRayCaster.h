@@ -728,8 +728,8 @@ private:
    * CompositeFrontToBack compute (same positions, weights, table lookups and operation order,
    * so the same pixels bit for bit) but keeps the pixel, the ray and the sampler in locals and
    * writes only its own local arrays, so the compiler need not reload them after every store
-   * (Classify writes the ray's cell cache, which it cannot prove distinct from them). About
-   * 10 % less time per sample than Classify in measurements on ch2. With Gradient (shading or
+   * (Classify writes the ray's cell cache, which it cannot prove distinct from them; the gain
+   * is in docs/ray-caster.md). With Gradient (shading or
    * gradient opacity on), Classify's ApplyGradientTerms is applied to each sample with opacity
    * as it is composited, so no shading is spent past the termination (CompositeDirectAny picks
    * the variant).
@@ -744,8 +744,8 @@ private:
    * step a block holds only 2–4 samples. The byte is the flags of the cell's brick
    * (BlockGrid::GetBrickFlags), which also tell a transparent brick inside a non-empty block:
    * such a sample is not reconstructed or classified, and composited as nothing (adding
-   * (1 - a)·0 leaves the pixel as it was, so skipping it changes no bit). On ch2 at 2 voxels
-   * per step, 36 % (skin) and 54 % (bone) of the samples are skipped this way.
+   * (1 - a)·0 leaves the pixel as it was, so skipping it changes no bit). How many samples
+   * this spares on ch2 is in docs/ray-caster.md.
    *
    * Returns Terminated when the pixel reached the termination threshold, else the step where it
    * stopped (k1 when it did not).
@@ -780,8 +780,7 @@ private:
     // loads and arithmetic before the next; only the compositing is sequential. The ray still
     // stops at the first sample that reaches the threshold; at most size - 1 samples beyond
     // it are reconstructed and classified (and counted). Once the pixel has any opacity the
-    // batches shrink to CompositeBatchOpaque: termination is then near, and on ch2 a third of
-    // the samples of full batches were computed past it.
+    // batches shrink to CompositeBatchOpaque: termination is then near (docs/ray-caster.md).
     constexpr int Batch = CompositeBatch;
     double ts[Batch], values[Batch];
     RGBA rgba[Batch];
@@ -940,9 +939,9 @@ private:
    * d - 1 of it (all empty). Near the data (d = 1 or 2, where those cubes are one block or 3³)
    * it walks the block grid instead, by a DDA, while the blocks are empty and at distance 1 or
    * 2, and skips every sample before the ray enters the first other block: one DDA step per
-   * block instead of the chain from sample index to block and back per jump (measured on ch2
-   * at 2 voxels per step: 3.3 of a ray's 3.4 jumps came before its first non-empty block; the
-   * walk takes 8-9 % off skin, 5 % off bone, one core). Only samples that contribute nothing are
+   * block instead of the chain from sample index to block and back per jump, since most jumps
+   * of a ray come before its first non-empty block (docs/ray-caster.md). Only samples that
+   * contribute nothing are
    * skipped (a skipped sample's position or cell is in an empty block, and the blocks overlap by
    * the interpolation support), so the pixels are those of the plain path bit for bit. Returns true
    * when the pixel reached the termination threshold.
@@ -1013,8 +1012,8 @@ private:
         // from where the ray enters the first that is not (every sample passed over lies in
         // an empty block, as with the jumps). The branch-free walk the extreme searches use
         // too (WalkBlocksWhile), not BlockWalker: the walker's construction per ray and
-        // Restart per run (six divisions) and its branching Advance took the whole gain back
-        // (measured on ch2 skin; the figures are in the commit history).
+        // Restart per run (six divisions) and its branching Advance cost more than the walk
+        // saves here (docs/ray-caster.md).
         tExit = this->WalkBlocksWhile(steps, o, b, far, nearAndEmpty);
       }
       // First full step whose sample lies at or beyond tExit, and at least the next one.
@@ -1417,11 +1416,10 @@ private:
    * in the others. Blocks, bricks and cells must also reach the seeds' bar (RayScratch::Seed):
    * values of the reconstruction at points of this ray, so nothing below the bar can be its
    * extreme, and, as neighbouring pixels' maxima are close, most blocks and cells are then
-   * passed over from the first one (ch2 at 512²: 7.4 million cells examined per frame without
-   * seeds and gradient margin, 4.1 million with). Inside a block, a cell whose brick's coarse
-   * range (one byte, against a threshold code taken once per block) cannot beat the running
-   * extreme or reach the bar is stepped over without loading its corners (1.9 million cells
-   * then loaded). Cells with a non-finite corner are empty, as the
+   * passed over from the first one. Inside a block, a cell whose brick's coarse range (one
+   * byte, against a threshold code taken once per block) cannot beat the running extreme or
+   * reach the bar is stepped over without loading its corners (cells examined and loaded per
+   * frame: docs/ray-caster.md). Cells with a non-finite corner are empty, as the
    * samples in them are for Extremum. Each cell loaded counts as a sample.
    */
   template <bool Maximum>
@@ -2170,10 +2168,12 @@ private:
   /// Maximum / minimum intensity, trilinear and uncropped: ExactExtremum, or SampledExtremum
   /// with blocks, each of which reads the seeds (RayScratch::Seed).
   bool SeededExtremum;
-  /// Samples per batch of CompositeDirect (8 measured 2-16 % faster than 1 on ch2).
+  /// Samples per batch of CompositeDirect: a batch's reconstructions and classifications are
+  /// independent, so the processor overlaps them; at most a batch minus one sample is computed
+  /// past the termination (and not composited).
   static constexpr int CompositeBatch = 8;
-  /// Samples per batch once the pixel has any opacity (measured on ch2 skin at 2 voxels per
-  /// step, one thread: 8 % fewer samples, 2–6 % faster than staying at 8).
+  /// Samples per batch once the pixel has any opacity: termination is then near, and a shorter
+  /// batch computes fewer samples past it (docs/ray-caster.md has both choices' measurements).
   static constexpr int CompositeBatchOpaque = 4;
   /// log2(BlockGrid::BlockSize), for block indices of non-negative cell indices.
   static constexpr int BlockShift = 3;

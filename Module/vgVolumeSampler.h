@@ -190,8 +190,7 @@ public:
     {
       // Interpolate's first lerps take c[2k + 1] - c[2k], the exact difference of two integers;
       // here it is taken in 64-bit integers and converted once (exact as well), so the value
-      // is Interpolate's bit for bit with 4 floating-point subtractions fewer (2-3 % off a ch2
-      // frame, one thread).
+      // is Interpolate's bit for bit with 4 floating-point subtractions fewer.
       double c[4], d[4];
       for (int k = 0; k < 4; ++k)
       {
@@ -393,7 +392,7 @@ private:
     // is the interpolation of their corners' differences: one interpolation instead of two
     // (the same value up to the rounding of 7 lerps). The three axes are written out
     // (AxisDifferences<A>, a compile-time axis) so that their independent chains of loads and
-    // lerps interleave: 4 % off a shaded ch2 frame against the loop over the axes.
+    // lerps interleave, which a loop over the axes would keep apart.
     g[0] = 0.5 * Interpolate(this->AxisDifferences<0>(v, own).data(), w);
     g[1] = 0.5 * Interpolate(this->AxisDifferences<1>(v, own).data(), w);
     g[2] = 0.5 * Interpolate(this->AxisDifferences<2>(v, own).data(), w);

@@ -10,8 +10,7 @@
  * this class only changes which mapper renders and how it is configured.
  *
  * The mapper is chosen in one place, ActiveMapper(), from Technique: RAY_CAST
- * (vtkVGRayCastMapper) or SPLAT (vtkVGSplatMapper, when the VolumeGraphics module has it; a build
- * without it renders SPLAT with the ray caster and warns once). The settings below are kept
+ * (vtkVGRayCastMapper) or SPLAT (vtkVGSplatMapper). The settings below are kept
  * here, not in a mapper, and given to the active mapper before every render, so switching the
  * technique loses none of them.
  *

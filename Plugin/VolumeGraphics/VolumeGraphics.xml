@@ -287,8 +287,7 @@
           <Entry value="1" text="Splat" />
         </EnumerationDomain>
         <Documentation>
-          Ray Cast: vtkVGRayCastMapper (image order). Splat: vtkVGSplatMapper (object order);
-          a build without the splatter renders with the ray caster and warns.
+          Ray Cast: vtkVGRayCastMapper (image order). Splat: vtkVGSplatMapper (object order).
         </Documentation>
       </IntVectorProperty>
 

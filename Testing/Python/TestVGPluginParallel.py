@@ -18,9 +18,10 @@ usage: mpirun -np 2 pvbatch TestVGPluginParallel.py PLUGIN_FILE HEAD.nii.gz
 import sys
 
 import numpy
-import volumegraphics as vg  # noqa: F401 (makes the mapper classes known to the wrapping)
+import volumegraphics as vg
+from vg_test_scene import black_render_view  # noqa: F401 (makes the mapper classes known to the wrapping)
 from paraview import servermanager
-from paraview.simple import (ColorBy, Contour, CreateRenderView, GetColorTransferFunction,
+from paraview.simple import (ColorBy, Contour, GetColorTransferFunction,
                              GetOpacityTransferFunction, Hide, LoadPlugin, OpenDataFile, Render,
                              Show, Transform, Wavelet)
 from vtkmodules.util.numpy_support import vtk_to_numpy
@@ -43,14 +44,7 @@ expect(ranks == 2, "the script runs on 2 MPI ranks (%d)" % ranks)
 
 reader = OpenDataFile(head_file)
 array_name = reader.PointData.keys()[0]
-view = CreateRenderView()
-view.ViewSize = [181, 143]
-view.OrientationAxesVisibility = 0
-view.Background = [0, 0, 0]
-try:
-    view.UseColorPaletteForBackground = 0
-except AttributeError:
-    pass
+view = black_render_view(181, 143)
 view.UseFXAA = 0
 
 display = Show(reader, view)

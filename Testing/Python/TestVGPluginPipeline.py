@@ -14,8 +14,9 @@ import os
 import sys
 
 import volumegraphics as vg
+from vg_test_scene import black_render_view
 from paraview import servermanager
-from paraview.simple import (ColorBy, CreateRenderView, GetColorTransferFunction,
+from paraview.simple import (ColorBy, GetColorTransferFunction,
                              GetOpacityTransferFunction, LoadPlugin, OpenDataFile, Render,
                              SaveScreenshot, Show)
 from vtkmodules.vtkCommonExecutionModel import vtkTrivialProducer
@@ -155,14 +156,7 @@ else:
            "VG Label Classify: annotated labels get their indexed colours, all others (0,0,0,0)")
 
 # --- reader -> Show as VG Volume -------------------------------------------------------------
-view = CreateRenderView()
-view.ViewSize = [240, 240]
-view.OrientationAxesVisibility = 0
-view.Background = [0, 0, 0]
-try:
-    view.UseColorPaletteForBackground = 0
-except AttributeError:
-    pass
+view = black_render_view(240, 240)
 display = Show(reader, view)
 display.SetRepresentationType("VG Volume")
 ColorBy(display, ("POINTS", array_name))

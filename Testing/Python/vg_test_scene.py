@@ -99,3 +99,19 @@ def render_window_image(renderer, width, height):
     grab.ReadFrontBufferOff()
     grab.Update()
     return grab.GetOutput()
+
+
+def black_render_view(width, height):
+    """A ParaView render view of the given size on a black background (the palette's override
+    off where ParaView has it), without the orientation axes: the window then holds only what
+    the tests draw."""
+    from paraview.simple import CreateRenderView
+    view = CreateRenderView()
+    view.ViewSize = [width, height]
+    view.OrientationAxesVisibility = 0
+    view.Background = [0, 0, 0]
+    try:
+        view.UseColorPaletteForBackground = 0
+    except AttributeError:
+        pass
+    return view

@@ -48,7 +48,7 @@ function(read_csv path header_regex min_rows out_rows)
 endfunction()
 
 read_csv("${OUT}/results.csv"
-  "^scene,projection,technique,config,.*,median_ms,min_ms,frames,rmse,.*,float_rmse,float_psnr_db,float_max_abs$"
+  "^scene,projection,technique,config,.*,median_ms,min_ms,frames,rmse,.*,float_rmse,float_psnr_db,float_max_abs,window_digest,float_digest$"
   5 rows)
 set(seen_ours FALSE)
 foreach (line IN LISTS rows)
@@ -73,6 +73,15 @@ foreach (line IN LISTS rows)
   endif ()
   if (line MATCHES ",vtkVGRayCastMapper,")
     set(seen_ours TRUE)
+  endif ()
+  # Every row's window capture has a digest; ours also one of the float image.
+  list(GET fields 27 window_digest)
+  list(GET fields 28 float_digest)
+  if (NOT window_digest MATCHES "^[0-9a-f]+$")
+    message(FATAL_ERROR "results.csv: no window digest: ${line}")
+  endif ()
+  if (line MATCHES ",vtkVG(RayCast|Splat)Mapper," AND NOT float_digest MATCHES "^[0-9a-f]+$")
+    message(FATAL_ERROR "results.csv: ours without a float digest: ${line}")
   endif ()
 endforeach ()
 if (NOT seen_ours)

@@ -50,6 +50,7 @@
 #include "vtkPiecewiseFunction.h"
 #include "vtkPlot.h"
 #include "vtkPlotPoints.h"
+#include "vtkDataArray.h"
 #include "vtkPointData.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
@@ -64,6 +65,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -163,7 +165,32 @@ struct Row
   /// (ours with nearest interpolation in a trilinear scene): its error says how close it is
   /// to that reference, not to the scene's, so it is listed but never compared.
   bool SceneReference = true;
+  /// FNV-1a 64 of the window capture's bytes and, for ours, of RenderToImage's floats: equal
+  /// digests across two builds mean bit-identical images (a refactoring's proof).
+  std::string WindowDigest = "-", FloatDigest = "-";
 };
+
+/// FNV-1a 64-bit hash of the point scalars' bytes, in hex (not cryptographic: it only tells two
+/// runs' images apart).
+std::string Digest(vtkImageData* image)
+{
+  vtkDataArray* scalars = image ? image->GetPointData()->GetScalars() : nullptr;
+  if (!scalars)
+  {
+    return "-";
+  }
+  const auto* bytes = static_cast<const unsigned char*>(scalars->GetVoidPointer(0));
+  const std::size_t n = static_cast<std::size_t>(scalars->GetNumberOfValues()) *
+    static_cast<std::size_t>(scalars->GetDataTypeSize());
+  std::uint64_t h = 14695981039346656037ull;
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    h = (h ^ bytes[i]) * 1099511628211ull;
+  }
+  char text[17];
+  std::snprintf(text, sizeof(text), "%016llx", static_cast<unsigned long long>(h));
+  return text;
+}
 
 vtkSmartPointer<vtkVolumeProperty> MakeProperty(const Scene& scene, bool linear)
 {
@@ -249,6 +276,7 @@ void Measure(Row& row, vtkVGImageMetrics* metrics, vtkImageData* reference, vtkI
   row.Over1 = metrics->GetFractionOver1();
   row.Over4 = metrics->GetFractionOver4();
   row.SSIM = metrics->GetSSIM();
+  row.WindowDigest = Digest(image);
 }
 
 /// The float error of our RenderToImage `image` against the float reference.
@@ -259,6 +287,7 @@ void MeasureFloat(
   row.FloatRMSE = metrics->GetRMSE();
   row.FloatPSNR = metrics->GetPSNR();
   row.FloatMaxAbs = metrics->GetMaxAbsError();
+  row.FloatDigest = Digest(image);
 }
 
 /// One configuration of our ray caster.
@@ -711,6 +740,11 @@ public:
         r.FloatPSNR = std::atof(f[25].c_str());
         r.FloatMaxAbs = std::atof(f[26].c_str());
       }
+      if (f.size() > 28)
+      {
+        r.WindowDigest = f[27];
+        r.FloatDigest = f[28];
+      }
       // The nearest sweep of a trilinear scene is labelled so (RunScene) and measured against
       // the nearest reference.
       r.SceneReference = r.Config.find(" nearest") == std::string::npos;
@@ -791,7 +825,7 @@ private:
            "opacity_model,classification,interpolation,space_leaping,median_ms,min_ms,frames,"
            "rmse,psnr_db,max_abs,frac_over_1,frac_over_4,ssim,iso_mask_mismatch,"
            "iso_depth_rms_voxels,peak_mb,samples,skipped_splats,float_rmse,float_psnr_db,"
-           "float_max_abs\n";
+           "float_max_abs,window_digest,float_digest\n";
     for (const Row& r : this->Rows)
     {
       csv << r.Scene << "," << r.Projection << "," << r.Technique << "," << r.Config << ","
@@ -800,7 +834,8 @@ private:
           << r.MinMs << "," << r.Frames << "," << r.RMSE << "," << r.PSNR << "," << r.MaxAbs << ","
           << r.Over1 << "," << r.Over4 << "," << r.SSIM << "," << r.IsoMismatch << ","
           << r.IsoDepthRMS << "," << r.PeakMB << "," << r.Samples << "," << r.Skipped << ","
-          << r.FloatRMSE << "," << r.FloatPSNR << "," << r.FloatMaxAbs << "\n";
+          << r.FloatRMSE << "," << r.FloatPSNR << "," << r.FloatMaxAbs << "," << r.WindowDigest
+          << "," << r.FloatDigest << "\n";
     }
     std::ofstream floors(dir + "floors.csv");
     floors.precision(17);

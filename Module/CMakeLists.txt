@@ -4,23 +4,39 @@
 
 find_path(GLM_INCLUDE_DIR glm/glm.hpp REQUIRED)
 
+# Every source and header of the core, so that IDEs and installs see them all.
 add_library(vg_core STATIC
+  vgBlendMode.h
+  vgBlockGrid.h
   vgCompositing.h
   vgImageMetrics.cxx
   vgImageMetrics.h
+  vgRGBARayCaster.h
   vgRayBox.h
+  vgRayCastSettings.h
+  vgRayCaster.h
+  vgRayCasterClassify.h
+  vgRayCasterComposite.h
+  vgRayCasterCore.h
+  vgRayCasterExtremum.h
+  vgRayCasterIntegrate.h
+  vgRayCasterIsosurface.h
+  vgRayContext.h
   vgRayGeneration.cxx
   vgRayGeneration.h
-  vgTileEntry.cxx
-  vgTileEntry.h
+  vgRayGeometry.h
   vgReferenceIntegrator.h
+  vgShading.h
   vgSplatKernel.cxx
   vgSplatKernel.h
   vgSplatter.cxx
   vgSplatter.h
+  vgTileEntry.cxx
+  vgTileEntry.h
   vgTransferTable.cxx
   vgTransferTable.h
   vgTypes.h
+  vgVolumeSampler.h
   vgWorkBounds.h)
 
 set_target_properties(vg_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -25,7 +25,8 @@
 #ifndef vgReferenceIntegrator_h
 #define vgReferenceIntegrator_h
 
-#include "vgRayCaster.h" // BlendMode, ShadingLight (plain data)
+#include "vgBlendMode.h"
+#include "vgShading.h"
 #include "vgTypes.h"
 
 #include <algorithm>

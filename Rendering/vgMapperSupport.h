@@ -8,7 +8,8 @@
 #ifndef vgMapperSupport_h
 #define vgMapperSupport_h
 
-#include "vgRayCaster.h" // vg::BlendMode, vg::ShadingLight
+#include "vgBlendMode.h"
+#include "vgShading.h"
 
 #include <glm/glm.hpp>
 

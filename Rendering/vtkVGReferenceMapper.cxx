@@ -6,6 +6,7 @@
 #include "vtkVGTransferTable.h"
 
 #include "vgRayGeneration.h"
+#include "vgRayGeometry.h"
 #include "vgReferenceIntegrator.h"
 #include "vgWorkBounds.h"
 

@@ -8,8 +8,10 @@ set(vg_core_tests
   TestCompositing
   TestImageMetrics
   TestRayBox
+  TestRayCasterSkipping
   TestRayGeneration
   TestSplatKernel
+  TestTileEntry
   TestTransferTable
   TestVolumeSampler)
 

@@ -45,6 +45,9 @@ class BlockGrid
 {
 public:
   static constexpr int BlockSize = 8;
+  /// log2(BlockSize): a non-negative cell or voxel index shifted right by it is its block's.
+  static constexpr int BlockShift = 3;
+  static_assert((1 << BlockShift) == BlockSize, "BlockShift follows BlockSize");
 
   void Resize(const std::int64_t dims[3])
   {
@@ -195,6 +198,20 @@ public:
   const std::int64_t* GetBrickDims() const
   {
     return this->BrickDims;
+  }
+  /// The brick of a trilinear cell, as a value the hot loops keep in registers: Of(cx, cy, cz)
+  /// is the BrickId of the brick that owns the cell (non-negative cell indices).
+  struct BrickIndexer
+  {
+    std::int64_t X = 0, XY = 0;
+    VG_ALWAYS_INLINE std::int64_t Of(std::int64_t cx, std::int64_t cy, std::int64_t cz) const
+    {
+      return (cx >> BrickShift) + this->X * (cy >> BrickShift) + this->XY * (cz >> BrickShift);
+    }
+  };
+  BrickIndexer GetBrickIndexer() const
+  {
+    return BrickIndexer{ this->BrickDims[0], this->BrickDims[0] * this->BrickDims[1] };
   }
   std::int64_t BrickId(std::int64_t qx, std::int64_t qy, std::int64_t qz) const
   {

@@ -62,7 +62,7 @@ VG_ALWAYS_INLINE bool RayCaster<Scalar_t>::Classify(
 /// Pre-classification of sample k at p: the cell's voxels classified one by one (a
 /// non-finite voxel is transparent), their premultiplied colours interpolated.
 template <typename Scalar_t>
-bool RayCaster<Scalar_t>::ClassifyCorners(
+inline bool RayCaster<Scalar_t>::ClassifyCorners(
   const RaySegment& s, std::int64_t k, const Vec3& p, RGBA& rgba) const
 {
   double w[3];
@@ -85,7 +85,7 @@ bool RayCaster<Scalar_t>::ClassifyCorners(
 
 /// Gradient opacity and shading of one classified sample (only samples with opacity > 0).
 template <typename Scalar_t>
-void RayCaster<Scalar_t>::ApplyGradientTerms(
+inline void RayCaster<Scalar_t>::ApplyGradientTerms(
   RGBA& rgba, const Vec3& p, double value, const RaySegment& s) const
 {
   const Vec3& view = s.ViewDirection;

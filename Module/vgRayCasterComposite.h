@@ -19,7 +19,7 @@ namespace vg
 {
 
 template <typename Scalar_t>
-RGBA RayCaster<Scalar_t>::FrontToBack(
+inline RGBA RayCaster<Scalar_t>::FrontToBack(
   const RaySegment& s, std::int64_t& samples, RayScratch& scratch, double start) const
 {
   AccumulatedRGBA pixel;
@@ -117,7 +117,7 @@ VG_ALWAYS_INLINE bool RayCaster<Scalar_t>::CompositeSample(const RaySegment& s, 
  */
 template <typename Scalar_t>
 template <bool StopAtEmpty>
-std::int64_t RayCaster<Scalar_t>::CompositeDirectAny(const RaySegment& s, std::int64_t k0,
+inline std::int64_t RayCaster<Scalar_t>::CompositeDirectAny(const RaySegment& s, std::int64_t k0,
   std::int64_t k1, AccumulatedRGBA& pixel, double threshold, std::int64_t& samples,
   RayScratch& scratch) const
 {
@@ -128,7 +128,7 @@ std::int64_t RayCaster<Scalar_t>::CompositeDirectAny(const RaySegment& s, std::i
 
 template <typename Scalar_t>
 template <bool StopAtEmpty, bool Gradient>
-std::int64_t RayCaster<Scalar_t>::CompositeDirect(const RaySegment& s, std::int64_t k0,
+inline std::int64_t RayCaster<Scalar_t>::CompositeDirect(const RaySegment& s, std::int64_t k0,
   std::int64_t k1, AccumulatedRGBA& pixel, double threshold, std::int64_t& samples,
   RayScratch& scratch) const
 {
@@ -139,9 +139,8 @@ std::int64_t RayCaster<Scalar_t>::CompositeDirect(const RaySegment& s, std::int6
   const VolumeSampler<Scalar_t> volume = this->Volume;
   const BlockGrid* blocks = this->Blocks;
   const unsigned char* brickFlags = StopAtEmpty ? blocks->GetBrickFlags() : nullptr;
-  const std::int64_t bricksX = StopAtEmpty ? blocks->GetBrickDims()[0] : 0;
-  const std::int64_t bricksXY = StopAtEmpty ? bricksX * blocks->GetBrickDims()[1] : 0;
-  constexpr int BrickShift = BlockGrid::BrickShift;
+  const BlockGrid::BrickIndexer bricks =
+    StopAtEmpty ? blocks->GetBrickIndexer() : BlockGrid::BrickIndexer{};
   FrontToBackAccumulator accumulated(pixel);
   double hitT = scratch.HitT;
   // Batches: the reconstructions of a batch, then its classifications, are independent of
@@ -171,8 +170,7 @@ std::int64_t RayCaster<Scalar_t>::CompositeDirect(const RaySegment& s, std::int6
       skip[i] = false;
       if (StopAtEmpty)
       {
-        const unsigned char flags = brickFlags[(cell[0] >> BrickShift) +
-          bricksX * (cell[1] >> BrickShift) + bricksXY * (cell[2] >> BrickShift)];
+        const unsigned char flags = brickFlags[bricks.Of(cell[0], cell[1], cell[2])];
         if (flags & BlockGrid::BrickInFarEmptyBlock)
         {
           n = i;
@@ -245,14 +243,12 @@ std::int64_t RayCaster<Scalar_t>::CompositeDirect(const RaySegment& s, std::int6
  * Returns Terminated or the step where it stopped (k1 when it did not).
  */
 template <typename Scalar_t>
-std::int64_t RayCaster<Scalar_t>::CompositeUntilEmpty(const RaySegment& s, std::int64_t k0,
+inline std::int64_t RayCaster<Scalar_t>::CompositeUntilEmpty(const RaySegment& s, std::int64_t k0,
   std::int64_t k1, AccumulatedRGBA& pixel, double threshold, std::int64_t& samples,
   RayScratch& scratch) const
 {
   const unsigned char* brickFlags = this->Blocks->GetBrickFlags();
-  const std::int64_t* bricks = this->Blocks->GetBrickDims();
-  const std::int64_t bricksXY = bricks[0] * bricks[1];
-  constexpr int shift = BlockGrid::BrickShift;
+  const BlockGrid::BrickIndexer bricks = this->Blocks->GetBrickIndexer();
   for (std::int64_t k = k0; k < k1; ++k)
   {
     // The brick of the sample's trilinear cell, which also holds its nearest voxel.
@@ -260,8 +256,7 @@ std::int64_t RayCaster<Scalar_t>::CompositeUntilEmpty(const RaySegment& s, std::
     std::int64_t cell[3];
     double w[3];
     this->Volume.CellOf(p.x, p.y, p.z, w, cell);
-    const unsigned char flags = brickFlags[(cell[0] >> shift) + bricks[0] * (cell[1] >> shift) +
-      bricksXY * (cell[2] >> shift)];
+    const unsigned char flags = brickFlags[bricks.Of(cell[0], cell[1], cell[2])];
     if (flags & BlockGrid::BrickInFarEmptyBlock)
     {
       return k;
@@ -321,8 +316,9 @@ VG_ALWAYS_INLINE bool RayCaster<Scalar_t>::InEmptyBlock(const Vec3& p) const
  * when the pixel reached the termination threshold.
  */
 template <typename Scalar_t>
-bool RayCaster<Scalar_t>::CompositeLeaping(const RaySegment& s, std::int64_t k0, std::int64_t k1,
-  AccumulatedRGBA& pixel, double threshold, std::int64_t& samples, RayScratch& scratch) const
+inline bool RayCaster<Scalar_t>::CompositeLeaping(const RaySegment& s, std::int64_t k0,
+  std::int64_t k1, AccumulatedRGBA& pixel, double threshold, std::int64_t& samples,
+  RayScratch& scratch) const
 {
   const BlockGrid& blocks = *this->Blocks;
   constexpr double size = BlockGrid::BlockSize;
@@ -399,7 +395,7 @@ bool RayCaster<Scalar_t>::CompositeLeaping(const RaySegment& s, std::int64_t k0,
 }
 
 template <typename Scalar_t>
-RGBA RayCaster<Scalar_t>::BackToFront(
+inline RGBA RayCaster<Scalar_t>::BackToFront(
   const RaySegment& s, std::int64_t& samples, RayScratch& scratch) const
 {
   scratch.Ranges.clear();

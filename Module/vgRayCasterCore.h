@@ -365,9 +365,7 @@ private:
   /// Samples per batch once the pixel has any opacity: termination is then near, and a shorter
   /// batch computes fewer samples past it (docs/ray-caster.md has both choices' measurements).
   static constexpr int CompositeBatchOpaque = 4;
-  /// log2(BlockGrid::BlockSize), for block indices of non-negative cell indices.
-  static constexpr int BlockShift = 3;
-  static_assert((1 << BlockShift) == BlockGrid::BlockSize, "BlockShift follows BlockSize");
+  static constexpr int BlockShift = BlockGrid::BlockShift;
   double NormalisedScale; ///< 1 / (max - min) of the scalar range, 0 for a zero range
   double PerStep;         ///< 1 / SampleDistance
 };

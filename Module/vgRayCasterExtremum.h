@@ -25,7 +25,7 @@ namespace vg
  * range cannot beat the running extreme are skipped (lossless). No finite sample: transparent.
  */
 template <typename Scalar_t>
-RGBA RayCaster<Scalar_t>::Extremum(
+inline RGBA RayCaster<Scalar_t>::Extremum(
   const RaySegment& s, std::int64_t& samples, bool maximum, RayScratch& scratch) const
 {
   double bestT = std::numeric_limits<double>::quiet_NaN();
@@ -87,7 +87,7 @@ RGBA RayCaster<Scalar_t>::Extremum(
  * pixel.
  */
 template <typename Scalar_t>
-void RayCaster<Scalar_t>::RefineExtremum(const RaySegment& s, bool maximum, bool found,
+inline void RayCaster<Scalar_t>::RefineExtremum(const RaySegment& s, bool maximum, bool found,
   double& best, double& bestT, std::int64_t& samples) const
 {
   double h = this->Settings.SampleDistance;
@@ -120,7 +120,7 @@ void RayCaster<Scalar_t>::RefineExtremum(const RaySegment& s, bool maximum, bool
 /// The colour of an extreme found at bestT, classified with the transfer function's own
 /// opacity, as VTK's mappers do; transparent when none was found (no finite value).
 template <typename Scalar_t>
-RGBA RayCaster<Scalar_t>::ExtremeColor(
+inline RGBA RayCaster<Scalar_t>::ExtremeColor(
   bool found, double best, double bestT, RayScratch& scratch) const
 {
   double c;
@@ -154,7 +154,7 @@ RGBA RayCaster<Scalar_t>::ExtremeColor(
  */
 template <typename Scalar_t>
 template <bool Maximum>
-RGBA RayCaster<Scalar_t>::SampledExtremum(
+inline RGBA RayCaster<Scalar_t>::SampledExtremum(
   const RaySegment& s, std::int64_t& samples, RayScratch& scratch) const
 {
   constexpr bool maximum = Maximum;
@@ -217,8 +217,7 @@ RGBA RayCaster<Scalar_t>::SampledExtremum(
     return maximum ? blocks.GetMax(id) <= prune : blocks.GetMin(id) >= prune;
   };
   const unsigned char* codes = maximum ? blocks.GetBrickHighCodes() : blocks.GetBrickLowCodes();
-  const std::int64_t bricksX = blocks.GetBrickDims()[0];
-  const std::int64_t bricksXY = bricksX * blocks.GetBrickDims()[1];
+  const BlockGrid::BrickIndexer bricks = blocks.GetBrickIndexer();
   const BlockSteps steps(d);
   const double far = s.Inside.Far;
   std::int64_t k = 0;
@@ -260,9 +259,7 @@ RGBA RayCaster<Scalar_t>::SampledExtremum(
     bool inBlock = true;
     while (inBlock)
     {
-      const std::int64_t q = (cell[0] >> BlockGrid::BrickShift) +
-        bricksX * (cell[1] >> BlockGrid::BrickShift) +
-        bricksXY * (cell[2] >> BlockGrid::BrickShift);
+      const std::int64_t q = bricks.Of(cell[0], cell[1], cell[2]);
       const int code = codes[q];
       const double decoded = bbase + code * codeStep;
       const bool brickSkip =
@@ -379,7 +376,7 @@ VG_ALWAYS_INLINE double RayCaster<Scalar_t>::WalkBlocksWhile(
  */
 template <typename Scalar_t>
 template <bool Maximum>
-RGBA RayCaster<Scalar_t>::ExactExtremum(
+inline RGBA RayCaster<Scalar_t>::ExactExtremum(
   const RaySegment& s, std::int64_t& samples, RayScratch& scratch) const
 {
   constexpr bool maximum = Maximum;
@@ -486,8 +483,8 @@ RGBA RayCaster<Scalar_t>::ExactExtremum(
   static_assert((size & (size - 1)) == 0, "the block size is a power of two");
   const unsigned char* brickCodes =
     blocks ? (maximum ? blocks->GetBrickHighCodes() : blocks->GetBrickLowCodes()) : nullptr;
-  const std::int64_t bricksX = blocks ? blocks->GetBrickDims()[0] : 0;
-  const std::int64_t bricksXY = blocks ? bricksX * blocks->GetBrickDims()[1] : 0;
+  const BlockGrid::BrickIndexer bricks =
+    blocks ? blocks->GetBrickIndexer() : BlockGrid::BrickIndexer{};
   const std::int64_t noBlocks[3] = { 1, 1, 1 };
   const std::int64_t* blockDims = blocks ? blocks->GetDims() : noBlocks;
   // A block can be passed over when its cells' range cannot beat the running extreme (before
@@ -591,7 +588,7 @@ RGBA RayCaster<Scalar_t>::ExactExtremum(
       bool brickSkip = false;
       if (blocks)
       {
-        const std::int64_t q = (cx >> 1) + bricksX * (cy >> 1) + bricksXY * (cz >> 1);
+        const std::int64_t q = bricks.Of(cx, cy, cz);
         brickSkip = maximum ? static_cast<int>(brickCodes[q]) <= brickThreshold
                             : static_cast<int>(brickCodes[q]) >= brickThreshold;
       }

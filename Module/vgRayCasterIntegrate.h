@@ -33,7 +33,7 @@ VG_ALWAYS_INLINE double RayCaster<Scalar_t>::Normalised(double v) const
  * (Neumaier), so the mean of 10⁵+ samples keeps full double precision.
  */
 template <typename Scalar_t>
-RGBA RayCaster<Scalar_t>::Average(const RaySegment& s, std::int64_t& samples) const
+inline RGBA RayCaster<Scalar_t>::Average(const RaySegment& s, std::int64_t& samples) const
 {
   const double lo = this->Settings.AverageRange[0], hi = this->Settings.AverageRange[1];
   double sum = 0, compensation = 0;
@@ -77,7 +77,7 @@ RGBA RayCaster<Scalar_t>::Average(const RaySegment& s, std::int64_t& samples) co
  * 10⁵+ terms accurate. Zero-opacity blocks add nothing and are skipped.
  */
 template <typename Scalar_t>
-RGBA RayCaster<Scalar_t>::Additive(const RaySegment& s, std::int64_t& samples) const
+inline RGBA RayCaster<Scalar_t>::Additive(const RaySegment& s, std::int64_t& samples) const
 {
   double sum = 0, compensation = 0;
   const double perUnit = 1.0 / this->Settings.UnitDistance;
@@ -115,7 +115,7 @@ RGBA RayCaster<Scalar_t>::Additive(const RaySegment& s, std::int64_t& samples) c
 /// Neumaier's compensated addition: sum + compensation carries the exact running sum to
 /// within one rounding, independent of the number of terms.
 template <typename Scalar_t>
-void RayCaster<Scalar_t>::NeumaierAdd(double& sum, double& compensation, double value)
+inline void RayCaster<Scalar_t>::NeumaierAdd(double& sum, double& compensation, double value)
 {
   const double t = sum + value;
   if (std::abs(sum) >= std::abs(value))

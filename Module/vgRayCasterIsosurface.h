@@ -30,7 +30,7 @@ namespace vg
  * at their ends keep every crossing next to them.
  */
 template <typename Scalar_t>
-RGBA RayCaster<Scalar_t>::Isosurface(
+inline RGBA RayCaster<Scalar_t>::Isosurface(
   const RaySegment& s, std::int64_t& samples, RayScratch& scratch) const
 {
   AccumulatedRGBA pixel;
@@ -185,7 +185,7 @@ RGBA RayCaster<Scalar_t>::Isosurface(
 /// The t in [ta, tb] where the reconstructed field crosses v (fa - v and fb - v of opposite
 /// signs or zero): Illinois-modified regula falsi, to 1e-6 of the bracket or 40 iterations.
 template <typename Scalar_t>
-double RayCaster<Scalar_t>::RefineCrossing(
+inline double RayCaster<Scalar_t>::RefineCrossing(
   const RaySegment& s, double ta, double fa, double tb, double fb, double v) const
 {
   double ga = fa - v, gb = fb - v;

@@ -82,11 +82,9 @@ struct ReferenceSettings
     std::numeric_limits<double>::infinity() };
   std::vector<double> IsoValues;                      ///< ascending
   const ReferenceTransfer* GradientOpacity = nullptr; ///< opacity (A) of |∇f|, or null
-  bool Shade = false;
-  double Ambient = 0, Diffuse = 0, Specular = 0, SpecularPower = 1;
-  double TinyGradient = 0; ///< gradient magnitudes below this give no normal
-  std::vector<ShadingLight> Lights;
-  glm::dmat3 IndexGradientToWorld{ 1.0 };
+  /// The ray caster's shading settings (vgShading.h), applied here with the exact pow() (the
+  /// SpecularTable is not read).
+  ShadingSettings Shading;
 };
 
 /// One pixel of the reference.
@@ -142,7 +140,7 @@ public:
     }
     std::vector<double> cuts = this->Pieces(indexRay, inside);
     ReferenceRayView view{ viewDirection, {} };
-    for (const ShadingLight& light : this->Settings.Lights)
+    for (const ShadingLight& light : this->Settings.Shading.Lights)
     {
       view.Half.push_back(glm::normalize(light.ToLight - viewDirection));
     }
@@ -305,16 +303,17 @@ private:
   void GradientTerms(const Vec3& p, double value, const ReferenceRayView& view, double rgb[3],
     double& extinctionWeight) const
   {
-    const ReferenceSettings& s = this->Settings;
+    const ReferenceSettings& settings = this->Settings;
+    const ShadingSettings& s = settings.Shading;
     const Vec3 g = s.IndexGradientToWorld * this->IndexGradient(p, value);
     const double magnitude = glm::length(g);
-    if (s.GradientOpacity)
+    if (settings.GradientOpacity)
     {
       double go[4];
-      s.GradientOpacity->Lookup(magnitude, go);
+      settings.GradientOpacity->Lookup(magnitude, go);
       extinctionWeight = go[3];
     }
-    if (!s.Shade)
+    if (!s.Enabled)
     {
       return;
     }
@@ -351,7 +350,7 @@ private:
     double h, ReferenceResult& out) const
   {
     const ReferenceSettings& s = this->Settings;
-    const bool gradient = s.Shade || s.GradientOpacity;
+    const bool gradient = s.Shading.Enabled || s.GradientOpacity;
     double colour[3] = { 0, 0, 0 };
     double opticalDepth = 0; // τ: transmittance exp(-τ), accumulated as a sum for accuracy
     double sum = 0, weight = 0;
@@ -627,7 +626,7 @@ private:
           continue;
         }
         double extinctionWeight = 1;
-        if (this->Settings.Shade || this->Settings.GradientOpacity)
+        if (this->Settings.Shading.Enabled || this->Settings.GradientOpacity)
         {
           this->GradientTerms(this->At(ray, hit.Distance), hit.Value, view, tf, extinctionWeight);
         }

@@ -434,6 +434,31 @@ std::string ShadingCoefficients(vtkVolumeProperty* property, double coefficients
   return std::string();
 }
 
+std::string FrameShading(vtkVolumeProperty* property, vtkRenderer* ren, vtkCamera* camera,
+  bool shades, double span, double smallestSpacing, const glm::dmat3& worldToIndexLinear,
+  vg::ShadingSettings& shading)
+{
+  shading.IndexGradientToWorld = glm::transpose(worldToIndexLinear);
+  shading.Enabled = shades && property->GetShade(0);
+  if (!shading.Enabled)
+  {
+    return std::string();
+  }
+  double coefficients[4];
+  const std::string error = ShadingCoefficients(property, coefficients);
+  if (!error.empty())
+  {
+    return error;
+  }
+  shading.Ambient = coefficients[0];
+  shading.Diffuse = coefficients[1];
+  shading.Specular = coefficients[2];
+  shading.SpecularPower = coefficients[3];
+  shading.TinyGradient = 1e-6 * span / smallestSpacing;
+  shading.Lights = CollectLights(ren, camera);
+  return std::string();
+}
+
 namespace
 {
 /// Finite min and max of one component: fixed chunks of tuples, one result slot per chunk (so

@@ -1,9 +1,9 @@
 /**
  * @file vgMapperSupport.h
- * @brief What the module's volume mappers (vtkVGRayCastMapper, vtkVGSplatMapper) share around
- * their cores: input checks, the index → world matrix, the renderer's lights, blend modes and
- * iso values, RenderToImage's output image, and the display of a float premultiplied image in
- * the VTK window. Private to the module.
+ * @brief What the module's volume mappers (vtkVGRayCastMapper, vtkVGSplatMapper,
+ * vtkVGReferenceMapper) share around their cores: input checks, the index → world matrix, the
+ * renderer's lights, blend modes and iso values, RenderToImage's output image, and the display of a
+ * float premultiplied image in the VTK window. Private to the module.
  */
 #ifndef vgMapperSupport_h
 #define vgMapperSupport_h
@@ -166,6 +166,20 @@ std::vector<double> IsoValues(vtkVolumeProperty* property);
  * value). Returns an empty string, or the error sentence when one is not finite.
  */
 std::string ShadingCoefficients(vtkVolumeProperty* property, double coefficients[4]);
+
+/**
+ * The frame's shading, one rule for every mapper that shades (the ray caster and the reference):
+ * IndexGradientToWorld from the volume's world → index matrix; when `shades` (composite or
+ * iso-surface) and the property's Shade is on, Enabled, the coefficients (ShadingCoefficients),
+ * the renderer's lights (CollectLights) and TinyGradient, a millionth of a full-range jump
+ * (`span`, the scalar range's width) per `smallestSpacing` (SmallestSpacing): a gradient that
+ * small has no meaningful direction. SpecularTable is left as it was (the ray caster caches it
+ * per specular power; the reference uses pow()). Returns an empty string, or the error
+ * sentence of ShadingCoefficients.
+ */
+std::string FrameShading(vtkVolumeProperty* property, vtkRenderer* ren, vtkCamera* camera,
+  bool shades, double span, double smallestSpacing, const glm::dmat3& worldToIndexLinear,
+  vg::ShadingSettings& shading);
 
 } // namespace vgmapper
 

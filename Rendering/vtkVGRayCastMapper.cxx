@@ -59,7 +59,6 @@ namespace
 // ray, so the image is the same for any number of threads.
 constexpr int TileSize = 16;
 
-using vgmapper::CollectLights;
 using vgmapper::ToGlm;
 
 using AOSArrays = vg::AOSNumericArrays;
@@ -163,8 +162,8 @@ struct TileCaster
         continue;
       }
       // Each ray is seeded with the extremes of the pixel to its left and the one above
-      // (RayScratch::Seed; only the exact extreme reads them). A tile starts unseeded, so the
-      // seeds do not depend on which thread casts it.
+      // (RayScratch::Seed; the exact extreme, and the sampled one with space leaping, read
+      // them). A tile starts unseeded, so the seeds do not depend on which thread casts it.
       const vg::Vec3 none(std::numeric_limits<double>::quiet_NaN());
       vg::Vec3 above[TileSize];
       std::fill(above, above + TileSize, none);
@@ -554,25 +553,16 @@ bool vtkVGRayCastMapper::CastRays(vtkRenderer* ren, vtkVolume* vol, int width, i
   }
   const double smallestSpacing = vgmapper::SmallestSpacing(indexToWorldG);
   const double span = std::max(range[1] - range[0], 0.0);
-  settings.Shading.IndexGradientToWorld = glm::transpose(frame.Geometry.WorldToIndexLinear);
-  if (composite && property->GetShade(0))
+  const std::string shadingError = vgmapper::FrameShading(property, ren, camera, composite, span,
+    smallestSpacing, frame.Geometry.WorldToIndexLinear, settings.Shading);
+  if (!shadingError.empty())
+  {
+    vtkErrorMacro(<< shadingError);
+    return false;
+  }
+  if (settings.Shading.Enabled)
   {
     vg::ShadingSettings& shading = settings.Shading;
-    shading.Enabled = true;
-    double coefficients[4];
-    const std::string shadingError = vgmapper::ShadingCoefficients(property, coefficients);
-    if (!shadingError.empty())
-    {
-      vtkErrorMacro(<< shadingError);
-      return false;
-    }
-    shading.Ambient = coefficients[0];
-    shading.Diffuse = coefficients[1];
-    shading.Specular = coefficients[2];
-    shading.SpecularPower = coefficients[3];
-    // A gradient below a millionth of a full-range jump per voxel has no meaningful direction.
-    shading.TinyGradient = 1e-6 * span / smallestSpacing;
-    shading.Lights = CollectLights(ren, camera);
     // The x^p table follows the property's specular power, not the frame.
     if (!(in.SpecularTablePower == shading.SpecularPower))
     {

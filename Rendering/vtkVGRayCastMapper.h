@@ -7,9 +7,10 @@
  * perspective) through vtkImageData scalars; the same vtkVolume, vtkVolumeProperty and camera
  * that drive VTK's own mappers drive this one. Rays are set up in double precision in the
  * volume's index space, honouring the image's origin, spacing and direction matrix and the
- * vtkVolume's transform. Samples lie on a per-ray lattice t_k = t_entry + k Δs (Δs the sample
- * distance in world units); the last, partial step of a ray is composited with its fractional
- * length.
+ * vtkVolume's transform. Each ray's interval is cut into steps of Δs (the sample distance in
+ * world units) from its entry point: the integrating modes (composite, additive, average) sample
+ * each step at its midpoint t_entry + (k + ½)Δs, the extremum and iso-surface searches at its
+ * start t_entry + kΔs; the last, partial step of a ray is composited with its fractional length.
  *
  * Classification is post-interpolative by default: the scalar is reconstructed (nearest or
  * trilinear, from the property's interpolation type) and then looked up in a table sampled from

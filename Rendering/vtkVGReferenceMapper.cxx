@@ -259,23 +259,13 @@ bool vtkVGReferenceMapper::Cast(
   vtkCamera* camera = ren->GetActiveCamera();
   const bool composite = s.Mode == vg::BlendMode::Composite || s.Mode == vg::BlendMode::Isosurface;
   const double span = std::max(range[1] - range[0], 0.0);
-  s.IndexGradientToWorld = glm::transpose(frame.Geometry.WorldToIndexLinear);
-  if (composite && property->GetShade(0))
+  // The ray caster's shading rule (coefficients, lights, the tiny-gradient threshold).
+  const std::string shadingError = vgmapper::FrameShading(property, ren, camera, composite, span,
+    smallestSpacing, frame.Geometry.WorldToIndexLinear, s.Shading);
+  if (!shadingError.empty())
   {
-    s.Shade = true;
-    double coefficients[4];
-    const std::string shadingError = vgmapper::ShadingCoefficients(property, coefficients);
-    if (!shadingError.empty())
-    {
-      vtkErrorMacro(<< shadingError);
-      return false;
-    }
-    s.Ambient = coefficients[0];
-    s.Diffuse = coefficients[1];
-    s.Specular = coefficients[2];
-    s.SpecularPower = coefficients[3];
-    s.TinyGradient = 1e-6 * span / smallestSpacing; // the ray caster's threshold
-    s.Lights = vgmapper::CollectLights(ren, camera);
+    vtkErrorMacro(<< shadingError);
+    return false;
   }
   if (composite && vtkVGTransferTable::UsesGradientOpacity(property))
   {

@@ -1,8 +1,9 @@
 // vgRender — the command-line renderer behind `./vg render VOLUME -o out.png [options]`.
 //
 // Reads a NIfTI, MetaImage, VTK XML image or NRRD volume, classifies it with a built-in or a
-// ParaView-preset transfer function and renders it with vtkVGRayCastMapper::RenderToImage
-// (no OpenGL, no window) into a PNG, printing what it read, the time and the sample count.
+// ParaView-preset transfer function and renders it with vtkVGRayCastMapper::RenderToImage (or
+// vtkVGSplatMapper's with --technique splat; no OpenGL, no window) into a PNG, printing what it
+// read, the time and the sample count.
 // Every failure — a missing or unreadable file, a file that is not a volume, a malformed preset,
 // a bad option — ends in one line on stderr and a non-zero exit (vgRenderOptions.h lists the
 // codes); VTK's own error output is captured so that it never reaches the user as a dump.

@@ -77,15 +77,22 @@ void Splatter::Begin(const SplatFrameSettings& settings, const SplatKernel& kern
   this->MajorSign = direction[this->MajorAxis] < 0 ? -1.0 : 1.0;
   this->EyeMajor = eyeIndex[this->MajorAxis];
   // Image-aligned sheets: the requested spacing, raised so that no more than
-  // vg::MaxSamplesPerRay sheets cross the volume's longest chord (also when it is not a
-  // positive number).
+  // vg::MaxSamplesPerRay sheets cross the volume's longest chord and no kernel is cut into more
+  // than vg::MaxSlabsPerSplat slabs (also when it is not a positive number). A kernel of R voxels
+  // reaches at most R·|M|_F in world units along any direction (the Frobenius norm of the
+  // index → world matrix bounds its largest stretch), so 2R·|M|_F / MaxSlabsPerSplat suffices.
   double spacingWorld = std::numeric_limits<double>::infinity();
+  double frobenius2 = 0;
   for (int a = 0; a < 3; ++a)
   {
     spacingWorld = std::min(spacingWorld, glm::length(this->IndexToWorldLinear[a]));
+    frobenius2 += glm::dot(this->IndexToWorldLinear[a], this->IndexToWorldLinear[a]);
   }
-  const double least = LeastStep(
-    std::max(LongestChord(settings.IndexToWorld, settings.Dims), spacingWorld), MaxSamplesPerRay);
+  const double kernelReach = kernel.GetRadius() * std::sqrt(frobenius2);
+  const double least =
+    std::max(LeastStep(std::max(LongestChord(settings.IndexToWorld, settings.Dims), spacingWorld),
+               MaxSamplesPerRay),
+      LeastStep(2 * kernelReach, MaxSlabsPerSplat));
   const double requested = settings.SheetSpacingVoxels * spacingWorld;
   this->RequestedSheetSpacingWorld = requested;
   this->SheetSpacingWorld = requested >= least ? requested : least;

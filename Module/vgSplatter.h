@@ -178,8 +178,8 @@ public:
     return this->GetVisibleCount() - this->GetDrawnCount();
   }
   /// Image-aligned sheets: the distance between sheets this frame uses, world units (the
-  /// requested SheetSpacingVoxels, raised to the bound of vg::MaxSamplesPerRay sheets across
-  /// the volume's longest chord). Set by Begin.
+  /// requested SheetSpacingVoxels, raised to the bounds of vg::MaxSamplesPerRay sheets across
+  /// the volume's longest chord and vg::MaxSlabsPerSplat slabs across a kernel). Set by Begin.
   double GetSheetSpacingWorld() const
   {
     return this->SheetSpacingWorld;

@@ -21,6 +21,14 @@ namespace vg
 /// diagonal is 32768 voxels).
 constexpr std::int64_t MaxSamplesPerRay = std::int64_t(1) << 16;
 
+/**
+ * The splatter's image-aligned slabs one kernel is cut into: 256. A kernel of radius R voxels
+ * spans 2R / spacing slabs, each of which draws its whole footprint again, so a large kernel
+ * with fine sheets (R = 100, spacing 0.05: 4000 slabs) multiplies a frame's work without
+ * bound; the default (R = 3, spacing 1) takes 6, and R = 3 at the finest spacing, 0.05, 120.
+ */
+constexpr std::int64_t MaxSlabsPerSplat = 256;
+
 /// The reference's samples along the longest chord in one pass of its refinement: 2^20, room for
 /// its default finest step (1/1024 voxel) along a 1024-voxel diagonal. A halving that would
 /// pass it is not made, and the pixel counts as unconverged.

@@ -252,9 +252,9 @@ bool vtkVGSplatMapper::SplatImage(
 
   vg::Splatter& splatter = in.Splatter;
   splatter.Begin(settings, in.Kernel, in.Voxels);
-  // The bound on a frame's work (vgWorkBounds.h): image-aligned sheets more finely spaced than
-  // vg::MaxSamplesPerRay across the volume's longest chord are spread out; warned once per
-  // setting and resulting spacing, not on every frame.
+  // The bounds on a frame's work (vgWorkBounds.h): image-aligned sheets more finely spaced than
+  // vg::MaxSamplesPerRay across the volume's longest chord, or than vg::MaxSlabsPerSplat across
+  // a kernel, are spread out; warned once per setting and resulting spacing, not every frame.
   if (settings.Mode == vg::SplatMode::ImageAlignedSheets &&
     splatter.GetSheetSpacingWorld() > splatter.GetRequestedSheetSpacingWorld())
   {
@@ -263,7 +263,9 @@ bool vtkVGSplatMapper::SplatImage(
     {
       vtkWarningMacro("SheetSpacing "
         << this->SheetSpacing << " voxels would take more than " << vg::MaxSamplesPerRay
-        << " sheets across the volume's longest chord; using " << used << " world units instead.");
+        << " sheets across the volume's longest chord or cut a kernel of KernelRadius "
+        << this->KernelRadius << " voxels into more than " << vg::MaxSlabsPerSplat
+        << " slabs; using " << used << " world units instead.");
       in.RaisedSheetSpacing[0] = this->SheetSpacing;
       in.RaisedSheetSpacing[1] = used;
     }

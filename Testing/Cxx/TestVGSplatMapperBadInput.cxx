@@ -262,6 +262,32 @@ int main()
         " then " + std::to_string(s.observer->Warnings - warnings) + ")");
   }
   {
+    // The bound on slabs per kernel (vgWorkBounds.h; found by the fuzzing campaign, where it
+    // took 29 s for one 40 x 40 frame under ASan): KernelRadius 100 with SheetSpacing 0.05 cut
+    // every kernel into 4000 slabs, each drawing the whole footprint again. The spacing is
+    // raised so that a kernel spans at most vg::MaxSlabsPerSplat of them, with one warning
+    // that names both settings; the frame is the spread one's, finite and premultiplied.
+    Scene s;
+    s.mapper->SetInputData(Cube(6, 0.5));
+    s.mapper->AddObserver(vtkCommand::WarningEvent, s.observer);
+    s.Look(false);
+    s.mapper->SetSplatModeToImageAlignedSheets();
+    s.mapper->SetKernelRadius(100);
+    s.mapper->SetSheetSpacing(0.05);
+    s.observer->Reset();
+    vtkNew<vtkImageData> fine, again;
+    const int ok = s.mapper->RenderToImage(s.ren, s.volume, 40, 40, fine);
+    const int warnings = s.observer->Warnings;
+    const bool named =
+      s.observer->WarningContains("KernelRadius 100") && s.observer->WarningContains("slabs");
+    const int ok2 = s.mapper->RenderToImage(s.ren, s.volume, 40, 40, again);
+    Expect(ok == 1 && ok2 == 1 && warnings == 1 && named && s.observer->Warnings == 1 &&
+        s.observer->Errors == 0 && vgtest::FiniteUnitPremultiplied(again),
+      "a large kernel with fine sheets: spacing raised to the slab bound, warned once (" +
+        std::to_string(warnings) + " then " + std::to_string(s.observer->Warnings - warnings) +
+        ")");
+  }
+  {
     // Issue 23: non-finite settings slipped through vtkSetClampMacro. SheetSpacing NaN hung the
     // image-aligned sheets (16³ volume, 32² image); OpacityThreshold and LowPassVariance NaN gave
     // a blank image without an error. Each is now refused with an error naming it, the value

@@ -73,6 +73,28 @@ void Run(vgfuzz::Input& in, const std::int64_t dims[3])
   VGFUZZ_CHECK(splatter.GetVisibleCount() <= static_cast<std::int64_t>(voxels.size()));
   const double spacing = splatter.GetSheetSpacingWorld();
   VGFUZZ_CHECK(std::isfinite(spacing) && spacing > 0);
+  // The bound on slabs per kernel (vgWorkBounds.h): the kernel's reach in world units, R times
+  // the largest stretch of index -> world, fits in vg::MaxSlabsPerSplat sheets (the spectral
+  // norm, from the Gram matrix's largest eigenvalue by power iteration, is at most the
+  // Frobenius norm the splatter uses).
+  {
+    const glm::dmat3 m(s.IndexToWorld);
+    const glm::dmat3 gram = glm::transpose(m) * m;
+    glm::dvec3 v(1.0, 0.7, 0.3);
+    double lambda = 0;
+    for (int i = 0; i < 64; ++i)
+    {
+      const glm::dvec3 w = gram * v;
+      lambda = glm::length(w);
+      if (!(lambda > 0))
+      {
+        break;
+      }
+      v = w / lambda;
+    }
+    const double reach = kernel.GetRadius() * std::sqrt(lambda);
+    VGFUZZ_CHECK(!(2 * reach / spacing > (1 + 1e-9) * static_cast<double>(vg::MaxSlabsPerSplat)));
+  }
   const std::size_t pixels = static_cast<std::size_t>(s.Width) * s.Height;
   // The mapper clears the image first: additive and average leave untouched pixels alone.
   std::vector<float> rgba(4 * pixels, 0.0f), depth(pixels, 1.0f);

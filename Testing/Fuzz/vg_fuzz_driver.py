@@ -266,6 +266,53 @@ def check_image(out, w, h, problems):
     return a
 
 
+def covers_a_pixel_centre(image, renderer, w, h, margin=0.25):
+    """True when the data's box (the parallelepiped of its index box under origin, spacing and
+    direction) projects onto a region that holds a pixel centre at least `margin` pixels inside
+    its edges: the ray of that pixel then crosses the box over a positive length, so a
+    certainly visible case must show something there. A thin box seen edge on, or a small one,
+    can fall between pixel centres and be blank rightly (found at 20 000 cases: a 2-voxel slab
+    edge on in a 22 x 12 image). False when a corner is not in front of the eye."""
+    m = renderer.GetActiveCamera().GetCompositeProjectionTransformMatrix(w / h, -1, 1)
+    dims = image.GetDimensions()
+    points = []
+    for i in (0, dims[0] - 1):
+        for j in (0, dims[1] - 1):
+            for k in (0, dims[2] - 1):
+                p = [0.0, 0.0, 0.0]
+                image.TransformIndexToPhysicalPoint(i, j, k, p)
+                c = [sum(m.GetElement(r, q) * p[q] for q in range(3)) + m.GetElement(r, 3)
+                     for r in range(4)]
+                if not c[3] > 0:
+                    return False
+                points.append(((c[0] / c[3] + 1) * 0.5 * w, (c[1] / c[3] + 1) * 0.5 * h))
+    # Convex hull, counter-clockwise (Andrew's monotone chain).
+    points = sorted(set(points))
+
+    def cross(o, a, b):
+        return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+    lower, upper = [], []
+    for q in points:
+        while len(lower) >= 2 and cross(lower[-2], lower[-1], q) <= 0:
+            lower.pop()
+        lower.append(q)
+    for q in reversed(points):
+        while len(upper) >= 2 and cross(upper[-2], upper[-1], q) <= 0:
+            upper.pop()
+        upper.append(q)
+    hull = lower[:-1] + upper[:-1]
+    if len(hull) < 3:
+        return False
+    edges = [(hull[e], hull[(e + 1) % len(hull)]) for e in range(len(hull))]
+    for y in range(h):
+        for x in range(w):
+            centre = (x + 0.5, y + 0.5)
+            if all(cross(a, b, centre) >= margin * math.hypot(b[0] - a[0], b[1] - a[1])
+                   for a, b in edges):
+                return True
+    return False
+
+
 def run_mapper_case(rng, case, kind, visible):
     import volumegraphics as vg
     from vtkmodules.vtkCommonDataModel import vtkImageData
@@ -305,7 +352,7 @@ def run_mapper_case(rng, case, kind, visible):
             problems.append("RenderToImage refused without an error message")
         if a is not None and a.any():
             problems.append("a refused frame is not transparent")
-    elif blank and visible and not messages.errors:
+    elif blank and visible and not messages.errors and covers_a_pixel_centre(image, renderer, w, h):
         problems.append("silent blank: a certainly visible case rendered transparent")
     case.update(returned=int(ok), blank=bool(blank), errors=messages.errors[:3],
                 warnings=len(messages.warnings))

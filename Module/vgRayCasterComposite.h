@@ -113,7 +113,8 @@ VG_ALWAYS_INLINE bool RayCaster<Scalar_t>::CompositeSample(const RaySegment& s, 
  * this spares on ch2 is in docs/ray-caster.md.
  *
  * Returns Terminated when the pixel reached the termination threshold, else the step where it
- * stopped (k1 when it did not).
+ * stopped (k1 when it did not). One function on purpose: its gain is that the pixel, the ray
+ * and the sampler stay in locals, which a call per batch stage would give up.
  */
 template <typename Scalar_t>
 template <bool StopAtEmpty>

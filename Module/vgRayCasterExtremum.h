@@ -151,6 +151,9 @@ inline RGBA RayCaster<Scalar_t>::ExtremeColor(
  * prune is just below the bar, so a sample that only reaches the bar is still looked at: the
  * first sample that attains the extreme wins with or without seeds. Each cell loaded counts
  * as a sample.
+ *
+ * One function on purpose: the block, brick and sample loops share the running extreme, the
+ * bar and the walk's position, which stay in registers only while they are locals of one loop.
  */
 template <typename Scalar_t>
 template <bool Maximum>
@@ -373,6 +376,9 @@ VG_ALWAYS_INLINE double RayCaster<Scalar_t>::WalkBlocksWhile(
  * reach the bar is stepped over without loading its corners (cells examined and loaded per
  * frame: docs/ray-caster.md). Cells with a non-finite corner are empty, as the
  * samples in them are for Extremum. Each cell loaded counts as a sample.
+ *
+ * One function on purpose, as SampledExtremum: the cell walk's position, steps, pruning bar and
+ * brick threshold are the hot loop's locals.
  */
 template <typename Scalar_t>
 template <bool Maximum>
@@ -696,7 +702,7 @@ VG_ALWAYS_INLINE bool RayCaster<Scalar_t>::FiniteCorners(const double c[8])
  * when b1 and b2 cannot beat the better end, the ends are the candidates; otherwise so are
  * the zeros of f' = a1 + 2 a2 s + 3 a3 s² inside (0, 1), from the cancellation-free quadratic
  * formula, evaluated by Horner's rule (a rounded root moves the point; the value's error is
- * second order there).
+ * second order there). Whole, and always inlined: it runs once per cell examined.
  */
 template <typename Scalar_t>
 template <class Offer>

@@ -320,12 +320,46 @@ vtkVGRayCastMapper::~vtkVGRayCastMapper()
 }
 
 //------------------------------------------------------------------------------
+/// One frame of CastRays: what its steps find in the input and build from it, in the order they
+/// run (CheckInput, UpdateTables, PlaceVolume, ChooseSampling, UpdateBlocks, SetUpShading,
+/// SetUpRays); Setup is what the tiles read.
+struct vtkVGRayCastMapper::Frame
+{
+  vtkImageData* Input = nullptr;
+  vtkDataArray* Scalars = nullptr;
+  vtkVolumeProperty* Property = nullptr;
+  int Dims[3] = { 0, 0, 0 };
+  bool RGBAInput = false;     ///< dependent 4-component voxels (colour 0-2, opacity from 3)
+  double Range[2] = { 0, 0 }; ///< the scalars' finite range (of component 3 for RGBA), 0 0: none
+  double UnitDistance = 1;    ///< the opacity unit distance, world units
+  glm::dmat4 IndexToWorld{ 1.0 };
+  FrameSetup Setup;
+};
+
+//------------------------------------------------------------------------------
 bool vtkVGRayCastMapper::CastRays(vtkRenderer* ren, vtkVolume* vol, int width, int height,
   double aspect, float* rgba, float* depth, const float* depthLimit, unsigned char* display,
   int* drawn)
 {
-  vtkImageData* input = nullptr;
-  vtkDataArray* scalars = nullptr;
+  Frame f;
+  if (!this->CheckInput(ren, vol, f) || !this->UpdateTables(f) || !this->PlaceVolume(vol, f))
+  {
+    return false;
+  }
+  this->ChooseSampling(f);
+  if (!this->UpdateBlocks(f) || !this->SetUpShading(ren, f))
+  {
+    return false;
+  }
+  this->SetUpRays(ren, width, height, aspect, depthLimit, drawn, f);
+  return this->Dispatch(f, rgba, depth, display);
+}
+
+//------------------------------------------------------------------------------
+bool vtkVGRayCastMapper::CheckInput(vtkRenderer* ren, vtkVolume* vol, Frame& f)
+{
+  vtkImageData*& input = f.Input;
+  vtkDataArray*& scalars = f.Scalars;
   std::string inputError = vgmapper::CheckImageInput(this, ren, vol, input, scalars);
   if (inputError.empty())
   {
@@ -336,12 +370,11 @@ bool vtkVGRayCastMapper::CastRays(vtkRenderer* ren, vtkVolume* vol, int width, i
     vtkErrorMacro(<< inputError);
     return false;
   }
-  int dims[3];
-  input->GetDimensions(dims);
+  input->GetDimensions(f.Dims);
   // Dependent RGBA voxels (what vtkVGClassifier writes) are the one multi-component layout:
   // colour from components 0-2, opacity from component 3 through the scalar-opacity function.
-  const bool rgbaInput = scalars->GetNumberOfComponents() == 4 && vol->GetProperty() &&
-    !vol->GetProperty()->GetIndependentComponents();
+  const bool rgbaInput = f.RGBAInput = scalars->GetNumberOfComponents() == 4 &&
+    vol->GetProperty() && !vol->GetProperty()->GetIndependentComponents();
   if (scalars->GetNumberOfComponents() != 1 && !rgbaInput)
   {
     vtkErrorMacro("Scalars with " << scalars->GetNumberOfComponents()
@@ -374,16 +407,25 @@ bool vtkVGRayCastMapper::CastRays(vtkRenderer* ren, vtkVolume* vol, int width, i
                                    "ISOSURFACE are).");
     return false;
   }
-  vtkVolumeProperty* property = vol->GetProperty();
-  if (!property)
+  f.Property = vol->GetProperty();
+  if (!f.Property)
   {
     vtkErrorMacro("The volume has no vtkVolumeProperty.");
     return false;
   }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkVGRayCastMapper::UpdateTables(Frame& f)
+{
+  vtkDataArray* scalars = f.Scalars;
+  vtkVolumeProperty* property = f.Property;
+  const bool rgbaInput = f.RGBAInput;
   // The transfer functions become the table the classification filters use too (one
   // vtkVGTransferTable: validation, resolution, MTime cache), so the two cannot disagree.
   Internals& in = *this->Internal;
-  double range[2];
+  double* range = f.Range;
   this->Internal->Range.Get(scalars, rgbaInput ? 3 : 0, this->NumberOfThreads, range);
   if (rgbaInput)
   {
@@ -403,32 +445,37 @@ bool vtkVGRayCastMapper::CastRays(vtkRenderer* ren, vtkVolume* vol, int width, i
   {
     range[0] = range[1] = 0; // no finite value at all: every sample is empty anyway
   }
-  const double unitDistance =
+  f.UnitDistance =
     rgbaInput ? property->GetScalarOpacityUnitDistance(0) : in.Transfer->GetUnitDistance();
+  return true;
+}
 
+//------------------------------------------------------------------------------
+bool vtkVGRayCastMapper::PlaceVolume(vtkVolume* vol, Frame& f)
+{
   // Index → world: the vtkVolume's matrix after the image's origin, direction and spacing.
-  glm::dmat4 indexToWorldG;
-  const std::string transformError = vgmapper::IndexToWorld(vol, input, indexToWorldG);
+  glm::dmat4& indexToWorldG = f.IndexToWorld;
+  const std::string transformError = vgmapper::IndexToWorld(vol, f.Input, indexToWorldG);
   if (!transformError.empty())
   {
     vtkErrorMacro(<< transformError);
     return false;
   }
 
-  FrameSetup frame;
+  FrameSetup& frame = f.Setup;
   frame.Geometry.WorldToIndex = glm::inverse(indexToWorldG);
   frame.Geometry.WorldToIndexLinear = glm::dmat3(frame.Geometry.WorldToIndex);
   for (int a = 0; a < 3; ++a)
   {
-    frame.Dims[a] = dims[a];
-    frame.Geometry.BoxMax[a] = dims[a] - 1;
+    frame.Dims[a] = f.Dims[a];
+    frame.Geometry.BoxMax[a] = f.Dims[a] - 1;
   }
   if (this->Cropping)
   {
     // Cropping planes are in the data's physical coordinates; along each index axis they map
     // to index (plane - origin) / spacing (exact for an identity direction matrix).
-    const double* origin = input->GetOrigin();
-    const double* spacing = input->GetSpacing();
+    const double* origin = f.Input->GetOrigin();
+    const double* spacing = f.Input->GetSpacing();
     double planes[6];
     for (int a = 0; a < 3; ++a)
     {
@@ -443,7 +490,7 @@ bool vtkVGRayCastMapper::CastRays(vtkRenderer* ren, vtkVolume* vol, int width, i
       for (int a = 0; a < 3; ++a)
       {
         frame.Geometry.BoxMin[a] = std::max(planes[2 * a], 0.0);
-        frame.Geometry.BoxMax[a] = std::min(planes[2 * a + 1], static_cast<double>(dims[a] - 1));
+        frame.Geometry.BoxMax[a] = std::min(planes[2 * a + 1], static_cast<double>(f.Dims[a] - 1));
       }
     }
     else
@@ -455,18 +502,24 @@ bool vtkVGRayCastMapper::CastRays(vtkRenderer* ren, vtkVolume* vol, int width, i
   }
   // vtkPlane: the half-space normal·(x - origin) >= 0 is kept, as for VTK's mappers.
   frame.Geometry.ClipPlanes = vgmapper::ClipPlanes(this->ClippingPlanes);
+  return true;
+}
 
+//------------------------------------------------------------------------------
+void vtkVGRayCastMapper::ChooseSampling(Frame& f)
+{
+  Internals& in = *this->Internal;
   // World-space sample distance; 0 means half the smallest world-space voxel edge.
   double ds = this->SampleDistance;
   if (ds <= 0)
   {
-    ds = 0.5 * vgmapper::SmallestSpacing(indexToWorldG);
+    ds = 0.5 * vgmapper::SmallestSpacing(f.IndexToWorld);
   }
   // The bound on a frame's work: no ray takes more than vg::MaxSamplesPerRay samples, so a
   // tiny sample distance is raised to what the volume's longest chord allows (warned once per
   // setting and volume size).
   const double leastDs =
-    vg::LeastStep(vg::LongestChord(indexToWorldG, frame.Dims), vg::MaxSamplesPerRay);
+    vg::LeastStep(vg::LongestChord(f.IndexToWorld, f.Setup.Dims), vg::MaxSamplesPerRay);
   if (ds < leastDs)
   {
     if (in.RaisedSampleDistance[0] != this->SampleDistance || in.RaisedSampleDistance[1] != leastDs)
@@ -479,13 +532,13 @@ bool vtkVGRayCastMapper::CastRays(vtkRenderer* ren, vtkVolume* vol, int width, i
     }
     ds = leastDs;
   }
-  vg::RayCastSettings& settings = frame.Settings;
+  vg::RayCastSettings& settings = f.Setup.Settings;
   settings.Mode = vgmapper::ToBlendMode(this->BlendMode);
   settings.SampleDistance = ds;
   this->LastSampleDistance = ds;
-  settings.UnitDistance = unitDistance;
+  settings.UnitDistance = f.UnitDistance;
   settings.ExactOpacity = this->OpacityModel == EXACT;
-  settings.Linear = property->GetInterpolationType() == VTK_LINEAR_INTERPOLATION;
+  settings.Linear = f.Property->GetInterpolationType() == VTK_LINEAR_INTERPOLATION;
   settings.FrontToBack = this->CompositeOrder == FRONT_TO_BACK;
   settings.TerminationOpacity = this->EarlyRayTerminationOpacity;
   settings.SpaceLeaping = this->SpaceLeaping;
@@ -494,26 +547,32 @@ bool vtkVGRayCastMapper::CastRays(vtkRenderer* ren, vtkVolume* vol, int width, i
   settings.ClassifyBeforeInterpolation = this->ClassifyBeforeInterpolation;
   settings.AverageRange[0] = this->AverageIPScalarRange[0];
   settings.AverageRange[1] = this->AverageIPScalarRange[1];
-  const double stepOverUnitDistance = ds / unitDistance;
+  const double stepOverUnitDistance = ds / f.UnitDistance;
 
-  if (rgbaInput)
+  if (f.RGBAInput)
   {
     in.AlphaTable.SetStep(stepOverUnitDistance, settings.ExactOpacity);
-    frame.Table = &in.AlphaTable;
+    f.Setup.Table = &in.AlphaTable;
   }
   else
   {
     in.Transfer->SetStep(stepOverUnitDistance, settings.ExactOpacity);
-    frame.Table = &in.Transfer->GetTable();
+    f.Setup.Table = &in.Transfer->GetTable();
   }
+}
 
+//------------------------------------------------------------------------------
+bool vtkVGRayCastMapper::UpdateBlocks(Frame& f)
+{
+  Internals& in = *this->Internal;
+  vtkDataArray* scalars = f.Scalars;
   // Space-leaping blocks: ranges rebuilt when the scalars change, empty flags when the table
   // was rebuilt. Both cost one pass over the data or the blocks, never per frame.
-  if (this->SpaceLeaping && !rgbaInput)
+  if (this->SpaceLeaping && !f.RGBAInput)
   {
     if (in.BlocksArray != scalars || scalars->GetMTime() > in.BlocksBuildTime)
     {
-      const std::int64_t voxelDims[3] = { dims[0], dims[1], dims[2] };
+      const std::int64_t voxelDims[3] = { f.Dims[0], f.Dims[1], f.Dims[2] };
       in.Blocks.Resize(voxelDims);
       BlockWorker blockWorker;
       if (!vtkArrayDispatch::DispatchByArray<AOSArrays>::Execute(
@@ -534,11 +593,19 @@ bool vtkVGRayCastMapper::CastRays(vtkRenderer* ren, vtkVolume* vol, int width, i
       in.Blocks.Classify(in.Transfer->GetTable());
       in.BlocksTableVersion = tableVersion;
     }
-    frame.Blocks = &in.Blocks;
+    f.Setup.Blocks = &in.Blocks;
   }
+  return true;
+}
 
-  settings.ScalarRange[0] = range[0];
-  settings.ScalarRange[1] = range[1];
+//------------------------------------------------------------------------------
+bool vtkVGRayCastMapper::SetUpShading(vtkRenderer* ren, Frame& f)
+{
+  Internals& in = *this->Internal;
+  vtkVolumeProperty* property = f.Property;
+  vg::RayCastSettings& settings = f.Setup.Settings;
+  settings.ScalarRange[0] = f.Range[0];
+  settings.ScalarRange[1] = f.Range[1];
 
   // Shading and gradient opacity: composite only (VTK's MIP, MinIP, average and additive are
   // unshaded). Lights and coefficients are per frame; the gradient-opacity table per frame too
@@ -551,10 +618,10 @@ bool vtkVGRayCastMapper::CastRays(vtkRenderer* ren, vtkVolume* vol, int width, i
   {
     settings.IsoValues = vgmapper::IsoValues(property); // finite, sorted, without repeats
   }
-  const double smallestSpacing = vgmapper::SmallestSpacing(indexToWorldG);
-  const double span = std::max(range[1] - range[0], 0.0);
+  const double smallestSpacing = vgmapper::SmallestSpacing(f.IndexToWorld);
+  const double span = std::max(f.Range[1] - f.Range[0], 0.0);
   const std::string shadingError = vgmapper::FrameShading(property, ren, camera, composite, span,
-    smallestSpacing, frame.Geometry.WorldToIndexLinear, settings.Shading);
+    smallestSpacing, f.Setup.Geometry.WorldToIndexLinear, settings.Shading);
   if (!shadingError.empty())
   {
     vtkErrorMacro(<< shadingError);
@@ -572,7 +639,7 @@ bool vtkVGRayCastMapper::CastRays(vtkRenderer* ren, vtkVolume* vol, int width, i
     }
     shading.SpecularTable = in.SpecularTable;
   }
-  if (composite && !rgbaInput && vtkVGTransferTable::UsesGradientOpacity(property))
+  if (composite && !f.RGBAInput && vtkVGTransferTable::UsesGradientOpacity(property))
   {
     // The classifier's gradient-opacity table (same function, same sizing rule).
     if (!in.Transfer->UpdateGradientOpacity(property))
@@ -583,7 +650,16 @@ bool vtkVGRayCastMapper::CastRays(vtkRenderer* ren, vtkVolume* vol, int width, i
     settings.GradientOpacity.Enabled = true;
     settings.GradientOpacity.Table = &in.Transfer->GetGradientOpacityTable();
   }
+  return true;
+}
 
+//------------------------------------------------------------------------------
+void vtkVGRayCastMapper::SetUpRays(vtkRenderer* ren, int width, int height, double aspect,
+  const float* depthLimit, int* drawn, Frame& f)
+{
+  vtkCamera* camera = ren->GetActiveCamera();
+  FrameSetup& frame = f.Setup;
+  const vg::RayCastSettings& settings = frame.Settings;
   // Camera → rays: the inverse of VTK's own composite projection, so window centre, shear and
   // the clipping range are exactly VTK's.
   vtkMatrix4x4* viewProjection = camera->GetCompositeProjectionTransformMatrix(aspect, -1, 1);
@@ -594,12 +670,12 @@ bool vtkVGRayCastMapper::CastRays(vtkRenderer* ren, vtkVolume* vol, int width, i
   {
     // Where each tile's rays can first meet a non-empty block: compositing starts there
     // instead of leaping through the empty space in front of the data (lossless).
-    vg::TileEntryDistances(frame.Rays, indexToWorldG, *frame.Blocks, TileSize, frame.TileStart);
+    vg::TileEntryDistances(frame.Rays, f.IndexToWorld, *frame.Blocks, TileSize, frame.TileStart);
   }
 
   // The rows' pixels whose rays can meet the box at all (every mode; none when a box corner
   // lies behind the eye, e.g. a camera inside the volume).
-  if (vg::BoxRowSpans(frame.Rays, indexToWorldG, frame.Geometry.BoxMin, frame.Geometry.BoxMax,
+  if (vg::BoxRowSpans(frame.Rays, f.IndexToWorld, frame.Geometry.BoxMin, frame.Geometry.BoxMax,
         frame.RowFirst, frame.RowLast) &&
     drawn)
   {
@@ -619,13 +695,18 @@ bool vtkVGRayCastMapper::CastRays(vtkRenderer* ren, vtkVolume* vol, int width, i
       }
     }
   }
+}
 
+//------------------------------------------------------------------------------
+bool vtkVGRayCastMapper::Dispatch(Frame& f, float* rgba, float* depth, unsigned char* display)
+{
+  vtkDataArray* scalars = f.Scalars;
   std::atomic<vtkIdType> samples{ 0 };
-  if (rgbaInput)
+  if (f.RGBAInput)
   {
     CastWorker<RGBAKernel> worker;
     const bool dispatched = vtkArrayDispatch::DispatchByArray<RGBAArrays>::Execute(
-      scalars, worker, frame, rgba, display, depth, samples, this->NumberOfThreads);
+      scalars, worker, f.Setup, rgba, display, depth, samples, this->NumberOfThreads);
     this->LastSampleCount = samples;
     if (!dispatched)
     {
@@ -635,7 +716,7 @@ bool vtkVGRayCastMapper::CastRays(vtkRenderer* ren, vtkVolume* vol, int width, i
   }
   CastWorker<ScalarKernel> worker;
   if (!vtkArrayDispatch::DispatchByArray<AOSArrays>::Execute(
-        scalars, worker, frame, rgba, display, depth, samples, this->NumberOfThreads))
+        scalars, worker, f.Setup, rgba, display, depth, samples, this->NumberOfThreads))
   {
     vtkErrorMacro("Unsupported scalar array " << scalars->GetClassName()
                                               << " (contiguous arrays of numeric types only).");

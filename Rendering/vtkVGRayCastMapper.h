@@ -297,6 +297,19 @@ private:
   // (x0, y0, x1, y1) outside which every pixel is transparent (BoxRowSpans' rows and columns).
   bool CastRays(vtkRenderer* ren, vtkVolume* vol, int width, int height, double aspect, float* rgba,
     float* depth, const float* depthLimit, unsigned char* display = nullptr, int* drawn = nullptr);
+
+  // CastRays' steps, in the order it runs them; those returning bool report an error and return
+  // false when the frame cannot be cast.
+  struct Frame;
+  bool CheckInput(vtkRenderer* ren, vtkVolume* vol, Frame& f); // input, layout, mode, property
+  bool UpdateTables(Frame& f);                   // value range, transfer or RGBA opacity table
+  bool PlaceVolume(vtkVolume* vol, Frame& f);    // index -> world, cropped box, clipping planes
+  void ChooseSampling(Frame& f);                 // sample distance (bounded), settings, step
+  bool UpdateBlocks(Frame& f);                   // space-leaping blocks and their empty flags
+  bool SetUpShading(vtkRenderer* ren, Frame& f); // iso values, shading, gradient opacity
+  void SetUpRays(vtkRenderer* ren, int width, int height, double aspect, const float* depthLimit,
+    int* drawn, Frame& f); // camera -> rays, tile entries, row spans
+  bool Dispatch(Frame& f, float* rgba, float* depth, unsigned char* display); // the tiles
 };
 
 #endif

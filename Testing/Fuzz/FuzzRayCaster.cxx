@@ -110,8 +110,11 @@ struct RGBAAdapter
 };
 
 /// Samples a ray may take: the lattice bounded by vg::MaxSamplesPerRay, the extremum
-/// refinement's 2 per level and the iso-surface search's bisections.
+/// refinement's 2 per level; the iso-surface search also takes 4 more on every step it searches
+/// again at quarter steps (where an iso value lies in both ends' cell ranges without a sign
+/// change: at a step far below a voxel, every step of such a cell).
 constexpr std::int64_t SampleBound = 2 * vg::MaxSamplesPerRay + 4096;
+constexpr std::int64_t IsoSampleBound = 5 * (vg::MaxSamplesPerRay + 1) + 4096;
 
 void Compare(const std::vector<float>& a, const std::vector<float>& b)
 {
@@ -175,11 +178,11 @@ void RunScalar(vgfuzz::Input& in, Frame& f)
     for (int l = 0; l < lights; ++l)
     {
       vg::ShadingLight light;
-      vg::Vec3 d(in.Range(-1, 1), in.Range(-1, 1), in.Range(-1, 1));
+      const vg::Vec3 d = vgfuzz::InOrder3([&] { return in.Range(-1, 1); });
       light.ToLight = glm::length(d) > 1e-3 ? glm::normalize(d) : vg::Vec3(0, 0, 1);
       const double intensity = in.Range(-1, 2);
-      light.Diffuse = intensity * vg::Vec3(in.Unit(), in.Unit(), in.Unit());
-      light.Specular = intensity * vg::Vec3(in.Unit(), in.Unit(), in.Unit());
+      light.Diffuse = intensity * vgfuzz::InOrder3([&] { return in.Unit(); });
+      light.Specular = intensity * vgfuzz::InOrder3([&] { return in.Unit(); });
       shading.Lights.push_back(light);
     }
     double smallest = INFINITY;
@@ -216,8 +219,9 @@ void RunScalar(vgfuzz::Input& in, Frame& f)
   const vg::RayCaster<T> plain(volume, table, nullptr, plainSettings, f.Geometry);
   std::vector<float> a, b;
   const std::int64_t worst = Render(leaping, f, &blocks, true, a);
-  VGFUZZ_CHECK(Render(plain, f, nullptr, false, b) <= SampleBound);
-  VGFUZZ_CHECK(worst <= SampleBound);
+  const std::int64_t bound = s.Mode == vg::BlendMode::Isosurface ? IsoSampleBound : SampleBound;
+  VGFUZZ_CHECK(Render(plain, f, nullptr, false, b) <= bound);
+  VGFUZZ_CHECK(worst <= bound);
   vgfuzz::CheckPremultipliedImage(a.data(), a.size() / 4);
   vgfuzz::CheckPremultipliedImage(b.data(), b.size() / 4);
   Compare(a, b);
@@ -290,7 +294,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* bytes, std::size_t siz
   const vg::Vec3 centre(f.IndexToWorld * glm::dvec4(0.5 * f.Geometry.BoxMax, 1.0));
   for (int p = 0; p < planes; ++p)
   {
-    vg::Vec3 n(in.Range(-1, 1), in.Range(-1, 1), in.Range(-1, 1));
+    const vg::Vec3 n = vgfuzz::InOrder3([&] { return in.Range(-1, 1); });
     const vg::Vec3 origin = centre + in.Range(-1, 1) * n * 10.0;
     f.Geometry.ClipPlanes.emplace_back(n, -glm::dot(n, origin));
   }

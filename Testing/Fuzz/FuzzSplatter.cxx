@@ -46,8 +46,11 @@ void Run(vgfuzz::Input& in, const std::int64_t dims[3])
   // radius far beyond the volume only grows footprints, which the screen clips; keep it small
   // enough that a case stays quick.
   vg::SplatKernel kernel;
-  kernel.Build(in.Range(0.05, in.Bool() ? 3 : 100), in.Range(0.1, in.Bool() ? 4 : 100),
-    static_cast<int>(in.Int(2, 4096)));
+  // Read one after the other: a call's arguments are evaluated in an unspecified order.
+  const double sigma = in.Range(0.05, in.Bool() ? 3 : 100);
+  const double radius = in.Range(0.1, in.Bool() ? 4 : 100);
+  const int entries = static_cast<int>(in.Int(2, 4096));
+  kernel.Build(sigma, radius, entries);
 
   const double threshold = in.Bool() ? 0.0 : in.Unit();
   const double keep[2] = { in.Bool() ? -1e308

@@ -106,6 +106,18 @@ struct PiecewiseFunction
 
 /// Nodes over the range grown by up to its width on either side; duplicate positions (steps)
 /// allowed, as VTK allows them.
+/// Three reads, in order: x, then y, then z. (The arguments of one call are evaluated in an
+/// order the compiler picks: GCC and clang read vg::Vec3(in.Unit(), in.Unit(), in.Unit())
+/// in opposite orders, so the same bytes decoded to another case in the GCC replay.)
+template <class Read>
+vg::Vec3 InOrder3(Read read)
+{
+  const double x = read();
+  const double y = read();
+  const double z = read();
+  return vg::Vec3(x, y, z);
+}
+
 inline PiecewiseFunction DecodeFunction(Input& in, const double range[2])
 {
   PiecewiseFunction f;
@@ -197,7 +209,7 @@ inline vg::CameraParameters DecodeCamera(
       vg::Vec3(indexToWorld[3])),
     1e-3);
   vg::CameraParameters camera;
-  vg::Vec3 direction(in.Range(-1, 1), in.Range(-1, 1), in.Range(-1, 1));
+  vg::Vec3 direction = InOrder3([&] { return in.Range(-1, 1); });
   if (glm::length(direction) < 1e-3)
   {
     direction = vg::Vec3(0, 0, 1);
@@ -207,13 +219,15 @@ inline vg::CameraParameters DecodeCamera(
   const double distance = where == 0 ? in.Range(0, 0.5) * size          // inside
     : where == 1                     ? in.Magnitude(1, 6, false) * size // far
                                      : in.Range(0.6, 4) * size;                             // around
-  camera.FocalPoint = centre + size * vg::Vec3(in.Range(-0.5, 0.5), in.Range(-0.5, 0.5), 0);
+  const double focusX = in.Range(-0.5, 0.5);
+  const double focusY = in.Range(-0.5, 0.5);
+  camera.FocalPoint = centre + size * vg::Vec3(focusX, focusY, 0);
   camera.Position = camera.FocalPoint + distance * direction;
   if (where == 2)
   {
     camera.Position = camera.FocalPoint; // degenerate: no view direction
   }
-  camera.ViewUp = vg::Vec3(in.Range(-1, 1), in.Range(-1, 1), in.Range(-1, 1));
+  camera.ViewUp = InOrder3([&] { return in.Range(-1, 1); });
   if (in.Int(0, 7) == 0)
   {
     camera.ViewUp = direction; // degenerate: up along the view direction

@@ -335,30 +335,59 @@ int vtkVGClassifier::RequestUpdateExtent(
 }
 
 //------------------------------------------------------------------------------
+/// One execution of RequestData: what its steps find and build, in the order they run.
+struct vtkVGClassifier::Execution
+{
+  vtkImageData* Input = nullptr;
+  vtkImageData* Output = nullptr;
+  vtkDataArray* Scalars = nullptr;
+  int OutExt[6] = { 0, -1, 0, -1, 0, -1 };
+  bool GradientOpacity = false;
+  vtkSmartPointer<vtkDataArray> RGBA;
+};
+
+//------------------------------------------------------------------------------
 int vtkVGClassifier::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  vtkImageData* input = vtkImageData::GetData(inputVector[0]);
-  vtkImageData* output = vtkImageData::GetData(outInfo);
   this->NumberOfNonFiniteVoxels = 0;
   this->UsedGradientOpacity = false;
+  Execution e;
+  if (!this->CheckInput(inputVector, outputVector->GetInformationObject(0), e) ||
+    !this->UpdateTables(e))
+  {
+    return 0;
+  }
+  this->PrepareOutput(e);
+  if (!this->ClassifySlabs(e))
+  {
+    e.Output->GetPointData()->Initialize();
+    return 0;
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+bool vtkVGClassifier::CheckInput(
+  vtkInformationVector** inputVector, vtkInformation* outInfo, Execution& e)
+{
+  vtkImageData* input = e.Input = vtkImageData::GetData(inputVector[0]);
+  vtkImageData* output = e.Output = vtkImageData::GetData(outInfo);
   if (!input || !output)
   {
     vtkErrorMacro("The input must be a vtkImageData.");
-    return 0;
+    return false;
   }
   // The previous execution's arrays go first (the output may still hold them): a refused
   // execution leaves no stale RGBA behind.
   output->GetPointData()->Initialize();
-  vtkVolumeProperty* property = this->VolumeProperty;
-  if (!property)
+  if (!this->VolumeProperty)
   {
     vtkErrorMacro("No vtkVolumeProperty: set one with SetVolumeProperty().");
-    return 0;
+    return false;
   }
 
-  int outExt[6];
+  int* outExt = e.OutExt;
   outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), outExt);
   const int* inExt = input->GetExtent();
   if (input->GetNumberOfPoints() < 1 || IsEmpty(outExt))
@@ -366,14 +395,14 @@ int vtkVGClassifier::RequestData(
     vtkErrorMacro("The input image is empty (extent "
       << inExt[0] << " " << inExt[1] << " " << inExt[2] << " " << inExt[3] << " " << inExt[4] << " "
       << inExt[5] << ").");
-    return 0;
+    return false;
   }
   for (int a = 0; a < 3; ++a)
   {
     if (outExt[2 * a] < inExt[2 * a] || outExt[2 * a + 1] > inExt[2 * a + 1])
     {
       vtkErrorMacro("The input does not cover the requested extent.");
-      return 0;
+      return false;
     }
   }
 
@@ -384,55 +413,66 @@ int vtkVGClassifier::RequestData(
   {
     vtkErrorMacro("The input has no scalars to classify (no active point scalars, or no point "
                   "array of the name given to SetInputArrayToProcess).");
-    return 0;
+    return false;
   }
   const char* name = abstractArray->GetName() ? abstractArray->GetName() : "(unnamed)";
   if (association != vtkDataObject::FIELD_ASSOCIATION_POINTS)
   {
     vtkErrorMacro("The array '" << name << "' is not a point array; only point scalars are "
                                 << "classified.");
-    return 0;
+    return false;
   }
-  vtkDataArray* scalars = vtkDataArray::SafeDownCast(abstractArray);
+  vtkDataArray* scalars = e.Scalars = vtkDataArray::SafeDownCast(abstractArray);
   if (!scalars)
   {
     vtkErrorMacro("The array '" << name << "' is a " << abstractArray->GetClassName()
                                 << ", not a numeric array; only numeric scalars are classified.");
-    return 0;
+    return false;
   }
   if (scalars->GetNumberOfComponents() != 1)
   {
     vtkErrorMacro("Scalars with " << scalars->GetNumberOfComponents()
                                   << " components are not supported (1 component only).");
-    return 0;
+    return false;
   }
   if (scalars->GetNumberOfTuples() != input->GetNumberOfPoints())
   {
     vtkErrorMacro("The scalars have " << scalars->GetNumberOfTuples() << " tuples for "
                                       << input->GetNumberOfPoints() << " points.");
-    return 0;
+    return false;
   }
+  return true;
+}
 
+//------------------------------------------------------------------------------
+bool vtkVGClassifier::UpdateTables(Execution& e)
+{
   // The table the mappers use for the same property and data.
   vtkVGTransferTable* table = this->Internal->Table;
   double range[2];
-  scalars->GetFiniteRange(range, 0);
-  if (!table->Update(property, scalars->GetDataType(), range))
+  e.Scalars->GetFiniteRange(range, 0);
+  if (!table->Update(this->VolumeProperty, e.Scalars->GetDataType(), range))
   {
     vtkErrorMacro(<< table->GetLastError());
-    return 0;
+    return false;
   }
-  const bool gradientOpacity = vtkVGTransferTable::UsesGradientOpacity(property);
-  if (gradientOpacity && !table->UpdateGradientOpacity(property))
+  e.GradientOpacity = vtkVGTransferTable::UsesGradientOpacity(this->VolumeProperty);
+  if (e.GradientOpacity && !table->UpdateGradientOpacity(this->VolumeProperty))
   {
     vtkErrorMacro(<< table->GetLastError());
-    return 0;
+    return false;
   }
+  return true;
+}
 
-  output->SetExtent(outExt);
-  output->SetOrigin(input->GetOrigin());
-  output->SetSpacing(input->GetSpacing());
-  output->SetDirectionMatrix(input->GetDirectionMatrix());
+//------------------------------------------------------------------------------
+void vtkVGClassifier::PrepareOutput(Execution& e)
+{
+  vtkImageData* output = e.Output;
+  output->SetExtent(e.OutExt);
+  output->SetOrigin(e.Input->GetOrigin());
+  output->SetSpacing(e.Input->GetSpacing());
+  output->SetDirectionMatrix(e.Input->GetDirectionMatrix());
   const vtkIdType voxels = output->GetNumberOfPoints();
   // The previous RGBA array is reused if this filter holds the last reference to it.
   vtkSmartPointer<vtkDataArray> rgba = this->Internal->Reusable;
@@ -459,13 +499,24 @@ int vtkVGClassifier::RequestData(
   {
     this->Internal->Reusable = rgba;
   }
+  e.RGBA = rgba;
+}
 
+//------------------------------------------------------------------------------
+bool vtkVGClassifier::ClassifySlabs(Execution& e)
+{
+  vtkVGTransferTable* table = this->Internal->Table;
+  vtkDataArray* scalars = e.Scalars;
+  const bool gradientOpacity = e.GradientOpacity;
+  const int* outExt = e.OutExt;
+  const int* inExt = e.Input->GetExtent();
+  const vtkIdType voxels = e.Output->GetNumberOfPoints();
   // Gradients by VTK's own filter, slab by slab (3 doubles per voxel of one slab at a time).
   vtkNew<vtkImageData> gradientInput;
   vtkNew<vtkImageGradient> gradientFilter;
   if (gradientOpacity)
   {
-    gradientInput->ShallowCopy(input);
+    gradientInput->ShallowCopy(e.Input);
     gradientInput->GetPointData()->SetScalars(scalars);
     gradientFilter->SetInputData(gradientInput);
     gradientFilter->SetDimensionality(3);
@@ -541,22 +592,17 @@ int vtkVGClassifier::RequestData(
     {
       if (this->OutputScalarType == VTK_FLOAT)
       {
-        run(vtkFloatArray::SafeDownCast(rgba)->GetPointer(0));
+        run(vtkFloatArray::SafeDownCast(e.RGBA)->GetPointer(0));
       }
       else
       {
-        run(vtkUnsignedCharArray::SafeDownCast(rgba)->GetPointer(0));
+        run(vtkUnsignedCharArray::SafeDownCast(e.RGBA)->GetPointer(0));
       }
     });
-  rgba->Modified(); // new values (the array may be the previous execution's)
+  e.RGBA->Modified(); // new values (the array may be the previous execution's)
   this->NumberOfNonFiniteVoxels = nonFinite;
   this->UsedGradientOpacity = gradientOpacity;
-  if (failed)
-  {
-    output->GetPointData()->Initialize();
-    return 0;
-  }
-  return 1;
+  return !failed;
 }
 
 //------------------------------------------------------------------------------

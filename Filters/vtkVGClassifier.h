@@ -156,6 +156,14 @@ private:
   void operator=(const vtkVGClassifier&) = delete;
 
   struct Internals;
+
+  // RequestData's steps, in the order it runs them; each reports an error and returns false
+  // when the execution cannot go on.
+  struct Execution;
+  bool CheckInput(vtkInformationVector** inputVector, vtkInformation* outInfo, Execution& e);
+  bool UpdateTables(Execution& e);  // the mappers' transfer table, gradient opacity
+  void PrepareOutput(Execution& e); // geometry and the RGBA array (reused when possible)
+  bool ClassifySlabs(Execution& e); // gradients and classification, slab by slab
   std::unique_ptr<Internals> Internal;
 };
 

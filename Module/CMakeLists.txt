@@ -36,6 +36,7 @@ add_library(vg_core STATIC
   vgTransferTable.cxx
   vgTransferTable.h
   vgTypes.h
+  vgTrilinear.h
   vgVolumeSampler.h
   vgWorkBounds.h)
 

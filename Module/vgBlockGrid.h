@@ -571,26 +571,75 @@ private:
 };
 
 /**
- * Walks the blocks a ray segment crosses, front to back (3D DDA, Amanatides & Woo). The ray is
- * Origin + t Direction in index space with t in [tNear, tFar]; for each block it reports the
- * block id and the t at which the ray leaves it. Zero direction components never step.
+ * The face a 3D DDA crosses next, from the t of the face ahead on each axis: the nearest, the
+ * lowest axis first on ties. Branch-free (the three flags are selects), and the one rule of
+ * every walk: the block walks below and the exact extremum's cell walk.
+ */
+struct NextFace
+{
+  bool X, Y, Z;
+  VG_ALWAYS_INLINE NextFace(double tx, double ty, double tz)
+    : X(tx <= ty && tx <= tz)
+    , Y(!X && ty <= tz)
+    , Z(!X && !Y)
+  {
+  }
+  /// The face's t (the nearest of the three).
+  VG_ALWAYS_INLINE double T(double tx, double ty, double tz) const
+  {
+    return this->X ? tx : (this->Y ? ty : tz);
+  }
+  VG_ALWAYS_INLINE int Axis() const
+  {
+    return this->X ? 0 : (this->Y ? 1 : 2);
+  }
+};
+
+/// Per ray, what a walk over the blocks steps with, from the ray's index-space direction d.
+struct BlockSteps
+{
+  explicit BlockSteps(const Vec3& d)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      this->Inverse[a] = d[a] != 0 ? 1.0 / d[a] : 0.0;
+      this->Ahead[a] = d[a] > 0 ? 1.0 : 0.0;
+      // B·(1/|d|) equals B/|d| bit for bit (B a power of two, 1/|d| normal).
+      this->Delta[a] = BlockGrid::BlockSize * std::abs(this->Inverse[a]);
+      this->Step[a] = d[a] > 0 ? 1 : -1;
+    }
+  }
+  double Inverse[3]; ///< 1 / d, 0 on an axis the ray does not cross
+  double Ahead[3];   ///< 1 when the ray leaves a block through its upper face (d > 0), else 0
+  double Delta[3];   ///< B / |d|: t from one face to the next on the axis (0 where d = 0)
+  std::int64_t Step[3];
+};
+
+/**
+ * The blocks a ray segment crosses, front to back (3D DDA, Amanatides & Woo; NextFace), in the
+ * two forms the ray caster's walks need, over the same BlockSteps:
+ *
+ * - a walker object (Current, Advance, CubeExit, Restart) for the walk over sample ranges,
+ *   which visits every block and jumps through empty cubes (RayCaster::WalkRanges). Its
+ *   faces are placed from the point at the t it starts or restarts from, so a jump resumes
+ *   exactly where the cube ends;
+ * - WalkWhile, a loop over the blocks from a given block while a predicate holds for each
+ *   block entered (the extremum walks and the composite leaping). Its faces follow from the
+ *   block index and are accumulated, in scalars, so one step costs no indexed loads.
+ *
+ * The ray is Origin + t Direction in index space with t in [tNear, tFar]; zero direction
+ * components never step.
  */
 class BlockWalker
 {
 public:
   BlockWalker(const BlockGrid& grid, const Ray& ray, double tNear, double tFar)
     : Grid(grid)
+    , Steps(ray.Direction)
     , Origin(ray.Origin)
     , Direction(ray.Direction)
     , TFar(tFar)
   {
-    const double b = BlockGrid::BlockSize;
-    for (int a = 0; a < 3; ++a)
-    {
-      const double d = ray.Direction[a];
-      this->Step[a] = d > 0 ? 1 : (d < 0 ? -1 : 0);
-      this->TDelta[a] = d != 0 ? b / std::abs(d) : std::numeric_limits<double>::infinity();
-    }
     this->Restart(tNear);
   }
 
@@ -604,18 +653,8 @@ public:
       const std::int64_t last = this->Grid.GetDims()[a] - 1;
       this->Cell[a] = ClampBlock(p[a] / b, last);
       const double d = this->Direction[a];
-      if (this->Step[a] > 0)
-      {
-        this->TNext[a] = t + ((this->Cell[a] + 1) * b - p[a]) / d;
-      }
-      else if (this->Step[a] < 0)
-      {
-        this->TNext[a] = t + (this->Cell[a] * b - p[a]) / d;
-      }
-      else
-      {
-        this->TNext[a] = std::numeric_limits<double>::infinity();
-      }
+      this->TNext[a] = d != 0 ? t + ((this->Cell[a] + this->Steps.Ahead[a]) * b - p[a]) / d
+                              : std::numeric_limits<double>::infinity();
     }
     this->Done = false;
   }
@@ -623,16 +662,16 @@ public:
   /**
    * Where the ray leaves the cube of blocks within chessboard distance r of the current block
    * (r = 0: the current block's own exit), clipped to tFar. The cube's faces lie r blocks
-   * beyond the current block's exit faces, so each axis's crossing is TNext + r·TDelta.
+   * beyond the current block's exit faces, so each axis's crossing is TNext + r·Delta.
    */
   double CubeExit(std::int64_t r) const
   {
     double t = this->TFar;
     for (int a = 0; a < 3; ++a)
     {
-      if (this->Step[a] != 0)
+      if (this->Steps.Inverse[a] != 0)
       {
-        const double ta = this->TNext[a] + static_cast<double>(r) * this->TDelta[a];
+        const double ta = this->TNext[a] + static_cast<double>(r) * this->Steps.Delta[a];
         t = ta < t ? ta : t;
       }
     }
@@ -654,27 +693,66 @@ public:
 
   void Advance()
   {
-    int axis = 0;
-    if (this->TNext[1] < this->TNext[axis])
-    {
-      axis = 1;
-    }
-    if (this->TNext[2] < this->TNext[axis])
-    {
-      axis = 2;
-    }
+    const int axis = NextFace(this->TNext[0], this->TNext[1], this->TNext[2]).Axis();
     if (this->TNext[axis] >= this->TFar)
     {
       this->Done = true;
       return;
     }
-    this->Cell[axis] += this->Step[axis];
-    this->TNext[axis] += this->TDelta[axis];
+    this->Cell[axis] += this->Steps.Step[axis];
+    this->TNext[axis] += this->Steps.Delta[axis];
     const std::int64_t last = this->Grid.GetDims()[axis] - 1;
     if (this->Cell[axis] < 0 || this->Cell[axis] > last)
     {
       this->Done = true; // left the grid (only through rounding at the exit face)
     }
+  }
+
+  /**
+   * From block b, which holds the point of the ray o + t d with steps w, front to back, one
+   * block per step, while passOver(id) holds for the block entered. Returns the t where the ray
+   * enters the first block for which it does not (b is then that block); a t at or beyond `far`
+   * when the ray gets there first, or the t where it leaves the grid (b then outside it). The
+   * faces are accumulated (t += B / |d|), so the t returned is within rounding of the face: it
+   * only says where the caller resumes, whose samples' positions still follow from their index.
+   */
+  template <class PassOver>
+  VG_ALWAYS_INLINE static double WalkWhile(const BlockGrid& grid, const BlockSteps& w,
+    const Vec3& o, std::int64_t b[3], double far, PassOver& passOver)
+  {
+    constexpr double size = BlockGrid::BlockSize;
+    const std::int64_t* dims = grid.GetDims();
+    const double inf = std::numeric_limits<double>::infinity();
+    double tx = w.Inverse[0] != 0 ? ((b[0] + w.Ahead[0]) * size - o[0]) * w.Inverse[0] : inf;
+    double ty = w.Inverse[1] != 0 ? ((b[1] + w.Ahead[1]) * size - o[1]) * w.Inverse[1] : inf;
+    double tz = w.Inverse[2] != 0 ? ((b[2] + w.Ahead[2]) * size - o[2]) * w.Inverse[2] : inf;
+    const std::int64_t nx = dims[0], nxy = dims[0] * dims[1];
+    std::int64_t bx = b[0], by = b[1], bz = b[2];
+    std::int64_t id = bx + nx * by + nxy * bz;
+    double tExit;
+    for (;;)
+    {
+      const NextFace next(tx, ty, tz);
+      tExit = next.T(tx, ty, tz);
+      bx += next.X ? w.Step[0] : 0;
+      by += next.Y ? w.Step[1] : 0;
+      bz += next.Z ? w.Step[2] : 0;
+      id += next.X ? w.Step[0] : (next.Y ? w.Step[1] * nx : w.Step[2] * nxy);
+      tx = next.X ? tx + w.Delta[0] : tx;
+      ty = next.Y ? ty + w.Delta[1] : ty;
+      tz = next.Z ? tz + w.Delta[2] : tz;
+      if ((static_cast<std::uint64_t>(bx) >= static_cast<std::uint64_t>(dims[0])) |
+          (static_cast<std::uint64_t>(by) >= static_cast<std::uint64_t>(dims[1])) |
+          (static_cast<std::uint64_t>(bz) >= static_cast<std::uint64_t>(dims[2])) ||
+        !(tExit < far) || !passOver(id))
+      {
+        break;
+      }
+    }
+    b[0] = bx;
+    b[1] = by;
+    b[2] = bz;
+    return tExit;
   }
 
 private:
@@ -689,12 +767,11 @@ private:
   }
 
   const BlockGrid& Grid;
+  BlockSteps Steps;
   Vec3 Origin, Direction;
   double TFar;
   std::int64_t Cell[3];
-  int Step[3];
   double TNext[3];
-  double TDelta[3];
   bool Done = false;
 };
 

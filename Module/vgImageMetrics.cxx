@@ -14,12 +14,11 @@ constexpr double SSIMSigma = 1.5;
 constexpr double C1 = 0.01 * 0.01; // (K1 L)², L = 1
 constexpr double C2 = 0.03 * 0.03; // (K2 L)²
 
-/// Separable Gaussian blur of one plane with the window cut at the border and renormalised
-/// (each output is a weighted mean over the part of the window inside the image).
-void Blur(const std::vector<double>& in, std::vector<double>& out, int w, int h,
-  const double* kernel)
+/// One pass of Blur along x (dx = 1) or y (dx = 0): the window cut at the border and
+/// renormalised.
+void BlurPass(const std::vector<double>& in, std::vector<double>& out, int w, int h,
+  const double* kernel, bool alongX)
 {
-  std::vector<double> tmp(in.size());
   for (int y = 0; y < h; ++y)
   {
     for (int x = 0; x < w; ++x)
@@ -27,34 +26,27 @@ void Blur(const std::vector<double>& in, std::vector<double>& out, int w, int h,
       double sum = 0, weight = 0;
       for (int d = -SSIMRadius; d <= SSIMRadius; ++d)
       {
-        const int xx = x + d;
-        if (xx >= 0 && xx < w)
+        const int xx = alongX ? x + d : x, yy = alongX ? y : y + d;
+        if (xx >= 0 && xx < w && yy >= 0 && yy < h)
         {
-          sum += kernel[d + SSIMRadius] * in[static_cast<std::size_t>(y) * w + xx];
-          weight += kernel[d + SSIMRadius];
-        }
-      }
-      tmp[static_cast<std::size_t>(y) * w + x] = sum / weight;
-    }
-  }
-  out.assign(in.size(), 0.0);
-  for (int y = 0; y < h; ++y)
-  {
-    for (int x = 0; x < w; ++x)
-    {
-      double sum = 0, weight = 0;
-      for (int d = -SSIMRadius; d <= SSIMRadius; ++d)
-      {
-        const int yy = y + d;
-        if (yy >= 0 && yy < h)
-        {
-          sum += kernel[d + SSIMRadius] * tmp[static_cast<std::size_t>(yy) * w + x];
+          sum += kernel[d + SSIMRadius] * in[static_cast<std::size_t>(yy) * w + xx];
           weight += kernel[d + SSIMRadius];
         }
       }
       out[static_cast<std::size_t>(y) * w + x] = sum / weight;
     }
   }
+}
+
+/// Separable Gaussian blur of one plane with the window cut at the border and renormalised
+/// (each output is a weighted mean over the part of the window inside the image).
+void Blur(
+  const std::vector<double>& in, std::vector<double>& out, int w, int h, const double* kernel)
+{
+  std::vector<double> tmp(in.size());
+  BlurPass(in, tmp, w, h, kernel, true);
+  out.assign(in.size(), 0.0);
+  BlurPass(tmp, out, w, h, kernel, false);
 }
 
 /// Mean SSIM of one channel (non-finite values replaced by 0 in a copy, already counted).

@@ -10,8 +10,8 @@
 #include "vgRayContext.h"
 #include "vgRayGeometry.h"
 #include "vgTransferTable.h"
+#include "vgTrilinear.h"
 #include "vgTypes.h"
-#include "vgVolumeSampler.h" // ClampedCell
 
 #include <algorithm>
 #include <cmath>
@@ -36,19 +36,12 @@ public:
   RGBARayCaster(const T* data, const std::int64_t dims[3], const TransferTable& alphaTable,
     double colorScale, const RayCastSettings& settings, const RayCastGeometry& geometry)
     : Data(data)
+    , Cells(dims, 4)
     , Table(alphaTable)
     , ColorScale(colorScale)
     , Settings(settings)
     , Geometry(geometry)
   {
-    for (int a = 0; a < 3; ++a)
-    {
-      this->Last[a] = dims[a] - 1;
-      this->LastCell[a] = dims[a] > 1 ? dims[a] - 2 : 0;
-    }
-    this->Stride[0] = 4;
-    this->Stride[1] = 4 * dims[0];
-    this->Stride[2] = 4 * dims[0] * dims[1];
   }
 
   RGBA Cast(
@@ -136,49 +129,31 @@ private:
   /// The 4 components at p: the nearest voxel's, or trilinear in each component.
   void Interpolate(const Vec3& p, double v[4]) const
   {
-    std::int64_t base = 0;
-    double w[3];
-    std::int64_t step[3];
-    for (int a = 0; a < 3; ++a)
-    {
-      if (!this->Settings.Linear)
-      {
-        base += ClampedCell(p[a] + 0.5, this->Last[a]) * this->Stride[a];
-        continue;
-      }
-      const std::int64_t i = ClampedCell(p[a], this->LastCell[a]);
-      const double f = p[a] - static_cast<double>(i);
-      w[a] = this->Last[a] == 0 ? 0.0 : (f < 0.0 ? 0.0 : (f > 1.0 ? 1.0 : f));
-      step[a] = this->Last[a] == 0 ? 0 : this->Stride[a];
-      base += i * this->Stride[a];
-    }
-    const T* d = this->Data + base;
     if (!this->Settings.Linear)
     {
+      const T* d = this->Data + this->Cells.NearestOffset(p);
       for (int c = 0; c < 4; ++c)
       {
         v[c] = static_cast<double>(d[c]);
       }
       return;
     }
+    double w[3];
+    const T* d = this->Data + this->Cells.CellBase(p, w);
+    const std::int64_t* offset = this->Cells.GetCornerOffsets();
     for (int c = 0; c < 4; ++c)
     {
-      auto at = [&](int dx, int dy, int dz)
+      double corner[8];
+      for (int k = 0; k < 8; ++k)
       {
-        return static_cast<double>(d[c + dx * step[0] + dy * step[1] + dz * step[2]]);
-      };
-      const double c00 = at(0, 0, 0) + w[0] * (at(1, 0, 0) - at(0, 0, 0));
-      const double c10 = at(0, 1, 0) + w[0] * (at(1, 1, 0) - at(0, 1, 0));
-      const double c01 = at(0, 0, 1) + w[0] * (at(1, 0, 1) - at(0, 0, 1));
-      const double c11 = at(0, 1, 1) + w[0] * (at(1, 1, 1) - at(0, 1, 1));
-      const double c0 = c00 + w[1] * (c10 - c00);
-      const double c1 = c01 + w[1] * (c11 - c01);
-      v[c] = c0 + w[2] * (c1 - c0);
+        corner[k] = static_cast<double>(d[c + offset[k]]);
+      }
+      v[c] = Trilinear(corner, w);
     }
   }
 
   const T* Data;
-  std::int64_t Last[3], LastCell[3], Stride[3];
+  CellLattice Cells; ///< 4 components per voxel
   const TransferTable& Table;
   double ColorScale;
   const RayCastSettings& Settings;

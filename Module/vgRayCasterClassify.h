@@ -74,11 +74,7 @@ inline bool RayCaster<Scalar_t>::ClassifyCorners(
     : this->Table.PreClassifiedStepColor(s.Cache.Corner, w);
   if (this->NeedsGradient && rgba.A > 0.0f)
   {
-    const double* c = s.Cache.Corner;
-    const double c00 = c[0] + w[0] * (c[1] - c[0]), c10 = c[2] + w[0] * (c[3] - c[2]);
-    const double c01 = c[4] + w[0] * (c[5] - c[4]), c11 = c[6] + w[0] * (c[7] - c[6]);
-    const double c0 = c00 + w[1] * (c10 - c00), c1 = c01 + w[1] * (c11 - c01);
-    this->ApplyGradientTerms(rgba, p, c0 + w[2] * (c1 - c0), s);
+    this->ApplyGradientTerms(rgba, p, Trilinear(s.Cache.Corner, w), s);
   }
   return true;
 }

@@ -255,8 +255,7 @@ inline std::int64_t RayCaster<Scalar_t>::CompositeUntilEmpty(const RaySegment& s
     // The brick of the sample's trilinear cell, which also holds its nearest voxel.
     const Vec3 p = s.IndexRay.Origin + this->SampleT(s, k) * s.IndexRay.Direction;
     std::int64_t cell[3];
-    double w[3];
-    this->Volume.CellOf(p.x, p.y, p.z, w, cell);
+    this->Volume.CellIndex(p, cell);
     const unsigned char flags = brickFlags[bricks.Of(cell[0], cell[1], cell[2])];
     if (flags & BlockGrid::BrickInFarEmptyBlock)
     {
@@ -382,11 +381,10 @@ inline bool RayCaster<Scalar_t>::CompositeLeaping(const RaySegment& s, std::int6
       // Near the data (empty distance 1 or 2) the cubes are single blocks or 3³: walk the
       // block grid instead, block by block, while the blocks are empty and near, and go on
       // from where the ray enters the first that is not (every sample passed over lies in
-      // an empty block, as with the jumps). The branch-free walk the extreme searches use
-      // too (WalkBlocksWhile), not BlockWalker: the walker's construction per ray and
-      // Restart per run (six divisions) and its branching Advance cost more than the walk
-      // saves here (docs/ray-caster.md).
-      tExit = this->WalkBlocksWhile(steps, o, b, far, nearAndEmpty);
+      // an empty block, as with the jumps). BlockWalker::WalkWhile, as the extreme searches:
+      // a walker object's construction per ray and Restart per run (six divisions) cost more
+      // than the walk saves here (docs/ray-caster.md).
+      tExit = BlockWalker::WalkWhile(*this->Blocks, steps, o, b, far, nearAndEmpty);
     }
     // First full step whose sample lies at or beyond tExit, and at least the next one.
     const std::int64_t kEnd = s.Lattice.FirstAtOrBeyond(tExit, perStep, k1);

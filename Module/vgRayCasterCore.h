@@ -303,28 +303,6 @@ private:
   template <bool Maximum>
   RGBA SampledExtremum(const RaySegment& s, std::int64_t& samples, RayScratch& scratch) const;
 
-  /// Per ray, what WalkBlocksWhile steps with.
-  struct BlockSteps
-  {
-    explicit BlockSteps(const Vec3& d)
-    {
-      for (int a = 0; a < 3; ++a)
-      {
-        this->Inverse[a] = d[a] != 0 ? 1.0 / d[a] : 0.0;
-        this->Ahead[a] = d[a] > 0 ? 1.0 : 0.0;
-        this->Delta[a] = BlockGrid::BlockSize * std::abs(this->Inverse[a]);
-        this->Step[a] = d[a] > 0 ? 1 : -1;
-      }
-    }
-    double Inverse[3]; ///< 1 / d, 0 on an axis the ray does not cross
-    double Ahead[3];   ///< 1 when the ray leaves a block through its upper face (d > 0), else 0
-    double Delta[3];   ///< B / |d|: t from one face to the next on the axis
-    std::int64_t Step[3];
-  };
-
-  template <class PassOver>
-  VG_ALWAYS_INLINE double WalkBlocksWhile(
-    const BlockSteps& w, const Vec3& o, std::int64_t b[3], double far, PassOver& passOver) const;
   template <bool Maximum>
   RGBA ExactExtremum(const RaySegment& s, std::int64_t& samples, RayScratch& scratch) const;
   template <bool Maximum>
@@ -342,6 +320,19 @@ private:
 
   // The iso-surface: first crossing, refined (vgRayCasterIsosurface.h).
   RGBA Isosurface(const RaySegment& s, std::int64_t& samples, RayScratch& scratch) const;
+  /// The iso-surface walk's state between samples.
+  struct IsoWalk
+  {
+    AccumulatedRGBA Pixel;
+    bool HavePrevious = false;
+    double T = 0, F = 0;             ///< the previous finite sample
+    double CellMin = 0, CellMax = 0; ///< the range of its trilinear cell
+    bool Done = false;               ///< the pixel reached the termination opacity
+  };
+  void IsoStep(const RaySegment& s, std::int64_t k, bool searchThin, IsoWalk& walk,
+    std::int64_t& samples, RayScratch& scratch) const;
+  void IsoCrossings(const RaySegment& s, double ta, double fa, double tb, double fb, IsoWalk& walk,
+    RayScratch& scratch) const;
   double RefineCrossing(
     const RaySegment& s, double ta, double fa, double tb, double fb, double v) const;
 
@@ -365,7 +356,6 @@ private:
   /// Samples per batch once the pixel has any opacity: termination is then near, and a shorter
   /// batch computes fewer samples past it (docs/ray-caster.md has both choices' measurements).
   static constexpr int CompositeBatchOpaque = 4;
-  static constexpr int BlockShift = BlockGrid::BlockShift;
   double NormalisedScale; ///< 1 / (max - min) of the scalar range, 0 for a zero range
   double PerStep;         ///< 1 / SampleDistance
 };

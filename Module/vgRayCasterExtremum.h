@@ -140,9 +140,9 @@ inline RGBA RayCaster<Scalar_t>::ExtremeColor(
  * and beats the running extreme (ties: the first wins). Three levels pass over what cannot
  * beat it or reach the seeds' bar (RayScratch::Seed: the value of the ray's own sample nearest
  * to where a neighbouring ray found its extreme, so the extreme is at least that):
- * - blocks, by a DDA over the block grid (WalkBlocksWhile) while the block's range (GetMax,
- *   which covers a voxel beyond the block's points, so a sample rounded across a face is
- *   still covered) cannot; the walk resumes at the first sample at or past where the ray
+ * - blocks, by a DDA over the block grid (BlockWalker::WalkWhile) while the block's range
+ *   (GetMax, which covers a voxel beyond the block's points, so a sample rounded across a
+ *   face is still covered) cannot; the walk resumes at the first sample at or past where the ray
  *   enters the first block that can;
  * - bricks inside a visited block, from one byte per sample (the brick's coded bound,
  *   decoded with the block's range, against the running prune);
@@ -208,7 +208,7 @@ inline RGBA RayCaster<Scalar_t>::SampledExtremum(
     double c[8];
     place(k);
     volume.CornersFrom(weigh(), c);
-    const double v = VolumeSampler<Scalar_t>::Interpolate(c, w);
+    const double v = Trilinear(c, w);
     if (std::isfinite(v))
     {
       bar = maximum ? std::max(bar, v) : std::min(bar, v);
@@ -229,11 +229,13 @@ inline RGBA RayCaster<Scalar_t>::SampledExtremum(
   {
     // The block of the sample's cell (cell indices are at most LastCell, whose block is the
     // grid's last).
-    std::int64_t b[3] = { cell[0] >> BlockShift, cell[1] >> BlockShift, cell[2] >> BlockShift };
+    std::int64_t b[3] = { cell[0] >> BlockGrid::BlockShift, cell[1] >> BlockGrid::BlockShift,
+      cell[2] >> BlockGrid::BlockShift };
     const std::int64_t id = blocks.Id(b[0], b[1], b[2]);
     if (cannotContribute(id))
     {
-      const double tExit = this->WalkBlocksWhile(steps, o, b, far, cannotContribute);
+      const double tExit =
+        BlockWalker::WalkWhile(*this->Blocks, steps, o, b, far, cannotContribute);
       if (!(tExit < far))
       {
         break; // no block ahead can contribute
@@ -279,7 +281,7 @@ inline RGBA RayCaster<Scalar_t>::SampledExtremum(
         }
         if (maximum ? extreme > prune : extreme < prune)
         {
-          const double v = VolumeSampler<Scalar_t>::Interpolate(c, w);
+          const double v = Trilinear(c, w);
           if (std::isfinite(v) && (maximum ? v > best : v < best))
           {
             best = v;
@@ -296,64 +298,13 @@ inline RGBA RayCaster<Scalar_t>::SampledExtremum(
         return this->ExtremeColor(found, best, bestT, scratch);
       }
       place(k);
-      inBlock = (cell[0] >> BlockShift) == b[0] && (cell[1] >> BlockShift) == b[1] &&
-        (cell[2] >> BlockShift) == b[2];
+      inBlock = (cell[0] >> BlockGrid::BlockShift) == b[0] &&
+        (cell[1] >> BlockGrid::BlockShift) == b[1] && (cell[2] >> BlockGrid::BlockShift) == b[2];
     }
   }
   samples += loaded;
   this->RefineExtremum(s, Maximum, found, best, bestT, samples);
   return this->ExtremeColor(found, best, bestT, scratch);
-}
-
-/**
- * A DDA over the block grid from block b, which holds the ray's point, front to back, one
- * block per step (the lowest axis first on ties), while passOver(id) holds for the block
- * entered. Returns the t where the ray enters the first block for which it does not (b is
- * then that block); a t at or beyond `far` when the ray gets there first, or the t where it
- * leaves the grid (b then outside it). Branch-free steps in scalars; the faces are
- * accumulated (t += B / |d|), so the t returned is within rounding of the face: it only says
- * where the caller resumes, whose samples' positions still follow from their index.
- */
-template <typename Scalar_t>
-template <class PassOver>
-VG_ALWAYS_INLINE double RayCaster<Scalar_t>::WalkBlocksWhile(
-  const BlockSteps& w, const Vec3& o, std::int64_t b[3], double far, PassOver& passOver) const
-{
-  constexpr double size = BlockGrid::BlockSize;
-  const std::int64_t* dims = this->Blocks->GetDims();
-  const double inf = std::numeric_limits<double>::infinity();
-  double tx = w.Inverse[0] != 0 ? ((b[0] + w.Ahead[0]) * size - o[0]) * w.Inverse[0] : inf;
-  double ty = w.Inverse[1] != 0 ? ((b[1] + w.Ahead[1]) * size - o[1]) * w.Inverse[1] : inf;
-  double tz = w.Inverse[2] != 0 ? ((b[2] + w.Ahead[2]) * size - o[2]) * w.Inverse[2] : inf;
-  const std::int64_t nx = dims[0], nxy = dims[0] * dims[1];
-  std::int64_t bx = b[0], by = b[1], bz = b[2];
-  std::int64_t id = bx + nx * by + nxy * bz;
-  double tExit;
-  for (;;)
-  {
-    const bool stepX = tx <= ty && tx <= tz;
-    const bool stepY = !stepX && ty <= tz;
-    const bool stepZ = !stepX && !stepY;
-    tExit = stepX ? tx : (stepY ? ty : tz);
-    bx += stepX ? w.Step[0] : 0;
-    by += stepY ? w.Step[1] : 0;
-    bz += stepZ ? w.Step[2] : 0;
-    id += stepX ? w.Step[0] : (stepY ? w.Step[1] * nx : w.Step[2] * nxy);
-    tx = stepX ? tx + w.Delta[0] : tx;
-    ty = stepY ? ty + w.Delta[1] : ty;
-    tz = stepZ ? tz + w.Delta[2] : tz;
-    if ((static_cast<std::uint64_t>(bx) >= static_cast<std::uint64_t>(dims[0])) |
-        (static_cast<std::uint64_t>(by) >= static_cast<std::uint64_t>(dims[1])) |
-        (static_cast<std::uint64_t>(bz) >= static_cast<std::uint64_t>(dims[2])) ||
-      !(tExit < far) || !passOver(id))
-    {
-      break;
-    }
-  }
-  b[0] = bx;
-  b[1] = by;
-  b[2] = bz;
-  return tExit;
 }
 
 /**
@@ -465,14 +416,13 @@ inline RGBA RayCaster<Scalar_t>::ExactExtremum(
     // examined cell must.
     const double t = std::min(far, std::max(s.Inside.Near, seedT));
     double w[3];
-    std::int64_t seedCell[3];
-    const std::int64_t seedBase =
-      this->Volume.CellOf(o.x + t * d.x, o.y + t * d.y, o.z + t * d.z, w, seedCell);
+    const double seedPoint[3] = { o.x + t * d.x, o.y + t * d.y, o.z + t * d.z };
+    const std::int64_t seedBase = this->Volume.CellBase(seedPoint, w);
     double c[8];
     this->Volume.CornersFrom(seedBase, c);
     if (FiniteCorners(c))
     {
-      const double v = VolumeSampler<Scalar_t>::Interpolate(c, w);
+      const double v = Trilinear(c, w);
       bar = maximum ? std::max(bar, v) : std::min(bar, v);
     }
   }
@@ -520,14 +470,15 @@ inline RGBA RayCaster<Scalar_t>::ExactExtremum(
     for (int a = 0; a < 3; ++a)
     {
       // cell >= 0: the shift is the floor division by the (power-of-two) block size.
-      bc[a] = blocks ? std::min(cell[a] >> BlockShift, blockDims[a] - 1) : 0;
+      bc[a] = blocks ? std::min(cell[a] >> BlockGrid::BlockShift, blockDims[a] - 1) : 0;
     }
     if (skippable(bc))
     {
       // The blocks that cannot contribute, passed over by the shared block walk: the face
       // where it stops only says where the walk re-enters the cells, whose chords then follow
       // from the cell indices again.
-      const double tExit = this->WalkBlocksWhile(blockSteps, o, bc, far, cannotContribute);
+      const double tExit =
+        BlockWalker::WalkWhile(*this->Blocks, blockSteps, o, bc, far, cannotContribute);
       if (!(tExit < far) ||
         (static_cast<std::uint64_t>(bc[0]) >= static_cast<std::uint64_t>(blockDims[0])) |
           (static_cast<std::uint64_t>(bc[1]) >= static_cast<std::uint64_t>(blockDims[1])) |
@@ -619,10 +570,9 @@ inline RGBA RayCaster<Scalar_t>::ExactExtremum(
         done = true;
         break;
       }
-      // Next cell: across the nearest face (ties: the lowest axis first, the others follow).
-      const bool stepX = tx <= ty && tx <= tz;
-      const bool stepY = !stepX && ty <= tz;
-      const bool stepZ = !stepX && !stepY;
+      // Next cell: across the nearest face (NextFace: ties take the lowest axis first).
+      const NextFace next(tx, ty, tz);
+      const bool stepX = next.X, stepY = next.Y, stepZ = next.Z;
       cx += stepX ? sx : 0;
       cy += stepY ? sy : 0;
       cz += stepZ ? sz : 0;
@@ -697,7 +647,7 @@ VG_ALWAYS_INLINE bool RayCaster<Scalar_t>::FiniteCorners(const double c[8])
  * the weights are w(s) = u + s v, and the three lerps of trilinear interpolation (along x,
  * then y, then z) turn into products of polynomials in s: the x edges are linear, the y faces
  * quadratic and the field f(s) = a0 + a1 s + a2 s² + a3 s³ cubic, exactly. a0 is computed with
- * the very operations of VolumeSampler::Interpolate at s = 0, so it equals the sample there
+ * the very operations of Trilinear (vgTrilinear.h) at s = 0, so it equals the sample there
  * bit for bit. The Bernstein coefficients b0..b3 of f bound it over the chord (convex hull):
  * when b1 and b2 cannot beat the better end, the ends are the candidates; otherwise so are
  * the zeros of f' = a1 + 2 a2 s + 3 a3 s² inside (0, 1), from the cancellation-free quadratic

@@ -44,6 +44,46 @@ struct Splatter::TileView
   {
     return (this->X1 - this->X0) * (this->Y1 - this->Y0);
   }
+
+  /**
+   * The one footprint raster every blend uses: the pixels of splat sp's bounding box inside the
+   * tile, row by row. skip(p) leaves pixel p out before its footprint is evaluated (an opaque
+   * pixel); every other pixel counts as a fragment and gets visit(p, f), f the kernel's
+   * footprint there (0 beyond its radius). Returns whether any pixel was not skipped.
+   */
+  template <class Skip, class Visit>
+  bool Raster(const Splat& sp, const SplatKernel& kernel, Skip skip, Visit visit)
+  {
+    bool any = false;
+    for (int y = std::max(sp.Y0, this->Y0); y <= std::min(sp.Y1, this->Y1 - 1); ++y)
+    {
+      const float dy = static_cast<float>(y) - sp.Y;
+      for (int x = std::max(sp.X0, this->X0); x <= std::min(sp.X1, this->X1 - 1); ++x)
+      {
+        const int p = (y - this->Y0) * this->Width + (x - this->X0);
+        if (skip(p))
+        {
+          continue;
+        }
+        any = true;
+        ++this->Fragments;
+        const float dx = static_cast<float>(x) - sp.X;
+        visit(p, kernel.Footprint(sp.QA * dx * dx + 2.0f * sp.QB * dx * dy + sp.QC * dy * dy));
+      }
+    }
+    return any;
+  }
+
+  /// Raster's skip for compositing: a pixel already at the termination opacity.
+  struct OpaqueAt
+  {
+    const TileView& T;
+    double Termination;
+    bool operator()(int p) const
+    {
+      return this->T.Pixel[4 * static_cast<std::size_t>(p) + 3] >= this->Termination;
+    }
+  };
 };
 
 void Splatter::Begin(const SplatFrameSettings& settings, const SplatKernel& kernel,
@@ -355,26 +395,13 @@ void Splatter::CompositeSplats(TileView& t) const
     const Splat& sp = this->Splats[*it];
     const SplatVoxel& voxel = (*this->Voxels)[*it];
     const double peakTau = static_cast<double>(voxel.Extinction) * sp.Amplitude;
-    bool drawn = false;
-    for (int y = std::max(sp.Y0, t.Y0); y <= std::min(sp.Y1, t.Y1 - 1); ++y)
-    {
-      const float dy = static_cast<float>(y) - sp.Y;
-      for (int x = std::max(sp.X0, t.X0); x <= std::min(sp.X1, t.X1 - 1); ++x)
+    // Opaque pixels are skipped: their footprint is not even evaluated.
+    const bool drawn = t.Raster(sp, kernel, TileView::OpaqueAt{ t, termination },
+      [&](int p, float f)
       {
-        const int p = (y - t.Y0) * t.Width + (x - t.X0);
-        double* px = &t.Pixel[4 * static_cast<std::size_t>(p)];
-        if (px[3] >= termination)
-        {
-          continue; // opaque already: the footprint is not even evaluated here
-        }
-        drawn = true;
-        ++t.Fragments;
-        const float dx = static_cast<float>(x) - sp.X;
-        const float f =
-          kernel.Footprint(sp.QA * dx * dx + 2.0f * sp.QB * dx * dy + sp.QC * dy * dy);
         if (f <= 0.0f)
         {
-          continue;
+          return;
         }
         // α = 1 - exp(-τ) in float (~1e-7 absolute); below τ = 1e-3 its series τ - τ²/2
         // (error < τ³/6 < 2e-10), which keeps the relative precision float's 1 - exp loses.
@@ -382,20 +409,20 @@ void Splatter::CompositeSplats(TileView& t) const
         const double alpha = tau < 1e-3f ? tau - 0.5f * tau * tau : 1.0f - std::exp(-tau);
         if (!(alpha > 0))
         {
-          continue;
+          return;
         }
         if (t.FirstDepth[p] == 1.0f)
         {
           t.FirstDepth[p] = sp.WindowDepth;
         }
+        double* px = &t.Pixel[4 * static_cast<std::size_t>(p)];
         const double weight = (1.0 - px[3]) * alpha;
         px[0] += weight * voxel.R;
         px[1] += weight * voxel.G;
         px[2] += weight * voxel.B;
         px[3] += weight;
         t.Opaque += px[3] >= termination ? 1 : 0;
-      }
-    }
+      });
     if (drawn)
     {
       this->Drawn[*it].store(1, std::memory_order_relaxed);
@@ -403,107 +430,115 @@ void Splatter::CompositeSplats(TileView& t) const
   }
 }
 
-void Splatter::CompositeSheets(TileView& t) const
+/// One sheet of a tile being accumulated: optical depth τ and τ-weighted colour per pixel
+/// (order-free within the sheet), the pixels it touched and its nearest splat's window depth.
+struct Splatter::SheetLayer
 {
-  // A sheet accumulates optical depth τ and τ-weighted colour of its splats (order-free within
-  // the sheet), then composites front to back as one layer: α = 1 - exp(-Στ), colour Στc/Στ.
-  const SplatFrameSettings& s = this->Settings;
-  const double termination = s.TerminationOpacity;
-  const int count = t.Count();
-  const SplatKernel& kernel = *this->Kernel;
-  std::vector<double> sheet(4 * static_cast<std::size_t>(count), 0.0); // τ, τR, τG, τB
-  std::vector<int> touched;
-  touched.reserve(count);
-  float sheetDepth = 1.0f;
-
-  // fraction = 1 for axis-aligned sheets; for image-aligned ones, the slab's share of the splat.
-  auto splat = [&](std::uint32_t n, double fraction)
+  explicit SheetLayer(int count)
+    : Sum(4 * static_cast<std::size_t>(count), 0.0)
   {
-    const Splat& sp = this->Splats[n];
-    const SplatVoxel& voxel = (*this->Voxels)[n];
-    const double peakTau = static_cast<double>(voxel.Extinction) * sp.Amplitude * fraction;
-    bool drawn = false;
-    for (int y = std::max(sp.Y0, t.Y0); y <= std::min(sp.Y1, t.Y1 - 1); ++y)
-    {
-      const float dy = static_cast<float>(y) - sp.Y;
-      for (int x = std::max(sp.X0, t.X0); x <= std::min(sp.X1, t.X1 - 1); ++x)
+    this->Touched.reserve(count);
+  }
+  std::vector<double> Sum; ///< per pixel: τ, τR, τG, τB
+  std::vector<int> Touched;
+  float Depth = 1.0f;
+};
+
+void Splatter::AddToSheet(TileView& t, SheetLayer& layer, std::uint32_t n, double fraction) const
+{
+  const Splat& sp = this->Splats[n];
+  const SplatVoxel& voxel = (*this->Voxels)[n];
+  const double peakTau = static_cast<double>(voxel.Extinction) * sp.Amplitude * fraction;
+  const bool drawn =
+    t.Raster(sp, *this->Kernel, TileView::OpaqueAt{ t, this->Settings.TerminationOpacity },
+      [&](int p, float f)
       {
-        const int p = (y - t.Y0) * t.Width + (x - t.X0);
-        if (t.Pixel[4 * static_cast<std::size_t>(p) + 3] >= termination)
-        {
-          continue;
-        }
-        drawn = true;
-        ++t.Fragments;
-        const float dx = static_cast<float>(x) - sp.X;
-        const float f =
-          kernel.Footprint(sp.QA * dx * dx + 2.0f * sp.QB * dx * dy + sp.QC * dy * dy);
         if (f <= 0.0f)
         {
-          continue;
+          return;
         }
         const double tau = peakTau * f;
-        double* acc = &sheet[4 * static_cast<std::size_t>(p)];
+        double* acc = &layer.Sum[4 * static_cast<std::size_t>(p)];
         if (acc[0] == 0.0)
         {
-          touched.push_back(p);
+          layer.Touched.push_back(p);
         }
         acc[0] += tau;
         acc[1] += tau * voxel.R;
         acc[2] += tau * voxel.G;
         acc[3] += tau * voxel.B;
-      }
-    }
-    sheetDepth = std::min(sheetDepth, sp.WindowDepth);
-    if (drawn)
-    {
-      this->Drawn[n].store(1, std::memory_order_relaxed);
-    }
-  };
-  auto flush = [&]()
+      });
+  layer.Depth = std::min(layer.Depth, sp.WindowDepth);
+  if (drawn)
   {
-    for (int p : touched)
-    {
-      double* acc = &sheet[4 * static_cast<std::size_t>(p)];
-      double* px = &t.Pixel[4 * static_cast<std::size_t>(p)];
-      const double alpha = -std::expm1(-acc[0]);
-      if (alpha > 0)
-      {
-        const double weight = (1.0 - px[3]) * alpha / acc[0];
-        px[0] += weight * acc[1];
-        px[1] += weight * acc[2];
-        px[2] += weight * acc[3];
-        const bool wasOpaque = px[3] >= termination;
-        px[3] += (1.0 - px[3]) * alpha;
-        t.Opaque += (!wasOpaque && px[3] >= termination) ? 1 : 0;
-        if (t.FirstDepth[p] == 1.0f)
-        {
-          t.FirstDepth[p] = sheetDepth;
-        }
-      }
-      acc[0] = acc[1] = acc[2] = acc[3] = 0.0;
-    }
-    touched.clear();
-    sheetDepth = 1.0f;
-  };
-
-  if (s.Mode == SplatMode::AxisAlignedSheets)
-  {
-    for (const std::uint32_t* it = t.Begin; it != t.End && t.Opaque < count;)
-    {
-      const std::int32_t current = this->Splats[*it].Sheet;
-      for (; it != t.End && this->Splats[*it].Sheet == current; ++it)
-      {
-        splat(*it, 1.0);
-      }
-      flush();
-    }
-    return;
+    this->Drawn[n].store(1, std::memory_order_relaxed);
   }
+}
 
-  // Image-aligned sheets: slabs [b, b + Δ) of eye depth on one global lattice (no seams between
-  // tiles); each splat's kernel is cut into the slabs it overlaps (SlabFraction of its depth
-  // profile), so sheets never depend on the volume's axes and nothing pops when they change.
+void Splatter::FlushSheet(TileView& t, SheetLayer& layer) const
+{
+  // The sheet composites front to back as one layer: α = 1 - exp(-Στ), colour Στc/Στ.
+  const double termination = this->Settings.TerminationOpacity;
+  for (int p : layer.Touched)
+  {
+    double* acc = &layer.Sum[4 * static_cast<std::size_t>(p)];
+    double* px = &t.Pixel[4 * static_cast<std::size_t>(p)];
+    const double alpha = -std::expm1(-acc[0]);
+    if (alpha > 0)
+    {
+      const double weight = (1.0 - px[3]) * alpha / acc[0];
+      px[0] += weight * acc[1];
+      px[1] += weight * acc[2];
+      px[2] += weight * acc[3];
+      const bool wasOpaque = px[3] >= termination;
+      px[3] += (1.0 - px[3]) * alpha;
+      t.Opaque += (!wasOpaque && px[3] >= termination) ? 1 : 0;
+      if (t.FirstDepth[p] == 1.0f)
+      {
+        t.FirstDepth[p] = layer.Depth;
+      }
+    }
+    acc[0] = acc[1] = acc[2] = acc[3] = 0.0;
+  }
+  layer.Touched.clear();
+  layer.Depth = 1.0f;
+}
+
+void Splatter::CompositeSheets(TileView& t) const
+{
+  SheetLayer layer(t.Count());
+  if (this->Settings.Mode == SplatMode::AxisAlignedSheets)
+  {
+    this->CompositeAxisSheets(t, layer);
+  }
+  else
+  {
+    this->CompositeImageSheets(t, layer);
+  }
+}
+
+void Splatter::CompositeAxisSheets(TileView& t, SheetLayer& layer) const
+{
+  // The list is sorted by sheet rank: each run of one rank is one sheet, whole splats.
+  const int count = t.Count();
+  for (const std::uint32_t* it = t.Begin; it != t.End && t.Opaque < count;)
+  {
+    const std::int32_t current = this->Splats[*it].Sheet;
+    for (; it != t.End && this->Splats[*it].Sheet == current; ++it)
+    {
+      this->AddToSheet(t, layer, *it, 1.0);
+    }
+    this->FlushSheet(t, layer);
+  }
+}
+
+void Splatter::CompositeImageSheets(TileView& t, SheetLayer& layer) const
+{
+  // Slabs [b, b + Δ) of eye depth on one global lattice (no seams between tiles); each splat's
+  // kernel is cut into the slabs it overlaps (SlabFraction of its depth profile), so sheets
+  // never depend on the volume's axes and nothing pops when they change.
+  const int count = t.Count();
+  const SplatKernel& kernel = *this->Kernel;
   const double delta = this->SheetSpacingWorld;
   const double reach = this->MaxDepthExtent;
   const double radius = kernel.GetRadius();
@@ -547,10 +582,10 @@ void Splatter::CompositeSheets(TileView& t) const
       const double fraction = kernel.SlabFraction(z0, z1);
       if (fraction > 0)
       {
-        splat(*it, fraction);
+        this->AddToSheet(t, layer, *it, fraction);
       }
     }
-    flush();
+    this->FlushSheet(t, layer);
     slab += 1;
     b = slab * delta;
   }
@@ -569,17 +604,11 @@ void Splatter::AccumulateOther(TileView& t) const
     const Splat& sp = this->Splats[*it];
     const SplatVoxel& voxel = (*this->Voxels)[*it];
     const double weight = static_cast<double>(voxel.XRayWeight) * sp.Amplitude;
-    bool drawn = false;
-    for (int y = std::max(sp.Y0, t.Y0); y <= std::min(sp.Y1, t.Y1 - 1); ++y)
-    {
-      const float dy = static_cast<float>(y) - sp.Y;
-      for (int x = std::max(sp.X0, t.X0); x <= std::min(sp.X1, t.X1 - 1); ++x)
+    bool drawn = false; // only where the voxel changed a pixel
+    t.Raster(
+      sp, kernel, [](int) { return false; },
+      [&](int p, float f)
       {
-        const int p = (y - t.Y0) * t.Width + (x - t.X0);
-        ++t.Fragments;
-        const float dx = static_cast<float>(x) - sp.X;
-        const float f =
-          kernel.Footprint(sp.QA * dx * dx + 2.0f * sp.QB * dx * dy + sp.QC * dy * dy);
         double* px = &t.Pixel[4 * static_cast<std::size_t>(p)];
         if (maximum)
         {
@@ -595,11 +624,11 @@ void Splatter::AccumulateOther(TileView& t) const
             px[3] = voxel.UnitOpacity;
             drawn = true;
           }
-          continue;
+          return;
         }
         if (f <= 0.0f)
         {
-          continue;
+          return;
         }
         drawn = true;
         px[0] += weight * f;
@@ -608,8 +637,7 @@ void Splatter::AccumulateOther(TileView& t) const
           t.Touched[p] = 1;
           t.FirstDepth[p] = sp.WindowDepth;
         }
-      }
-    }
+      });
     if (drawn)
     {
       this->Drawn[*it].store(1, std::memory_order_relaxed);

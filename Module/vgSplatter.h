@@ -211,8 +211,13 @@ private:
   };
 
   struct TileView;
+  struct SheetLayer;
   void CompositeSplats(TileView& t) const;
   void CompositeSheets(TileView& t) const;
+  void CompositeAxisSheets(TileView& t, SheetLayer& layer) const;
+  void CompositeImageSheets(TileView& t, SheetLayer& layer) const;
+  void AddToSheet(TileView& t, SheetLayer& layer, std::uint32_t n, double fraction) const;
+  void FlushSheet(TileView& t, SheetLayer& layer) const;
   void AccumulateOther(TileView& t) const;
 
   SplatFrameSettings Settings;

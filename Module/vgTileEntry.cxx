@@ -7,16 +7,23 @@
 namespace vg
 {
 
-bool TileEntryDistances(const RayGenerator& rays, const glm::dmat4& indexToWorld,
-  const BlockGrid& blocks, int tileSize, std::vector<double>& start)
+namespace
 {
-  start.clear();
-  const int width = rays.GetWidth(), height = rays.GetHeight();
-  if (width <= 0 || height <= 0 || tileSize <= 0)
+/// Distance from the camera's near plane, affine in index coordinates: Gradient · c + Offset.
+struct NearPlaneDepth
+{
+  Vec3 Gradient{ 0.0 };
+  double Offset = 0;
+  double operator()(const Vec3& c) const
   {
-    return false;
+    return glm::dot(this->Gradient, c) + this->Offset;
   }
-  // The near plane through three of its corners, its unit normal towards the far plane.
+};
+
+/// The near plane through three of its corners, its unit normal towards the far plane, as a
+/// depth in index coordinates; false for a degenerate projection.
+bool NearPlane(const RayGenerator& rays, const glm::dmat4& indexToWorld, NearPlaneDepth& depth)
+{
   const glm::dmat4& inverse = rays.GetInverseViewProjection();
   auto unproject = [&](double x, double y, double z)
   {
@@ -35,18 +42,59 @@ bool TileEntryDistances(const RayGenerator& rays, const glm::dmat4& indexToWorld
     return false;
   }
   normal /= length;
-  // Distance from the near plane and clip coordinates, both affine in index coordinates.
-  const glm::dmat4 indexToClip = rays.GetViewProjection() * indexToWorld;
   const glm::dmat3 linear(indexToWorld);
-  const Vec3 depthGradient = glm::transpose(linear) * normal;
-  const double depthOffset = glm::dot(Vec3(indexToWorld[3]) - p0, normal);
-  auto depth = [&](const Vec3& c)
-  {
-    return glm::dot(depthGradient, c) + depthOffset;
-  };
+  depth.Gradient = glm::transpose(linear) * normal;
+  depth.Offset = glm::dot(Vec3(indexToWorld[3]) - p0, normal);
+  return true;
+}
 
+/**
+ * The footprint of block b grown by one voxel on each side: its corners' nearest depth and the
+ * bounds of their pixel coordinates (the centre of pixel i at NDC 2 (i + 0.5) / size - 1).
+ * False when a corner lies behind the eye or anything is not finite.
+ */
+bool BlockFootprint(const std::int64_t b[3], const NearPlaneDepth& depth,
+  const glm::dmat4& indexToClip, int width, int height, double& nearest, double lo[2], double hi[2])
+{
   constexpr int B = BlockGrid::BlockSize;
-  const std::int64_t* n = blocks.GetDims();
+  nearest = std::numeric_limits<double>::infinity();
+  lo[0] = lo[1] = std::numeric_limits<double>::infinity();
+  hi[0] = hi[1] = -std::numeric_limits<double>::infinity();
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    Vec3 c;
+    for (int a = 0; a < 3; ++a)
+    {
+      // The block owns [bB, (b + 1)B]; one voxel more on each side.
+      c[a] = static_cast<double>(((corner >> a) & 1 ? (b[a] + 1) * B + 1 : b[a] * B - 1));
+    }
+    nearest = std::min(nearest, depth(c));
+    const glm::dvec4 clip = indexToClip * glm::dvec4(c, 1.0);
+    if (!(clip.w > 0))
+    {
+      return false;
+    }
+    const double px = 0.5 * (clip.x / clip.w + 1.0) * width - 0.5;
+    const double py = 0.5 * (clip.y / clip.w + 1.0) * height - 0.5;
+    lo[0] = std::min(lo[0], px);
+    hi[0] = std::max(hi[0], px);
+    lo[1] = std::min(lo[1], py);
+    hi[1] = std::max(hi[1], py);
+  }
+  return std::isfinite(nearest) && std::isfinite(lo[0] + lo[1] + hi[0] + hi[1]);
+}
+} // namespace
+
+bool TileEntryDistances(const RayGenerator& rays, const glm::dmat4& indexToWorld,
+  const BlockGrid& blocks, int tileSize, std::vector<double>& start)
+{
+  start.clear();
+  const int width = rays.GetWidth(), height = rays.GetHeight();
+  NearPlaneDepth depth;
+  if (width <= 0 || height <= 0 || tileSize <= 0 || !NearPlane(rays, indexToWorld, depth))
+  {
+    return false;
+  }
   // Every ray must start outside the volume's index box [0, dims - 1], grown by a voxel against
   // rounding: a ray then enters the box through a block on the grid's boundary, and reaches any
   // other non-empty block only after crossing a surface block (BlockGrid::GetSurfaceBlocks).
@@ -64,43 +112,17 @@ bool TileEntryDistances(const RayGenerator& rays, const glm::dmat4& indexToWorld
     }
   }
 
+  const glm::dmat4 indexToClip = rays.GetViewProjection() * indexToWorld;
   const int tilesX = (width + tileSize - 1) / tileSize;
   const int tilesY = (height + tileSize - 1) / tileSize;
   start.assign(static_cast<std::size_t>(tilesX) * tilesY, std::numeric_limits<double>::infinity());
+  const std::int64_t* n = blocks.GetDims();
   const std::int64_t nx = n[0], nxy = n[0] * n[1];
   for (const std::int64_t id : blocks.GetSurfaceBlocks())
   {
     const std::int64_t b[3] = { id % nx, (id / nx) % n[1], id / nxy };
-    double nearest = std::numeric_limits<double>::infinity();
-    double lo[2] = { std::numeric_limits<double>::infinity(),
-      std::numeric_limits<double>::infinity() };
-    double hi[2] = { -std::numeric_limits<double>::infinity(),
-      -std::numeric_limits<double>::infinity() };
-    bool behind = false;
-    for (int corner = 0; corner < 8; ++corner)
-    {
-      Vec3 c;
-      for (int a = 0; a < 3; ++a)
-      {
-        // The block owns [bB, (b + 1)B]; one voxel more on each side.
-        c[a] = static_cast<double>(((corner >> a) & 1 ? (b[a] + 1) * B + 1 : b[a] * B - 1));
-      }
-      nearest = std::min(nearest, depth(c));
-      const glm::dvec4 clip = indexToClip * glm::dvec4(c, 1.0);
-      if (!(clip.w > 0))
-      {
-        behind = true;
-        break;
-      }
-      // Pixel coordinates: the centre of pixel i is at NDC 2 (i + 0.5) / width - 1.
-      const double px = 0.5 * (clip.x / clip.w + 1.0) * width - 0.5;
-      const double py = 0.5 * (clip.y / clip.w + 1.0) * height - 0.5;
-      lo[0] = std::min(lo[0], px);
-      hi[0] = std::max(hi[0], px);
-      lo[1] = std::min(lo[1], py);
-      hi[1] = std::max(hi[1], py);
-    }
-    if (behind || !std::isfinite(nearest) || !std::isfinite(lo[0] + lo[1] + hi[0] + hi[1]))
+    double nearest, lo[2], hi[2];
+    if (!BlockFootprint(b, depth, indexToClip, width, height, nearest, lo, hi))
     {
       start.clear();
       return false;

@@ -53,6 +53,23 @@ double MaximumProbeError(const TransferTable& table, const std::vector<Probe>& p
   return worst;
 }
 
+/// The entries for data below and above the table's range, where the data reaches there:
+/// the function's values at the data's ends (probes 0 and 1).
+void SetOutOfRangeEntries(
+  TransferTable& table, const std::vector<Probe>& probes, bool below, bool above)
+{
+  if (below)
+  {
+    const StraightRGBA v = probes[0].Value;
+    table.SetBelowRangeEntry(v.R, v.G, v.B, v.A);
+  }
+  if (above)
+  {
+    const StraightRGBA v = probes[1].Value;
+    table.SetAboveRangeEntry(v.R, v.G, v.B, v.A);
+  }
+}
+
 } // namespace
 
 TableReport BuildTransferTable(TransferTable& table, const TransferFunction& f,
@@ -114,16 +131,7 @@ TableReport BuildTransferTable(TransferTable& table, const TransferFunction& f,
     const double max = lo <= hi ? lo : dataMax;
     table.Resize(1, min, max);
     SetEntry(table, 0, f(at));
-    if (dataMin < min)
-    {
-      const StraightRGBA below = probes[0].Value;
-      table.SetBelowRangeEntry(below.R, below.G, below.B, below.A);
-    }
-    if (dataMax > max)
-    {
-      const StraightRGBA above = probes[1].Value;
-      table.SetAboveRangeEntry(above.R, above.G, above.B, above.A);
-    }
+    SetOutOfRangeEntries(table, probes, dataMin<min, dataMax> max);
     report.Entries = 1;
     report.MaximumError = MaximumProbeError(table, probes);
     report.WithinTolerance = report.MaximumError <= options.Tolerance;
@@ -157,16 +165,7 @@ TableReport BuildTransferTable(TransferTable& table, const TransferFunction& f,
     }
     table.SetAtMinimumEntry(atMin.R, atMin.G, atMin.B, atMin.A);
     table.SetAtMaximumEntry(atMax.R, atMax.G, atMax.B, atMax.A);
-    if (dataMin < lo)
-    {
-      const StraightRGBA below = probes[0].Value;
-      table.SetBelowRangeEntry(below.R, below.G, below.B, below.A);
-    }
-    if (dataMax > hi)
-    {
-      const StraightRGBA above = probes[1].Value;
-      table.SetAboveRangeEntry(above.R, above.G, above.B, above.A);
-    }
+    SetOutOfRangeEntries(table, probes, dataMin<lo, dataMax> hi);
 
     double worst = MaximumProbeError(table, probes);
     // Cell midpoints: the entries of the next size.

@@ -9,6 +9,7 @@
 #define vgTransferTable_h
 
 #include "vgCompositing.h"
+#include "vgTrilinear.h"
 #include "vgTypes.h"
 
 #include <cmath>
@@ -330,23 +331,13 @@ public:
     return InterpolateTrilinear(classified, w);
   }
 
-  /// Trilinear interpolation of 8 premultiplied colours (corner k = dx + 2 dy + 4 dz) with
-  /// weights w[0..2] along x, y, z; x first, then y, then z.
+  /// Trilinear interpolation of 8 premultiplied colours (corner k = dx + 2 dy + 4 dz) in
+  /// float, with weights w[0..2] along x, y, z rounded to float.
   static RGBA InterpolateTrilinear(const RGBA corners[8], const double w[3])
   {
-    const float wx = static_cast<float>(w[0]);
-    const float wy = static_cast<float>(w[1]);
-    const float wz = static_cast<float>(w[2]);
-    auto lerp = [](const RGBA& a, const RGBA& b, float t)
-    {
-      return RGBA{ a.R + t * (b.R - a.R), a.G + t * (b.G - a.G), a.B + t * (b.B - a.B),
-        a.A + t * (b.A - a.A) };
-    };
-    const RGBA x00 = lerp(corners[0], corners[1], wx);
-    const RGBA x10 = lerp(corners[2], corners[3], wx);
-    const RGBA x01 = lerp(corners[4], corners[5], wx);
-    const RGBA x11 = lerp(corners[6], corners[7], wx);
-    return lerp(lerp(x00, x10, wy), lerp(x01, x11, wy), wz);
+    const float wf[3] = { static_cast<float>(w[0]), static_cast<float>(w[1]),
+      static_cast<float>(w[2]) };
+    return Trilinear(corners, wf);
   }
 
   /// Premultiplied colour with the transfer function's own (unit-distance) opacity, for modes

@@ -3,14 +3,14 @@
  * @brief Reconstruction of a one-component scalar volume at continuous index-space points:
  * nearest neighbour and trilinear, and central-difference gradients of the reconstruction.
  *
- * The volume is a raw x-fastest array of any arithmetic type, indexed with 64-bit integers.
- * Index space puts voxel (i, j, k) at the point (i, j, k); the volume occupies [0, dims - 1]³.
- * Points are clamped into that box, so a point a few ulps outside it (rounding of a ray's
- * entry) reads the border voxels instead of memory outside the array.
+ * The volume is a raw x-fastest array of any arithmetic type, indexed with 64-bit integers;
+ * its cells, weights and clamping are CellLattice's (vgTrilinear.h), its interpolation
+ * Trilinear.
  */
 #ifndef vgVolumeSampler_h
 #define vgVolumeSampler_h
 
+#include "vgTrilinear.h"
 #include "vgTypes.h"
 
 #include <array>
@@ -19,18 +19,6 @@
 
 namespace vg
 {
-
-/// Integer part of x clamped to [0, last]: truncation equals floor for x >= 0, and x < 0 clamps
-/// to 0 anyway, so no call to floor() (a libm call on baseline x86-64) is needed.
-VG_ALWAYS_INLINE std::int64_t ClampedCell(double x, std::int64_t last)
-{
-  if (!(x > 0.0))
-  {
-    return 0;
-  }
-  const std::int64_t i = static_cast<std::int64_t>(x);
-  return i < last ? i : last;
-}
 
 /// -255 … 255 as doubles (entry 255 + d holds d): a byte voxel, or the difference of two, is
 /// converted by one load from this table instead of an integer-to-double conversion (two
@@ -79,60 +67,24 @@ struct CellCache
   }
 };
 
+/**
+ * Reads a one-component volume at continuous index-space points: the voxel values on
+ * CellLattice's cells, loaded and interpolated.
+ */
 template <typename T>
-class VolumeSampler
+class VolumeSampler : public CellLattice
 {
 public:
   VolumeSampler(const T* data, const std::int64_t dims[3])
-    : Data(data)
+    : CellLattice(dims, 1)
+    , Data(data)
   {
-    for (int a = 0; a < 3; ++a)
-    {
-      this->Dims[a] = dims[a];
-      this->Last[a] = dims[a] - 1;
-      // Trilinear cells start at [0, dims - 2]; a one-voxel axis has no cell, only its layer.
-      this->LastCell[a] = dims[a] > 1 ? dims[a] - 2 : 0;
-    }
-    this->Stride[0] = 1;
-    this->Stride[1] = dims[0];
-    this->Stride[2] = dims[0] * dims[1];
-    // Corner c = x + 2y + 4z of a cell, as an offset from its first voxel.
-    for (int c = 0; c < 8; ++c)
-    {
-      this->CornerOffset[c] = 0;
-      for (int a = 0; a < 3; ++a)
-      {
-        if ((c >> a) & 1)
-        {
-          this->CornerOffset[c] += this->Last[a] == 0 ? 0 : this->Stride[a];
-        }
-      }
-    }
-  }
-
-  const T* GetData() const
-  {
-    return this->Data;
-  }
-  const std::int64_t* GetDims() const
-  {
-    return this->Dims;
-  }
-
-  double Voxel(std::int64_t i, std::int64_t j, std::int64_t k) const
-  {
-    return static_cast<double>(this->Data[i + this->Stride[1] * j + this->Stride[2] * k]);
   }
 
   /// The voxel nearest to p (ties round up).
   VG_ALWAYS_INLINE double Nearest(const Vec3& p) const
   {
-    std::int64_t index = 0;
-    for (int a = 0; a < 3; ++a)
-    {
-      index += ClampedCell(p[a] + 0.5, this->Last[a]) * this->Stride[a];
-    }
-    return static_cast<double>(this->Data[index]);
+    return static_cast<double>(this->Data[this->NearestOffset(p)]);
   }
 
   /// Trilinear interpolation of the 8 voxels around p. Exact for fields linear in each axis.
@@ -147,7 +99,7 @@ public:
   {
     double w[3];
     this->Cell(p, cache, w);
-    return Interpolate(cache.Corner, w);
+    return vg::Trilinear(cache.Corner, w);
   }
 
   /// Loads the cell around p into `cache` (corner k = dx + 2dy + 4dz, reused when unchanged)
@@ -157,40 +109,30 @@ public:
     const std::int64_t base = this->CellBase(p, w);
     if (base != cache.Base)
     {
-      const T* v = this->Data + base;
-      for (int c = 0; c < 8; ++c)
-      {
-        cache.Corner[c] = static_cast<double>(v[this->CornerOffset[c]]);
-      }
+      this->CornersFrom(base, cache.Corner);
       cache.RangeValid = false;
       cache.Base = base;
     }
   }
 
   /**
-   * Trilinear(p) without a cell cache, in two steps: CellOf finds the cell of (x, y, z) (its
-   * first voxel per axis, each in [0, LastCell]), p's weights in it and the cell's offset;
-   * CornersAt interpolates the cell's 8 corners. The same weights, loads and arithmetic as
-   * Trilinear (so the same value, bit for bit), but nothing is stored: in a loop that writes
-   * only its own locals the compiler can keep a local copy's fields in registers instead of
-   * reloading them after every store into a cache it cannot prove distinct from them. Between
-   * the two steps a caller can decide from the cell alone that the sample is not needed (its
-   * value is a convex combination of the cell's corners) and skip the loads.
+   * Trilinear(p) without a cell cache: CornersAt interpolates the corners of the cell whose
+   * first voxel is at `base` (CellBase, or CellIndex then CellWeights) with p's weights w. The
+   * same weights, loads and arithmetic as Trilinear(p, cache) (so the same value, bit for bit),
+   * but nothing is stored: in a loop that writes only its own locals the compiler can keep a
+   * local copy's fields in registers instead of reloading them after every store into a cache
+   * it cannot prove distinct from them. Between CellIndex and CellWeights a caller can decide
+   * from the cell alone that the sample is not needed (its value is a convex combination of
+   * the cell's corners) and skip the loads.
    */
-  VG_ALWAYS_INLINE std::int64_t CellOf(
-    double x, double y, double z, double w[3], std::int64_t cell[3]) const
-  {
-    const double p[3] = { x, y, z };
-    return this->CellBase(p, w, cell);
-  }
   VG_ALWAYS_INLINE double CornersAt(std::int64_t base, const double w[3]) const
   {
     const T* v = this->Data + base;
     if constexpr (ExactIntegerDifferences)
     {
-      // Interpolate's first lerps take c[2k + 1] - c[2k], the exact difference of two integers;
+      // Trilinear's first lerps take c[2k + 1] - c[2k], the exact difference of two integers;
       // here it is taken in 64-bit integers and converted once (exact as well), so the value
-      // is Interpolate's bit for bit with 4 floating-point subtractions fewer.
+      // is Trilinear's bit for bit with 4 floating-point subtractions fewer.
       double c[4], d[4];
       for (int k = 0; k < 4; ++k)
       {
@@ -198,7 +140,7 @@ public:
         c[k] = ExactValue(a);
         d[k] = ExactDifference(v[this->CornerOffset[2 * k + 1]], a);
       }
-      return InterpolateRows(
+      return TrilinearRows(
         c[0] + w[0] * d[0], c[1] + w[0] * d[1], c[2] + w[0] * d[2], c[3] + w[0] * d[3], w);
     }
     double c[8];
@@ -206,60 +148,11 @@ public:
     {
       c[k] = static_cast<double>(v[this->CornerOffset[k]]);
     }
-    return Interpolate(c, w);
+    return vg::Trilinear(c, w);
   }
 
-  /**
-   * CellOf in two steps, for a caller that can decide from the cell alone that it does not
-   * need the sample: CellIndex finds p's cell (its first voxel per axis, each in [0, LastCell]),
-   * CellWeights p's weights in it and the cell's offset. Together they are CellOf, bit for bit.
-   */
-  template <class P>
-  VG_ALWAYS_INLINE void CellIndex(const P& p, std::int64_t cell[3]) const
-  {
-    for (int a = 0; a < 3; ++a)
-    {
-      cell[a] = ClampedCell(p[a], this->LastCell[a]);
-    }
-  }
-  template <class P>
-  VG_ALWAYS_INLINE std::int64_t CellWeights(
-    const P& p, const std::int64_t cell[3], double w[3]) const
-  {
-    std::int64_t base = 0;
-    for (int a = 0; a < 3; ++a)
-    {
-      const double f = p[a] - static_cast<double>(cell[a]);
-      // A one-voxel axis (Last 0) has no cell: its weight is 0 and its step 0 (CornerStep).
-      w[a] = this->Last[a] == 0 ? 0.0 : (f < 0.0 ? 0.0 : (f > 1.0 ? 1.0 : f));
-      base += cell[a] * this->Stride[a];
-    }
-    return base;
-  }
-
-  const std::int64_t* GetLast() const
-  {
-    return this->Last;
-  }
-  /// The first voxel index of the last trilinear cell along each axis (0 on a one-voxel axis).
-  const std::int64_t* GetLastCell() const
-  {
-    return this->LastCell;
-  }
-
-  /// The eight corners of trilinear cell `cell` (each index in [0, LastCell]), corner
-  /// k = dx + 2dy + 4dz, as Cell loads them.
-  VG_ALWAYS_INLINE void CellCorners(const std::int64_t cell[3], double c[8]) const
-  {
-    const T* v = this->Data + cell[0] * this->Stride[0] + cell[1] * this->Stride[1] +
-      cell[2] * this->Stride[2];
-    for (int k = 0; k < 8; ++k)
-    {
-      c[k] = static_cast<double>(v[this->CornerOffset[k]]);
-    }
-  }
-
-  /// The eight corners of the cell whose first voxel has linear index `base` (as CellCorners).
+  /// The eight corners of the cell whose first voxel has linear index `base`, as Cell loads
+  /// them.
   VG_ALWAYS_INLINE void CornersFrom(std::int64_t base, double c[8]) const
   {
     const T* v = this->Data + base;
@@ -267,31 +160,6 @@ public:
     {
       c[k] = static_cast<double>(v[this->CornerOffset[k]]);
     }
-  }
-  /// Linear-index step between neighbouring voxels along each axis.
-  const std::int64_t* GetStride() const
-  {
-    return this->Stride;
-  }
-
-  /// Trilinear interpolation of corners c (corner k = dx + 2dy + 4dz) at weights w in [0, 1].
-  VG_ALWAYS_INLINE static double Interpolate(const double c[8], const double w[3])
-  {
-    const double c00 = c[0] + w[0] * (c[1] - c[0]);
-    const double c10 = c[2] + w[0] * (c[3] - c[2]);
-    const double c01 = c[4] + w[0] * (c[5] - c[4]);
-    const double c11 = c[6] + w[0] * (c[7] - c[6]);
-    return InterpolateRows(c00, c10, c01, c11, w);
-  }
-
-  /// Interpolate's lerps along y and then z, from its four rows already interpolated along x
-  /// (row dy + 2dz at weight w[0]).
-  VG_ALWAYS_INLINE static double InterpolateRows(
-    double c00, double c10, double c01, double c11, const double w[3])
-  {
-    const double c0 = c00 + w[1] * (c10 - c00);
-    const double c1 = c01 + w[1] * (c11 - c01);
-    return c0 + w[2] * (c1 - c0);
   }
 
   VG_ALWAYS_INLINE double Sample(const Vec3& p, bool linear) const
@@ -340,23 +208,6 @@ public:
   }
 
 private:
-  /// The linear index of the first voxel of p's trilinear cell, and p's weights in it, each in
-  /// [0, 1] (P: anything indexable by axis, a Vec3 or a double[3]).
-  template <class P>
-  VG_ALWAYS_INLINE std::int64_t CellBase(const P& p, double w[3]) const
-  {
-    std::int64_t cell[3];
-    return this->CellBase(p, w, cell);
-  }
-
-  /// As CellBase(p, w), also returning the cell's first voxel per axis.
-  template <class P>
-  VG_ALWAYS_INLINE std::int64_t CellBase(const P& p, double w[3], std::int64_t cell[3]) const
-  {
-    this->CellIndex(p, cell);
-    return this->CellWeights(p, cell, w);
-  }
-
   /**
    * The same central differences (up to rounding), for a trilinear sample at least one cell
    * away from every face: p ± e_a then lies in the neighbouring cell with the same weights,
@@ -393,9 +244,9 @@ private:
     // (the same value up to the rounding of 7 lerps). The three axes are written out
     // (AxisDifferences<A>, a compile-time axis) so that their independent chains of loads and
     // lerps interleave, which a loop over the axes would keep apart.
-    g[0] = 0.5 * Interpolate(this->AxisDifferences<0>(v, own).data(), w);
-    g[1] = 0.5 * Interpolate(this->AxisDifferences<1>(v, own).data(), w);
-    g[2] = 0.5 * Interpolate(this->AxisDifferences<2>(v, own).data(), w);
+    g[0] = 0.5 * vg::Trilinear(this->AxisDifferences<0>(v, own).data(), w);
+    g[1] = 0.5 * vg::Trilinear(this->AxisDifferences<1>(v, own).data(), w);
+    g[2] = 0.5 * vg::Trilinear(this->AxisDifferences<2>(v, own).data(), w);
     return true;
   }
 
@@ -458,11 +309,6 @@ private:
   }
 
   const T* Data;
-  std::int64_t Dims[3];
-  std::int64_t Last[3];
-  std::int64_t LastCell[3];
-  std::int64_t Stride[3];
-  std::int64_t CornerOffset[8];
 };
 
 } // namespace vg

@@ -139,6 +139,91 @@ std::string IndexToWorld(vtkVolume* volume, vtkImageData* image, glm::dmat4& ind
   return std::string();
 }
 
+namespace
+{
+const char* BlendModeName(int mode)
+{
+  switch (mode)
+  {
+    case vtkVolumeMapper::COMPOSITE_BLEND:
+      return "COMPOSITE";
+    case vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND:
+      return "MAXIMUM_INTENSITY";
+    case vtkVolumeMapper::MINIMUM_INTENSITY_BLEND:
+      return "MINIMUM_INTENSITY";
+    case vtkVolumeMapper::AVERAGE_INTENSITY_BLEND:
+      return "AVERAGE_INTENSITY";
+    case vtkVolumeMapper::ADDITIVE_BLEND:
+      return "ADDITIVE";
+    case vtkVolumeMapper::ISOSURFACE_BLEND:
+      return "ISOSURFACE";
+    default:
+      return "?";
+  }
+}
+} // namespace
+
+std::string OpenFrame(vtkVolumeMapper* mapper, vtkRenderer* ren, vtkVolume* vol,
+  const InputRules& rules, FrameInput& in)
+{
+  in = FrameInput{};
+  std::string error = CheckImageInput(mapper, ren, vol, in.Image, in.Scalars);
+  if (error.empty() && rules.NeedsThickness)
+  {
+    error = CheckThickness(in.Image);
+  }
+  if (!error.empty())
+  {
+    return error;
+  }
+  in.Image->GetDimensions(in.Dims);
+  std::ostringstream message;
+  const int components = in.Scalars->GetNumberOfComponents();
+  in.RGBA = rules.DependentRGBA && components == 4 && vol->GetProperty() &&
+    !vol->GetProperty()->GetIndependentComponents();
+  if (components != 1 && !in.RGBA)
+  {
+    message << "Scalars with " << components << " components are not supported by "
+            << rules.Renderer << " (it renders 1-component scalars"
+            << (rules.DependentRGBA
+                   ? ", or 4-component ones with the property's IndependentComponents off"
+                   : "")
+            << ").";
+    return message.str();
+  }
+  const int mode = mapper->GetBlendMode();
+  if (std::find(rules.BlendModes.begin(), rules.BlendModes.end(), mode) == rules.BlendModes.end())
+  {
+    message << "Blend mode " << mode << " is not supported by " << rules.Renderer << " (";
+    for (std::size_t m = 0; m < rules.BlendModes.size(); ++m)
+    {
+      message << (m == 0 ? "" : (m + 1 == rules.BlendModes.size() ? " and " : ", "))
+              << BlendModeName(rules.BlendModes[m]);
+    }
+    message << (rules.BlendModes.size() == 1 ? " is)." : " are).");
+    return message.str();
+  }
+  in.Property = vol->GetProperty();
+  if (!in.Property)
+  {
+    return "The volume has no vtkVolumeProperty.";
+  }
+  return IndexToWorld(vol, in.Image, in.IndexToWorld);
+}
+
+void PlaceBox(const glm::dmat4& indexToWorld, const int dims[3], vtkPlaneCollection* planes,
+  vg::RayCastGeometry& geometry)
+{
+  geometry.WorldToIndex = glm::inverse(indexToWorld);
+  geometry.WorldToIndexLinear = glm::dmat3(geometry.WorldToIndex);
+  for (int a = 0; a < 3; ++a)
+  {
+    geometry.BoxMax[a] = dims[a] - 1;
+  }
+  // vtkPlane: the half-space normal·(x - origin) >= 0 is kept, as for VTK's mappers.
+  geometry.ClipPlanes = ClipPlanes(planes);
+}
+
 void PrepareOutputImage(
   vtkImageData* out, int width, int height, vtkFloatArray*& pixels, vtkFloatArray*& depth)
 {

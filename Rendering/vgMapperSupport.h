@@ -9,6 +9,7 @@
 #define vgMapperSupport_h
 
 #include "vgBlendMode.h"
+#include "vgRayGeometry.h"
 #include "vgShading.h"
 
 #include <glm/glm.hpp>
@@ -59,6 +60,46 @@ std::string CheckThickness(vtkImageData* image);
  * an empty string, or the error sentence when the transform is singular.
  */
 std::string IndexToWorld(vtkVolume* volume, vtkImageData* image, glm::dmat4& indexToWorld);
+
+/// What a mapper renders: the rules OpenFrame checks its input against, and its name in the
+/// messages.
+struct InputRules
+{
+  const char* Renderer = "";   ///< as the messages name it, "the ray caster"
+  bool NeedsThickness = false; ///< refuse flat volumes (CheckThickness)
+  bool DependentRGBA = false;  ///< 4 dependent components too (IndependentComponents off)
+  std::vector<int> BlendModes; ///< the VTK blend modes it renders
+};
+
+/// The start of a frame every mapper shares (OpenFrame): the input, its layout, the property
+/// and index → world.
+struct FrameInput
+{
+  vtkImageData* Image = nullptr;
+  vtkDataArray* Scalars = nullptr;
+  vtkVolumeProperty* Property = nullptr;
+  int Dims[3] = { 0, 0, 0 };
+  bool RGBA = false; ///< dependent 4-component voxels (only with InputRules::DependentRGBA)
+  glm::dmat4 IndexToWorld{ 1.0 };
+};
+
+/**
+ * The one place a frame opens, in the order the checks run: CheckImageInput; CheckThickness
+ * when the rules ask for it; one component, or four dependent ones where allowed; the mapper's
+ * blend mode among the rules'; a vtkVolumeProperty; IndexToWorld. Returns an empty string and
+ * fills `in`, or the sentence to report with vtkErrorMacro. Each mapper then adds only the
+ * checks and setup of its own.
+ */
+std::string OpenFrame(vtkVolumeMapper* mapper, vtkRenderer* ren, vtkVolume* vol,
+  const InputRules& rules, FrameInput& in);
+
+/**
+ * The ray-cast box of a frame: world → index (WorldToIndex, its linear part) from
+ * `indexToWorld`, the whole volume [0, dims - 1]³ as the box (cropping narrows it after), and
+ * the mapper's clipping planes (ClipPlanes).
+ */
+void PlaceBox(const glm::dmat4& indexToWorld, const int dims[3], vtkPlaneCollection* planes,
+  vg::RayCastGeometry& geometry);
 
 /**
  * The world length of the shortest index step under indexToWorld (the smallest voxel edge, the

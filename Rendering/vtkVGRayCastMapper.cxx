@@ -322,17 +322,12 @@ vtkVGRayCastMapper::~vtkVGRayCastMapper()
 //------------------------------------------------------------------------------
 /// One frame of CastRays: what its steps find in the input and build from it, in the order they
 /// run (CheckInput, UpdateTables, PlaceVolume, ChooseSampling, UpdateBlocks, SetUpShading,
-/// SetUpRays); Setup is what the tiles read.
-struct vtkVGRayCastMapper::Frame
+/// SetUpRays) after the opening every mapper shares (vgmapper::OpenFrame, the base); Setup is
+/// what the tiles read. RGBA: dependent 4-component voxels, colour 0-2, opacity from 3.
+struct vtkVGRayCastMapper::Frame : vgmapper::FrameInput
 {
-  vtkImageData* Input = nullptr;
-  vtkDataArray* Scalars = nullptr;
-  vtkVolumeProperty* Property = nullptr;
-  int Dims[3] = { 0, 0, 0 };
-  bool RGBAInput = false;     ///< dependent 4-component voxels (colour 0-2, opacity from 3)
   double Range[2] = { 0, 0 }; ///< the scalars' finite range (of component 3 for RGBA), 0 0: none
   double UnitDistance = 1;    ///< the opacity unit distance, world units
-  glm::dmat4 IndexToWorld{ 1.0 };
   FrameSetup Setup;
 };
 
@@ -342,10 +337,11 @@ bool vtkVGRayCastMapper::CastRays(vtkRenderer* ren, vtkVolume* vol, int width, i
   int* drawn)
 {
   Frame f;
-  if (!this->CheckInput(ren, vol, f) || !this->UpdateTables(f) || !this->PlaceVolume(vol, f))
+  if (!this->CheckInput(ren, vol, f) || !this->UpdateTables(f))
   {
     return false;
   }
+  this->PlaceVolume(f);
   this->ChooseSampling(f);
   if (!this->UpdateBlocks(f) || !this->SetUpShading(ren, f))
   {
@@ -358,59 +354,29 @@ bool vtkVGRayCastMapper::CastRays(vtkRenderer* ren, vtkVolume* vol, int width, i
 //------------------------------------------------------------------------------
 bool vtkVGRayCastMapper::CheckInput(vtkRenderer* ren, vtkVolume* vol, Frame& f)
 {
-  vtkImageData*& input = f.Input;
-  vtkDataArray*& scalars = f.Scalars;
-  std::string inputError = vgmapper::CheckImageInput(this, ren, vol, input, scalars);
-  if (inputError.empty())
-  {
-    inputError = vgmapper::CheckThickness(input);
-  }
+  vgmapper::InputRules rules;
+  rules.Renderer = "the ray caster";
+  rules.NeedsThickness = true;
+  rules.DependentRGBA = true; // what vtkVGClassifier writes
+  rules.BlendModes = { vtkVolumeMapper::COMPOSITE_BLEND, vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND,
+    vtkVolumeMapper::MINIMUM_INTENSITY_BLEND, vtkVolumeMapper::AVERAGE_INTENSITY_BLEND,
+    vtkVolumeMapper::ADDITIVE_BLEND, vtkVolumeMapper::ISOSURFACE_BLEND };
+  const std::string inputError = vgmapper::OpenFrame(this, ren, vol, rules, f);
   if (!inputError.empty())
   {
     vtkErrorMacro(<< inputError);
     return false;
   }
-  input->GetDimensions(f.Dims);
-  // Dependent RGBA voxels (what vtkVGClassifier writes) are the one multi-component layout:
-  // colour from components 0-2, opacity from component 3 through the scalar-opacity function.
-  const bool rgbaInput = f.RGBAInput = scalars->GetNumberOfComponents() == 4 &&
-    vol->GetProperty() && !vol->GetProperty()->GetIndependentComponents();
-  if (scalars->GetNumberOfComponents() != 1 && !rgbaInput)
+  if (f.RGBA && f.Scalars->GetDataType() != VTK_UNSIGNED_CHAR &&
+    f.Scalars->GetDataType() != VTK_FLOAT)
   {
-    vtkErrorMacro("Scalars with " << scalars->GetNumberOfComponents()
-                                  << " components are not supported (1 component, or 4 "
-                                     "components with the property's IndependentComponents off).");
+    vtkErrorMacro("RGBA scalars must be unsigned char or float, not "
+      << f.Scalars->GetDataTypeAsString() << ".");
     return false;
   }
-  if (rgbaInput && scalars->GetDataType() != VTK_UNSIGNED_CHAR &&
-    scalars->GetDataType() != VTK_FLOAT)
-  {
-    vtkErrorMacro(
-      "RGBA scalars must be unsigned char or float, not " << scalars->GetDataTypeAsString() << ".");
-    return false;
-  }
-  if (rgbaInput && this->BlendMode != vtkVolumeMapper::COMPOSITE_BLEND)
+  if (f.RGBA && this->BlendMode != vtkVolumeMapper::COMPOSITE_BLEND)
   {
     vtkErrorMacro("RGBA (4-component, dependent) input renders in COMPOSITE mode only.");
-    return false;
-  }
-  if (this->BlendMode != vtkVolumeMapper::COMPOSITE_BLEND &&
-    this->BlendMode != vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND &&
-    this->BlendMode != vtkVolumeMapper::MINIMUM_INTENSITY_BLEND &&
-    this->BlendMode != vtkVolumeMapper::AVERAGE_INTENSITY_BLEND &&
-    this->BlendMode != vtkVolumeMapper::ADDITIVE_BLEND &&
-    this->BlendMode != vtkVolumeMapper::ISOSURFACE_BLEND)
-  {
-    vtkErrorMacro("Blend mode " << this->BlendMode
-                                << " is not supported (COMPOSITE, MAXIMUM_INTENSITY, "
-                                   "MINIMUM_INTENSITY, AVERAGE_INTENSITY, ADDITIVE and "
-                                   "ISOSURFACE are).");
-    return false;
-  }
-  f.Property = vol->GetProperty();
-  if (!f.Property)
-  {
-    vtkErrorMacro("The volume has no vtkVolumeProperty.");
     return false;
   }
   return true;
@@ -421,7 +387,7 @@ bool vtkVGRayCastMapper::UpdateTables(Frame& f)
 {
   vtkDataArray* scalars = f.Scalars;
   vtkVolumeProperty* property = f.Property;
-  const bool rgbaInput = f.RGBAInput;
+  const bool rgbaInput = f.RGBA;
   // The transfer functions become the table the classification filters use too (one
   // vtkVGTransferTable: validation, resolution, MTime cache), so the two cannot disagree.
   Internals& in = *this->Internal;
@@ -451,31 +417,20 @@ bool vtkVGRayCastMapper::UpdateTables(Frame& f)
 }
 
 //------------------------------------------------------------------------------
-bool vtkVGRayCastMapper::PlaceVolume(vtkVolume* vol, Frame& f)
+void vtkVGRayCastMapper::PlaceVolume(Frame& f)
 {
-  // Index → world: the vtkVolume's matrix after the image's origin, direction and spacing.
-  glm::dmat4& indexToWorldG = f.IndexToWorld;
-  const std::string transformError = vgmapper::IndexToWorld(vol, f.Input, indexToWorldG);
-  if (!transformError.empty())
-  {
-    vtkErrorMacro(<< transformError);
-    return false;
-  }
-
   FrameSetup& frame = f.Setup;
-  frame.Geometry.WorldToIndex = glm::inverse(indexToWorldG);
-  frame.Geometry.WorldToIndexLinear = glm::dmat3(frame.Geometry.WorldToIndex);
+  vgmapper::PlaceBox(f.IndexToWorld, f.Dims, this->ClippingPlanes, frame.Geometry);
   for (int a = 0; a < 3; ++a)
   {
     frame.Dims[a] = f.Dims[a];
-    frame.Geometry.BoxMax[a] = f.Dims[a] - 1;
   }
   if (this->Cropping)
   {
     // Cropping planes are in the data's physical coordinates; along each index axis they map
     // to index (plane - origin) / spacing (exact for an identity direction matrix).
-    const double* origin = f.Input->GetOrigin();
-    const double* spacing = f.Input->GetSpacing();
+    const double* origin = f.Image->GetOrigin();
+    const double* spacing = f.Image->GetSpacing();
     double planes[6];
     for (int a = 0; a < 3; ++a)
     {
@@ -500,9 +455,6 @@ bool vtkVGRayCastMapper::PlaceVolume(vtkVolume* vol, Frame& f)
       frame.Geometry.CropFlags = this->CroppingRegionFlags;
     }
   }
-  // vtkPlane: the half-space normal·(x - origin) >= 0 is kept, as for VTK's mappers.
-  frame.Geometry.ClipPlanes = vgmapper::ClipPlanes(this->ClippingPlanes);
-  return true;
 }
 
 //------------------------------------------------------------------------------
@@ -549,7 +501,7 @@ void vtkVGRayCastMapper::ChooseSampling(Frame& f)
   settings.AverageRange[1] = this->AverageIPScalarRange[1];
   const double stepOverUnitDistance = ds / f.UnitDistance;
 
-  if (f.RGBAInput)
+  if (f.RGBA)
   {
     in.AlphaTable.SetStep(stepOverUnitDistance, settings.ExactOpacity);
     f.Setup.Table = &in.AlphaTable;
@@ -568,7 +520,7 @@ bool vtkVGRayCastMapper::UpdateBlocks(Frame& f)
   vtkDataArray* scalars = f.Scalars;
   // Space-leaping blocks: ranges rebuilt when the scalars change, empty flags when the table
   // was rebuilt. Both cost one pass over the data or the blocks, never per frame.
-  if (this->SpaceLeaping && !f.RGBAInput)
+  if (this->SpaceLeaping && !f.RGBA)
   {
     if (in.BlocksArray != scalars || scalars->GetMTime() > in.BlocksBuildTime)
     {
@@ -639,7 +591,7 @@ bool vtkVGRayCastMapper::SetUpShading(vtkRenderer* ren, Frame& f)
     }
     shading.SpecularTable = in.SpecularTable;
   }
-  if (composite && !f.RGBAInput && vtkVGTransferTable::UsesGradientOpacity(property))
+  if (composite && !f.RGBA && vtkVGTransferTable::UsesGradientOpacity(property))
   {
     // The classifier's gradient-opacity table (same function, same sizing rule).
     if (!in.Transfer->UpdateGradientOpacity(property))
@@ -702,7 +654,7 @@ bool vtkVGRayCastMapper::Dispatch(Frame& f, float* rgba, float* depth, unsigned 
 {
   vtkDataArray* scalars = f.Scalars;
   std::atomic<vtkIdType> samples{ 0 };
-  if (f.RGBAInput)
+  if (f.RGBA)
   {
     CastWorker<RGBAKernel> worker;
     const bool dispatched = vtkArrayDispatch::DispatchByArray<RGBAArrays>::Execute(

@@ -301,9 +301,9 @@ private:
   // CastRays' steps, in the order it runs them; those returning bool report an error and return
   // false when the frame cannot be cast.
   struct Frame;
-  bool CheckInput(vtkRenderer* ren, vtkVolume* vol, Frame& f); // input, layout, mode, property
+  bool CheckInput(vtkRenderer* ren, vtkVolume* vol, Frame& f); // vgmapper::OpenFrame, RGBA rules
   bool UpdateTables(Frame& f);                   // value range, transfer or RGBA opacity table
-  bool PlaceVolume(vtkVolume* vol, Frame& f);    // index -> world, cropped box, clipping planes
+  void PlaceVolume(Frame& f);                    // world -> index, cropped box, clipping planes
   void ChooseSampling(Frame& f);                 // sample distance (bounded), settings, step
   bool UpdateBlocks(Frame& f);                   // space-leaping blocks and their empty flags
   bool SetUpShading(vtkRenderer* ren, Frame& f); // iso values, shading, gradient opacity

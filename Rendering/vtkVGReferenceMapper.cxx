@@ -78,7 +78,8 @@ void TabulateTransfer(vtkVolumeProperty* property, double lo, double hi, vg::Ref
   }
 }
 
-struct Frame
+/// What the rows read: the kernel's view of one frame.
+struct ReferenceFrame
 {
   vg::RayGenerator Rays = vg::RayGenerator::FromCamera(vg::CameraParameters{}, 1, 1);
   vg::RayCastGeometry Geometry;
@@ -91,8 +92,8 @@ struct Frame
 struct ReferenceWorker
 {
   template <typename ArrayT>
-  void operator()(ArrayT* array, const Frame& frame, float* rgba, float* depth, int threads,
-    std::atomic<vtkIdType>& samples, std::atomic<vtkIdType>& unconverged,
+  void operator()(ArrayT* array, const ReferenceFrame& frame, float* rgba, float* depth,
+    int threads, std::atomic<vtkIdType>& samples, std::atomic<vtkIdType>& unconverged,
     std::atomic<int>& maxRefinements)
   {
     using T = typename ArrayT::ValueType;
@@ -153,33 +154,40 @@ vtkVGReferenceMapper::~vtkVGReferenceMapper()
 }
 
 //------------------------------------------------------------------------------
+/// One frame of Cast after the opening every mapper shares (vgmapper::OpenFrame, the base).
+struct vtkVGReferenceMapper::Frame : vgmapper::FrameInput
+{
+  ReferenceFrame Kernel;
+  double Range[2] = { 0, 0 }; ///< the scalars' finite range (a zero range for denormal data)
+  double SmallestSpacing = 1; ///< vgmapper::SmallestSpacing of index → world
+};
+
+//------------------------------------------------------------------------------
 bool vtkVGReferenceMapper::Cast(
   vtkRenderer* ren, vtkVolume* vol, int width, int height, float* rgba, float* depth)
 {
-  vtkImageData* input = nullptr;
-  vtkDataArray* scalars = nullptr;
-  std::string inputError = vgmapper::CheckImageInput(this, ren, vol, input, scalars);
-  if (inputError.empty())
+  Frame f;
+  if (!this->CheckInput(ren, vol, f))
   {
-    inputError = vgmapper::CheckThickness(input);
+    return false;
   }
+  this->Tabulate(f);
+  this->ChooseSteps(f);
+  return this->SetUpShading(ren, f) && this->Integrate(ren, width, height, rgba, depth, f);
+}
+
+//------------------------------------------------------------------------------
+bool vtkVGReferenceMapper::CheckInput(vtkRenderer* ren, vtkVolume* vol, Frame& f)
+{
+  vgmapper::InputRules rules;
+  rules.Renderer = "the reference";
+  rules.NeedsThickness = true;
+  rules.BlendModes = { COMPOSITE_BLEND, MAXIMUM_INTENSITY_BLEND, MINIMUM_INTENSITY_BLEND,
+    AVERAGE_INTENSITY_BLEND, ADDITIVE_BLEND, ISOSURFACE_BLEND };
+  const std::string inputError = vgmapper::OpenFrame(this, ren, vol, rules, f);
   if (!inputError.empty())
   {
     vtkErrorMacro(<< inputError);
-    return false;
-  }
-  if (scalars->GetNumberOfComponents() != 1)
-  {
-    vtkErrorMacro("The reference renders 1-component scalars only, not "
-      << scalars->GetNumberOfComponents() << " components.");
-    return false;
-  }
-  const int mode = this->BlendMode;
-  if (mode != COMPOSITE_BLEND && mode != MAXIMUM_INTENSITY_BLEND &&
-    mode != MINIMUM_INTENSITY_BLEND && mode != AVERAGE_INTENSITY_BLEND && mode != ADDITIVE_BLEND &&
-    mode != ISOSURFACE_BLEND)
-  {
-    vtkErrorMacro("Blend mode " << mode << " is not supported by the reference.");
     return false;
   }
   if (this->Cropping)
@@ -187,37 +195,27 @@ bool vtkVGReferenceMapper::Cast(
     vtkErrorMacro("Cropping is not modelled by the reference; turn it off.");
     return false;
   }
-  vtkVolumeProperty* property = vol->GetProperty();
-  const std::string propertyError = vtkVGTransferTable::CheckProperty(property);
+  const std::string propertyError = vtkVGTransferTable::CheckProperty(f.Property);
   if (!propertyError.empty())
   {
     vtkErrorMacro(<< propertyError);
     return false;
   }
+  return true;
+}
 
-  Frame frame;
-  int dims[3];
-  input->GetDimensions(dims);
-  glm::dmat4 indexToWorldG;
-  const std::string transformError = vgmapper::IndexToWorld(vol, input, indexToWorldG);
-  if (!transformError.empty())
-  {
-    vtkErrorMacro(<< transformError);
-    return false;
-  }
-  frame.Geometry.WorldToIndex = glm::inverse(indexToWorldG);
-  frame.Geometry.WorldToIndexLinear = glm::dmat3(frame.Geometry.WorldToIndex);
+//------------------------------------------------------------------------------
+void vtkVGReferenceMapper::Tabulate(Frame& f)
+{
+  ReferenceFrame& frame = f.Kernel;
+  vgmapper::PlaceBox(f.IndexToWorld, f.Dims, this->ClippingPlanes, frame.Geometry);
   for (int a = 0; a < 3; ++a)
   {
-    frame.Dims[a] = dims[a];
-    frame.Geometry.BoxMax[a] = dims[a] - 1;
+    frame.Dims[a] = f.Dims[a];
   }
-  const double smallestSpacing = vgmapper::SmallestSpacing(indexToWorldG);
-  // vtkPlane: the half-space normal·(x - origin) >= 0 is kept, as for VTK's mappers.
-  frame.Geometry.ClipPlanes = vgmapper::ClipPlanes(this->ClippingPlanes);
-
-  double range[2];
-  vgmapper::RangeCache().Get(scalars, 0, this->NumberOfThreads, range);
+  f.SmallestSpacing = vgmapper::SmallestSpacing(f.IndexToWorld);
+  double* range = f.Range;
+  vgmapper::RangeCache().Get(f.Scalars, 0, this->NumberOfThreads, range);
   if (!(range[0] <= range[1]))
   {
     range[0] = range[1] = 0; // no finite value: every sample is empty
@@ -226,17 +224,22 @@ bool vtkVGReferenceMapper::Cast(
   {
     range[1] = range[0]; // denormal data: a zero range, as vtkVGTransferTable makes it
   }
-  TabulateTransfer(property, range[0], range[1], frame.Transfer);
+  TabulateTransfer(f.Property, range[0], range[1], frame.Transfer);
+}
 
-  vg::ReferenceSettings& s = frame.Settings;
-  s.Mode = vgmapper::ToBlendMode(mode);
+//------------------------------------------------------------------------------
+void vtkVGReferenceMapper::ChooseSteps(Frame& f)
+{
+  vtkVolumeProperty* property = f.Property;
+  vg::ReferenceSettings& s = f.Kernel.Settings;
+  s.Mode = vgmapper::ToBlendMode(this->BlendMode);
   s.Linear = property->GetInterpolationType() == VTK_LINEAR_INTERPOLATION;
   s.UnitDistance = property->GetScalarOpacityUnitDistance(0);
-  s.InitialStep = this->InitialStepVoxels * smallestSpacing;
+  s.InitialStep = this->InitialStepVoxels * f.SmallestSpacing;
   // The bound on a frame's work: no pass of a ray takes more than vg::MaxReferenceSamplesPerRay
   // samples along the volume's longest chord (plus one per cell face it crosses).
   s.LeastStep =
-    vg::LeastStep(vg::LongestChord(indexToWorldG, frame.Dims), vg::MaxReferenceSamplesPerRay);
+    vg::LeastStep(vg::LongestChord(f.IndexToWorld, f.Kernel.Dims), vg::MaxReferenceSamplesPerRay);
   if (s.InitialStep < s.LeastStep)
   {
     vtkWarningMacro("InitialStepVoxels " << this->InitialStepVoxels << " would take more than "
@@ -248,20 +251,26 @@ bool vtkVGReferenceMapper::Cast(
   }
   s.Tolerance = this->Tolerance;
   s.MaxRefinements = this->MaxRefinements;
-  s.ScalarRange[0] = range[0];
-  s.ScalarRange[1] = range[1];
+  s.ScalarRange[0] = f.Range[0];
+  s.ScalarRange[1] = f.Range[1];
   s.AverageRange[0] = this->AverageIPScalarRange[0];
   s.AverageRange[1] = this->AverageIPScalarRange[1];
   if (s.Mode == vg::BlendMode::Isosurface)
   {
     s.IsoValues = vgmapper::IsoValues(property);
   }
-  vtkCamera* camera = ren->GetActiveCamera();
+}
+
+//------------------------------------------------------------------------------
+bool vtkVGReferenceMapper::SetUpShading(vtkRenderer* ren, Frame& f)
+{
+  vtkVolumeProperty* property = f.Property;
+  vg::ReferenceSettings& s = f.Kernel.Settings;
   const bool composite = s.Mode == vg::BlendMode::Composite || s.Mode == vg::BlendMode::Isosurface;
-  const double span = std::max(range[1] - range[0], 0.0);
+  const double span = std::max(f.Range[1] - f.Range[0], 0.0);
   // The ray caster's shading rule (coefficients, lights, the tiny-gradient threshold).
-  const std::string shadingError = vgmapper::FrameShading(property, ren, camera, composite, span,
-    smallestSpacing, frame.Geometry.WorldToIndexLinear, s.Shading);
+  const std::string shadingError = vgmapper::FrameShading(property, ren, ren->GetActiveCamera(),
+    composite, span, f.SmallestSpacing, f.Kernel.Geometry.WorldToIndexLinear, s.Shading);
   if (!shadingError.empty())
   {
     vtkErrorMacro(<< shadingError);
@@ -270,8 +279,8 @@ bool vtkVGReferenceMapper::Cast(
   if (composite && vtkVGTransferTable::UsesGradientOpacity(property))
   {
     // Central differences of values in [min, max] bound every component by span / spacing.
-    const double largest = std::sqrt(3.0) * span / smallestSpacing;
-    vg::ReferenceTransfer& g = frame.GradientOpacity;
+    const double largest = std::sqrt(3.0) * span / f.SmallestSpacing;
+    vg::ReferenceTransfer& g = f.Kernel.GradientOpacity;
     const std::size_t n = largest > 0 ? TransferIntervals + 1 : 1;
     g.Min = 0;
     g.Max = largest;
@@ -282,21 +291,27 @@ bool vtkVGReferenceMapper::Cast(
     {
       g.Values[4 * e + 3] = std::min(std::max(values[e], 0.0), 1.0);
     }
-    s.GradientOpacity = &frame.GradientOpacity;
+    s.GradientOpacity = &f.Kernel.GradientOpacity;
   }
+  return true;
+}
 
-  vtkMatrix4x4* viewProjection = camera->GetCompositeProjectionTransformMatrix(
+//------------------------------------------------------------------------------
+bool vtkVGReferenceMapper::Integrate(
+  vtkRenderer* ren, int width, int height, float* rgba, float* depth, Frame& f)
+{
+  vtkMatrix4x4* viewProjection = ren->GetActiveCamera()->GetCompositeProjectionTransformMatrix(
     static_cast<double>(width) / static_cast<double>(height), -1, 1);
-  frame.Rays = vg::RayGenerator::FromInverseViewProjection(
+  f.Kernel.Rays = vg::RayGenerator::FromInverseViewProjection(
     glm::inverse(vgmapper::ToGlm(viewProjection)), width, height);
 
   std::atomic<vtkIdType> samples{ 0 }, unconverged{ 0 };
   std::atomic<int> maxRefinements{ 0 };
   ReferenceWorker worker;
-  if (!vtkArrayDispatch::DispatchByArray<vg::AOSNumericArrays>::Execute(scalars, worker, frame,
+  if (!vtkArrayDispatch::DispatchByArray<vg::AOSNumericArrays>::Execute(f.Scalars, worker, f.Kernel,
         rgba, depth, this->NumberOfThreads, samples, unconverged, maxRefinements))
   {
-    vtkErrorMacro("Unsupported scalar array " << scalars->GetClassName()
+    vtkErrorMacro("Unsupported scalar array " << f.Scalars->GetClassName()
                                               << " (contiguous arrays of numeric types only).");
     return false;
   }

@@ -123,6 +123,16 @@ private:
   void operator=(const vtkVGReferenceMapper&) = delete;
 
   bool Cast(vtkRenderer* ren, vtkVolume* vol, int width, int height, float* rgba, float* depth);
+
+  // Cast's steps, in the order it runs them; those returning bool report an error and return
+  // false when the frame cannot be cast.
+  struct Frame;
+  bool CheckInput(vtkRenderer* ren, vtkVolume* vol, Frame& f); // vgmapper::OpenFrame, own rules
+  void Tabulate(Frame& f);                                     // box, value range, transfer tables
+  void ChooseSteps(Frame& f);                                  // settings, first step (bounded)
+  bool SetUpShading(vtkRenderer* ren, Frame& f);               // shading, gradient opacity
+  bool Integrate(vtkRenderer* ren, int width, int height, float* rgba, float* depth,
+    Frame& f); // rays, the rows
 };
 
 #endif

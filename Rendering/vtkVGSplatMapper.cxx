@@ -115,6 +115,15 @@ vtkVGSplatMapper::~vtkVGSplatMapper()
 }
 
 //------------------------------------------------------------------------------
+/// One frame of SplatImage after the opening every mapper shares (vgmapper::OpenFrame, the
+/// base): what its steps find in the input, in the order they run.
+struct vtkVGSplatMapper::Frame : vgmapper::FrameInput
+{
+  double Range[2] = { 0, 0 }; ///< the scalars' finite range, 0 0: none
+  double UnitDistance = 1;    ///< the opacity unit distance, world units
+};
+
+//------------------------------------------------------------------------------
 bool vtkVGSplatMapper::SplatImage(
   vtkRenderer* ren, vtkVolume* vol, int width, int height, double aspect, float* rgba, float* depth)
 {
@@ -122,28 +131,26 @@ bool vtkVGSplatMapper::SplatImage(
   this->Internal->BoundsVolume = vol;
   this->Internal->BoundsSize[0] = width;
   this->Internal->BoundsSize[1] = height;
-  vtkImageData* input = nullptr;
-  vtkDataArray* scalars = nullptr;
-  const std::string inputError = vgmapper::CheckImageInput(this, ren, vol, input, scalars);
+  Frame f;
+  if (!this->CheckInput(ren, vol, f) || !this->UpdateTables(f) || !this->UpdateVoxels(f))
+  {
+    return false;
+  }
+  this->Splat(ren, width, height, aspect, rgba, depth, f);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkVGSplatMapper::CheckInput(vtkRenderer* ren, vtkVolume* vol, Frame& f)
+{
+  vgmapper::InputRules rules;
+  rules.Renderer = "the splatter"; // flat volumes too: each voxel's kernel has its own extent
+  rules.BlendModes = { vtkVolumeMapper::COMPOSITE_BLEND, vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND,
+    vtkVolumeMapper::AVERAGE_INTENSITY_BLEND, vtkVolumeMapper::ADDITIVE_BLEND };
+  const std::string inputError = vgmapper::OpenFrame(this, ren, vol, rules, f);
   if (!inputError.empty())
   {
     vtkErrorMacro(<< inputError);
-    return false;
-  }
-  if (scalars->GetNumberOfComponents() != 1)
-  {
-    vtkErrorMacro("Scalars with " << scalars->GetNumberOfComponents()
-                                  << " components are not supported (1 component only).");
-    return false;
-  }
-  if (this->BlendMode != vtkVolumeMapper::COMPOSITE_BLEND &&
-    this->BlendMode != vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND &&
-    this->BlendMode != vtkVolumeMapper::AVERAGE_INTENSITY_BLEND &&
-    this->BlendMode != vtkVolumeMapper::ADDITIVE_BLEND)
-  {
-    vtkErrorMacro("Blend mode " << this->BlendMode
-                                << " is not supported by the splatter (COMPOSITE, "
-                                   "MAXIMUM_INTENSITY, AVERAGE_INTENSITY and ADDITIVE are).");
     return false;
   }
   if (this->Cropping || (this->ClippingPlanes && this->ClippingPlanes->GetNumberOfItems() > 0))
@@ -151,16 +158,21 @@ bool vtkVGSplatMapper::SplatImage(
     vtkErrorMacro("Cropping and clipping planes are not supported by the splatter.");
     return false;
   }
-  vtkVolumeProperty* property = vol->GetProperty();
-  if (!property)
+  if (f.Image->GetNumberOfPoints() >= (vtkIdType(1) << 32))
   {
-    vtkErrorMacro("The volume has no vtkVolumeProperty.");
+    vtkErrorMacro("Volumes of 2^32 voxels or more are not supported by the splatter.");
     return false;
   }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkVGSplatMapper::UpdateTables(Frame& f)
+{
   Internals& in = *this->Internal;
-  double range[2];
-  this->Internal->Range.Get(scalars, 0, this->NumberOfThreads, range);
-  if (!in.Transfer->Update(property, scalars->GetDataType(), range))
+  double* range = f.Range;
+  in.Range.Get(f.Scalars, 0, this->NumberOfThreads, range);
+  if (!in.Transfer->Update(f.Property, f.Scalars->GetDataType(), range))
   {
     vtkErrorMacro(<< in.Transfer->GetLastError());
     return false;
@@ -169,21 +181,14 @@ bool vtkVGSplatMapper::SplatImage(
   {
     range[0] = range[1] = 0; // no finite value: no voxel is listed
   }
-  vg::SplatFrameSettings settings;
-  const std::string transformError = vgmapper::IndexToWorld(vol, input, settings.IndexToWorld);
-  if (!transformError.empty())
-  {
-    vtkErrorMacro(<< transformError);
-    return false;
-  }
-  int dims[3];
-  input->GetDimensions(dims);
-  if (input->GetNumberOfPoints() >= (vtkIdType(1) << 32))
-  {
-    vtkErrorMacro("Volumes of 2^32 voxels or more are not supported by the splatter.");
-    return false;
-  }
+  f.UnitDistance = in.Transfer->GetUnitDistance();
+  return true;
+}
 
+//------------------------------------------------------------------------------
+bool vtkVGSplatMapper::UpdateVoxels(Frame& f)
+{
+  Internals& in = *this->Internal;
   // The kernel's table: rebuilt when σ, R or the resolution change.
   if (in.KernelBuilt[0] != this->KernelSigma || in.KernelBuilt[1] != this->KernelRadius ||
     in.KernelBuilt[2] != this->FootprintResolution)
@@ -195,10 +200,12 @@ bool vtkVGSplatMapper::SplatImage(
   }
 
   // The voxel list: rebuilt when the scalars, the table, the threshold or the kept range change.
+  vtkDataArray* scalars = f.Scalars;
+  const int* dims = f.Dims;
   const bool average = this->BlendMode == vtkVolumeMapper::AVERAGE_INTENSITY_BLEND;
   const double keep[2] = { average ? this->AverageIPScalarRange[0] : -VTK_DOUBLE_MAX,
     average ? this->AverageIPScalarRange[1] : VTK_DOUBLE_MAX };
-  const double unitDistance = in.Transfer->GetUnitDistance();
+  const double unitDistance = f.UnitDistance;
   if (in.VoxelsArray != scalars || scalars->GetMTime() > in.VoxelsBuildTime ||
     in.VoxelsTableBuild != in.Transfer->GetNumberOfBuilds() ||
     in.VoxelsThreshold != this->OpacityThreshold || in.VoxelsKeep[0] != keep[0] ||
@@ -209,7 +216,7 @@ bool vtkVGSplatMapper::SplatImage(
     const std::int64_t voxelDims[3] = { dims[0], dims[1], dims[2] };
     CollectWorker worker;
     if (!vtkArrayDispatch::DispatchByArray<vg::AOSNumericArrays>::Execute(scalars, worker,
-          voxelDims, in.Transfer->GetTable(), this->OpacityThreshold, range, unitDistance, keep,
+          voxelDims, in.Transfer->GetTable(), this->OpacityThreshold, f.Range, unitDistance, keep,
           in.Voxels))
     {
       vtkErrorMacro("Unsupported scalar array " << scalars->GetClassName()
@@ -229,7 +236,16 @@ bool vtkVGSplatMapper::SplatImage(
     ++this->NumberOfVoxelListBuilds;
   }
   this->VoxelListSize = static_cast<vtkIdType>(in.Voxels.size());
+  return true;
+}
 
+//------------------------------------------------------------------------------
+void vtkVGSplatMapper::Splat(
+  vtkRenderer* ren, int width, int height, double aspect, float* rgba, float* depth, Frame& f)
+{
+  Internals& in = *this->Internal;
+  vg::SplatFrameSettings settings;
+  settings.IndexToWorld = f.IndexToWorld;
   vtkCamera* camera = ren->GetActiveCamera();
   settings.View = vgmapper::ToGlm(camera->GetViewTransformMatrix());
   settings.Projection = vgmapper::ToGlm(camera->GetProjectionTransformMatrix(aspect, -1, 1));
@@ -238,7 +254,7 @@ bool vtkVGSplatMapper::SplatImage(
   settings.Height = height;
   for (int a = 0; a < 3; ++a)
   {
-    settings.Dims[a] = dims[a];
+    settings.Dims[a] = f.Dims[a];
   }
   settings.Mode = this->SplatMode == EWA
     ? vg::SplatMode::EWA
@@ -248,7 +264,7 @@ bool vtkVGSplatMapper::SplatImage(
   settings.TerminationOpacity = this->EarlySplatTerminationOpacity;
   settings.LowPassVariance = this->LowPassVariance;
   settings.SheetSpacingVoxels = this->SheetSpacing;
-  settings.UnitDistance = unitDistance;
+  settings.UnitDistance = f.UnitDistance;
 
   vg::Splatter& splatter = in.Splatter;
   splatter.Begin(settings, in.Kernel, in.Voxels);
@@ -291,7 +307,6 @@ bool vtkVGSplatMapper::SplatImage(
   this->LastSkippedSplatCount = splatter.GetSkippedCount();
   this->LastVisibleSplatCount = splatter.GetVisibleCount();
   this->LastFragmentCount = splatter.GetFragmentCount();
-  return true;
 }
 
 //------------------------------------------------------------------------------

@@ -234,6 +234,15 @@ private:
   // and depth (optional). Returns false after reporting an error.
   bool SplatImage(vtkRenderer* ren, vtkVolume* vol, int width, int height, double aspect,
     float* rgba, float* depth);
+
+  // SplatImage's steps, in the order it runs them; those returning bool report an error and
+  // return false when the frame cannot be drawn.
+  struct Frame;
+  bool CheckInput(vtkRenderer* ren, vtkVolume* vol, Frame& f); // vgmapper::OpenFrame, own rules
+  bool UpdateTables(Frame& f);                                 // value range, transfer table
+  bool UpdateVoxels(Frame& f);                                 // kernel table, voxel list
+  void Splat(vtkRenderer* ren, int width, int height, double aspect, float* rgba, float* depth,
+    Frame& f); // settings, sheet bound, the splatter's phases
 };
 
 #endif

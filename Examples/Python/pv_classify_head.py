@@ -2,9 +2,7 @@
 
 usage: pvbatch pv_classify_head.py [PLUGIN] ch2.nii.gz OUT.png   (PLUGIN or $VG_PLUGIN)
 """
-from paraview.simple import (CreateRenderView, GetColorTransferFunction,
-                             GetOpacityTransferFunction, OpenDataFile, Render, SaveScreenshot,
-                             Show)
+from paraview.simple import GetColorTransferFunction, GetOpacityTransferFunction, OpenDataFile, Show
 
 import vg_pv_example as ex
 
@@ -21,9 +19,7 @@ opacity = GetOpacityTransferFunction(name)
 opacity.Points = [0, 0.0, 0.5, 0.0, 40, 0.0, 0.5, 0.0, 255, 1.0, 0.5, 0.0]
 classified = VGClassify(Input=head, ColorMap=color, OpacityFunction=opacity)  # noqa: F821
 
-view = CreateRenderView()
-view.ViewSize = [400, 400]
-view.OrientationAxesVisibility = 0
+view = ex.render_view(400, 400)
 display = Show(classified, view)
 display.SetRepresentationType("Slice")
 display.ColorArrayName = ["POINTS", "RGBA"]
@@ -33,6 +29,4 @@ view.CameraPosition = [-500, 108, 90]
 view.CameraFocalPoint = [90, 108, 90]
 view.CameraViewUp = [0, 0, 1]
 view.ResetCamera()
-Render(view)
-SaveScreenshot(screenshot, view, ImageResolution=[400, 400])
-ex.check_screenshot(screenshot, background=[82, 87, 110], min_fraction=0.1)
+ex.save_and_check(view, screenshot, background=[82, 87, 110], min_fraction=0.1)

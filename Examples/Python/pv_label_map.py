@@ -5,8 +5,7 @@ usage: pvbatch pv_label_map.py [PLUGIN] aal.nii.gz OUT.png   (PLUGIN or $VG_PLUG
 """
 import colorsys
 
-from paraview.simple import (CreateRenderView, GetColorTransferFunction, OpenDataFile, Render,
-                             SaveScreenshot, Show)
+from paraview.simple import GetColorTransferFunction, OpenDataFile, Show
 
 import vg_pv_example as ex
 
@@ -24,14 +23,7 @@ categories.IndexedColors = [c for i, _ in enumerate(regions)
                             for c in colorsys.hsv_to_rgb((0.61 * i) % 1.0, 0.8, 1.0)]
 labelled = VGLabelClassify(Input=atlas, ColorMap=categories)  # noqa: F821
 
-view = CreateRenderView()
-view.ViewSize = [400, 400]
-view.OrientationAxesVisibility = 0
-view.Background = [0, 0, 0]
-try:
-    view.UseColorPaletteForBackground = 0
-except AttributeError:
-    pass
+view = ex.render_view(400, 400, black=True)
 display = Show(labelled, view)
 display.SetRepresentationType("Slice")
 display.ColorArrayName = ["POINTS", "RGBA"]
@@ -40,6 +32,4 @@ view.CameraPosition = [90, 108, 600]
 view.CameraFocalPoint = [90, 108, 90]
 view.CameraViewUp = [0, 1, 0]
 view.ResetCamera()
-Render(view)
-SaveScreenshot(screenshot, view, ImageResolution=[400, 400])
-ex.check_screenshot(screenshot, background=[0, 0, 0], min_fraction=0.03)
+ex.save_and_check(view, screenshot, background=[0, 0, 0], min_fraction=0.03)

@@ -3,8 +3,7 @@ maximum intensity projection -> screenshot.
 
 usage: pvbatch pv_vg_volume.py [PLUGIN] ch2.nii.gz OUT.png   (PLUGIN or $VG_PLUGIN)
 """
-from paraview.simple import (ColorBy, CreateRenderView, GetOpacityTransferFunction, OpenDataFile,
-                             Render, SaveScreenshot, Show)
+from paraview.simple import ColorBy, GetOpacityTransferFunction, OpenDataFile, Show
 
 import vg_pv_example as ex
 
@@ -15,9 +14,7 @@ head = OpenDataFile(volume)
 head.UpdatePipeline()
 name = head.PointData.keys()[0]
 
-view = CreateRenderView()
-view.ViewSize = [400, 400]
-view.OrientationAxesVisibility = 0
+view = ex.render_view(400, 400)
 display = Show(head, view)
 display.SetRepresentationType("VG Volume")
 ColorBy(display, ("POINTS", name))
@@ -31,6 +28,4 @@ display.SampleDistance = 1.0  # world units (mm): half the default's cost
 view.CameraPosition = [90, 108, 700]
 view.CameraFocalPoint = [90, 108, 90]
 view.CameraViewUp = [0, 1, 0]
-Render(view)
-SaveScreenshot(screenshot, view, ImageResolution=[400, 400])
-ex.check_screenshot(screenshot, background=[82, 87, 110], min_fraction=0.2)
+ex.save_and_check(view, screenshot, background=[82, 87, 110], min_fraction=0.2)

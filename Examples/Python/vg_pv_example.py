@@ -6,7 +6,7 @@ The plugin file comes from the first command-line argument or the VG_PLUGIN envi
 import os
 import sys
 
-from paraview.simple import LoadPlugin
+from paraview.simple import CreateRenderView, LoadPlugin
 
 
 def parse_args(usage, count):
@@ -21,6 +21,30 @@ def parse_args(usage, count):
 
 def load_plugin(path, namespace):
     LoadPlugin(path, remote=False, ns=namespace)
+
+
+def render_view(width, height, black=False):
+    """A ParaView render view of the given size without the orientation axes, so that the window
+    holds only what the script draws; with `black`, on a black background (the colour palette's
+    override off where ParaView has it)."""
+    view = CreateRenderView()
+    view.ViewSize = [width, height]
+    view.OrientationAxesVisibility = 0
+    if black:
+        view.Background = [0, 0, 0]
+        try:
+            view.UseColorPaletteForBackground = 0
+        except AttributeError:
+            pass
+    return view
+
+
+def save_and_check(view, path, background, min_fraction, size=(400, 400)):
+    """Renders `view`, saves it to `path` at `size` and checks it (check_screenshot)."""
+    from paraview.simple import Render, SaveScreenshot
+    Render(view)
+    SaveScreenshot(path, view, ImageResolution=list(size))
+    return check_screenshot(path, background, min_fraction)
 
 
 def check_screenshot(path, background, min_fraction):

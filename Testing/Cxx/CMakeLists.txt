@@ -6,10 +6,11 @@ function (vg_add_test_executable name)
   add_executable(${name} ${name}.cxx)
   target_link_libraries(${name} PRIVATE
     VolumeGraphics::VolumeGraphics
-    VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::ImagingCore
-    VTK::RenderingCore VTK::RenderingVolume VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2
+    VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::CommonSystem
+    VTK::ImagingCore VTK::RenderingCore VTK::RenderingVolume VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2
     VTK::TestingRendering VTK::IOImage VTK::InteractionStyle)
-  target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+  target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}"
+    "${CMAKE_SOURCE_DIR}/Examples/Cxx") # vgExampleUtilities.h (Capture)
   target_compile_options(${name} PRIVATE -Wall -Wextra)
   vtk_module_autoinit(TARGETS ${name} MODULES
     VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle)

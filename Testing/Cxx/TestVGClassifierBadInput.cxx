@@ -3,6 +3,7 @@
 // array. Also: a bad output type is refused, and AbortExecute set from a progress observer
 // stops the filter after the current slab, leaving the rest transparent; the next update runs
 // in full. Runs under ASan and UBSan in CI.
+#include "vgTestChecks.h"
 #include "vtkVGClassifier.h"
 
 #include "vtkCallbackCommand.h"
@@ -28,12 +29,7 @@
 
 namespace
 {
-int failures = 0;
-void Expect(bool ok, const std::string& what)
-{
-  std::cout << (ok ? "ok: " : "FAILED: ") << what << "\n";
-  failures += ok ? 0 : 1;
-}
+vgtest::Checks Expect;
 
 // The refusal contract: an error mentioning `part`, no RGBA output.
 void ExpectRefused(vtkImageData* input, vtkVolumeProperty* property, const std::string& part,
@@ -209,6 +205,5 @@ int main()
       "a good run, then a refused one: the refused one leaves no RGBA");
   }
   TestAbort();
-  std::cout << (failures ? "FAILED" : "passed") << "\n";
-  return failures ? EXIT_FAILURE : EXIT_SUCCESS;
+  return Expect.Finish();
 }

@@ -5,6 +5,7 @@
 // times the gradient opacity function of that magnitude; the property's DisableGradientOpacity
 // and an unset gradient function turn it off; a voxel next to a NaN gets A = 0 with its colour
 // kept; 1 and 2 threads agree; a streamed sub-extent equals the same voxels of the whole.
+#include "vgTestChecks.h"
 #include "vtkVGClassifier.h"
 
 #include "vtkColorTransferFunction.h"
@@ -31,12 +32,7 @@
 
 namespace
 {
-int failures = 0;
-void Expect(bool ok, const std::string& what)
-{
-  std::cout << (ok ? "ok: " : "FAILED: ") << what << "\n";
-  failures += ok ? 0 : 1;
-}
+vgtest::Checks Expect;
 
 const int Dims[3] = { 9, 6, 5 };
 const double Spacing[3] = { 0.5, 2.0, 1.0 };
@@ -305,6 +301,5 @@ int main()
     Expect(
       ok, "NaN voxel transparent and counted; face neighbours A = 0 with colour; others as usual");
   }
-  std::cout << (failures ? "FAILED" : "passed") << "\n";
-  return failures ? EXIT_FAILURE : EXIT_SUCCESS;
+  return Expect.Finish();
 }

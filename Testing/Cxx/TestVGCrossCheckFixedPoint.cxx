@@ -24,6 +24,7 @@
 // thousands of pixels by tens of levels.
 //
 // usage: TestVGCrossCheckFixedPoint ortho|persp -V baseline.png -T tempdir
+#include "vgTestChecks.h"
 #include "vtkVGMarschnerLobbSource.h"
 #include "vtkVGRayCastMapper.h"
 
@@ -55,12 +56,7 @@ int main(int argc, char* argv[])
     return EXIT_FAILURE;
   }
   const bool parallel = std::strcmp(argv[1], "ortho") == 0;
-  int failures = 0;
-  auto expect = [&](bool ok, const std::string& what)
-  {
-    std::cout << (ok ? "ok: " : "FAILED: ") << what << "\n";
-    failures += ok ? 0 : 1;
-  };
+  vgtest::Checks expect;
 
   const int w = 240, h = 200;
   vtkNew<vtkVGMarschnerLobbSource> source;
@@ -146,6 +142,5 @@ int main(int argc, char* argv[])
   expect(cross.FractionOver8 < 0.01, "under 1% of pixels off by more than 8/255");
 
   expect(vgtest::MatchesBaseline(argc, argv, oursWindow), "window image matches the baseline");
-  std::cout << (failures ? "FAILED" : "passed") << "\n";
-  return failures ? EXIT_FAILURE : EXIT_SUCCESS;
+  return expect.Finish();
 }

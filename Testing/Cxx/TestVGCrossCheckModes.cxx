@@ -18,6 +18,7 @@
 //
 // usage: TestVGCrossCheckModes mip|minip|shaded|shadedgpu|iso|average|additive ortho|persp
 //          -V baseline.png -T tempdir
+#include "vgTestChecks.h"
 #include "vtkVGMarschnerLobbSource.h"
 #include "vtkVGRayCastMapper.h"
 
@@ -103,12 +104,7 @@ int main(int argc, char* argv[])
     std::cerr << "unknown mode " << mode << "\n";
     return EXIT_FAILURE;
   }
-  int failures = 0;
-  auto expect = [&](bool ok, const std::string& what)
-  {
-    std::cout << (ok ? "ok: " : "FAILED: ") << what << "\n";
-    failures += ok ? 0 : 1;
-  };
+  vgtest::Checks expect;
 
   const int w = 240, h = 200;
   vtkNew<vtkVGMarschnerLobbSource> source;
@@ -242,6 +238,5 @@ int main(int argc, char* argv[])
     "pixels off by > 8/255: <= " + std::to_string(100 * bound.FractionOver8) + "%");
   // Our own image of the mode against its committed baseline.
   expect(vgtest::MatchesBaseline(argc, argv, oursImage), "RenderToImage matches the baseline");
-  std::cout << (failures ? "FAILED" : "passed") << "\n";
-  return failures ? EXIT_FAILURE : EXIT_SUCCESS;
+  return expect.Finish();
 }

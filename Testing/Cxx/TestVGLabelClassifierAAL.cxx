@@ -5,6 +5,7 @@
 // are counted; 1 and 2 threads must give the same bytes. Prints the classification rate.
 //
 // usage: TestVGLabelClassifierAAL /usr/share/mricron/templates/aal.nii.gz
+#include "vgTestChecks.h"
 #include "vtkVGLabelClassifier.h"
 
 #include "vtkImageData.h"
@@ -24,12 +25,7 @@
 
 namespace
 {
-int failures = 0;
-void Expect(bool ok, const std::string& what)
-{
-  std::cout << (ok ? "ok: " : "FAILED: ") << what << "\n";
-  failures += ok ? 0 : 1;
-}
+vgtest::Checks Expect;
 
 // Best of five runs after a warm-up, in voxels per second. The warm-up allocates the 27 MiB
 // output and pays its first-touch page faults (several times the mapping itself); later runs
@@ -159,6 +155,5 @@ int main(int argc, char* argv[])
   }
   Expect(rgba && clearedWrong == 0, "unlisted voxels are (0,0,0,0)");
 
-  std::cout << (failures ? "FAILED" : "passed") << "\n";
-  return failures ? EXIT_FAILURE : EXIT_SUCCESS;
+  return Expect.Finish();
 }

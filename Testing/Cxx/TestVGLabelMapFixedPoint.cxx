@@ -21,6 +21,8 @@
 // helper's linear texture filtering (see TestVGCrossCheckFixedPoint), at region borders only.
 //
 // usage: TestVGLabelMapFixedPoint aal.nii.gz -V LabelMapFixedPoint.png -T tempdir
+#include "vgTestChecks.h"
+#include "vgTestScenes.h"
 #include "vtkVGLabelClassifier.h"
 
 #include "vtkCamera.h"
@@ -51,12 +53,7 @@
 
 namespace
 {
-int failures = 0;
-void Expect(bool ok, const std::string& what)
-{
-  std::cout << (ok ? "ok: " : "FAILED: ") << what << "\n";
-  failures += ok ? 0 : 1;
-}
+vgtest::Checks Expect;
 
 struct RegionColours
 {
@@ -191,9 +188,7 @@ int main(int argc, char* argv[])
   mapper->SetImageSampleDistance(1.0);
   mapper->LockSampleDistanceToInputSpacingOff();
 
-  vtkNew<vtkVolume> volume;
-  volume->SetMapper(mapper);
-  volume->SetProperty(property);
+  auto volume = vgtest::MakeVolume(mapper, property);
   vtkNew<vtkRenderer> renderer;
   renderer->AddVolume(volume);
   auto window = vgtest::OffscreenWindow(renderer, 320, 280);
@@ -201,9 +196,8 @@ int main(int argc, char* argv[])
   // From the left, in front and above (index i runs left to right, j back to front, k up).
   double bounds[6];
   atlas->GetBounds(bounds);
-  const double centre[3] = {
-    (bounds[0] + bounds[1]) / 2, (bounds[2] + bounds[3]) / 2, (bounds[4] + bounds[5]) / 2
-  };
+  const double centre[3] = { (bounds[0] + bounds[1]) / 2, (bounds[2] + bounds[3]) / 2,
+    (bounds[4] + bounds[5]) / 2 };
   vtkCamera* camera = renderer->GetActiveCamera();
   camera->SetFocalPoint(centre);
   camera->SetPosition(centre[0] - 500, centre[1] + 250, centre[2] + 220);
@@ -252,6 +246,5 @@ int main(int argc, char* argv[])
   // The baseline is the first frame, every region visible.
   table->SetTableValue(entry, rgba);
   Expect(vgtest::MatchesBaseline(argc, argv, frame), "frame matches the baseline");
-  std::cout << (failures ? "FAILED" : "passed") << "\n";
-  return failures ? EXIT_FAILURE : EXIT_SUCCESS;
+  return Expect.Finish();
 }

@@ -6,6 +6,8 @@
 // 1 - (1 - μΔs)^n (1 - μr) with r the remainder. The chord is set up through the image's
 // spacing, origin and direction matrix and the vtkVolume's transform, so a mistake in any of
 // them changes L and fails the test.
+#include "vgTestChecks.h"
+#include "vgTestScenes.h"
 #include "vtkVGRayCastMapper.h"
 
 #include "vtkCamera.h"
@@ -30,12 +32,7 @@
 
 namespace
 {
-int failures = 0;
-void Expect(bool ok, const std::string& what)
-{
-  std::cout << (ok ? "ok: " : "FAILED: ") << what << "\n";
-  failures += ok ? 0 : 1;
-}
+vgtest::Checks Expect;
 
 /// Grey = value and opacity 1 over [0, 1], trilinear: a maximum / minimum intensity pixel's grey
 /// is the extreme value itself.
@@ -104,22 +101,13 @@ void RenderCentre(const Box& box, double a, double u, double ds, bool exact, boo
   {
     mapper->SetOpacityModelToTaylor();
   }
-  vtkNew<vtkVolume> volume;
-  volume->SetMapper(mapper);
-  volume->SetProperty(property);
+  auto volume = vgtest::MakeVolume(mapper, property);
   volume->SetScale(1, 1, box.VolumeScaleZ);
   vtkNew<vtkRenderer> renderer;
   renderer->AddVolume(volume);
   double bounds[6];
   volume->GetBounds(bounds);
-  const double cx = 0.5 * (bounds[0] + bounds[1]), cy = 0.5 * (bounds[2] + bounds[3]);
-  vtkCamera* camera = renderer->GetActiveCamera();
-  camera->SetFocalPoint(cx, cy, 0.5 * (bounds[4] + bounds[5]));
-  camera->SetPosition(cx, cy, bounds[5] + 50);
-  camera->SetViewUp(0, 1, 0);
-  camera->SetParallelProjection(parallel);
-  camera->SetParallelScale(0.6 * (bounds[3] - bounds[2]));
-  camera->SetClippingRange(1, 500);
+  vgtest::LookDownZ(renderer, bounds, 50, parallel, 1, 500);
   vtkNew<vtkImageData> out;
   mapper->RenderToImage(renderer, volume, pixels, pixels, out);
   const float* rgba = vtkFloatArray::SafeDownCast(out->GetPointData()->GetScalars())->GetPointer(0);
@@ -287,9 +275,7 @@ int main()
     vtkNew<vtkVGRayCastMapper> mapper;
     mapper->SetInputData(layers);
     mapper->SetSampleDistance(0.1);
-    vtkNew<vtkVolume> volume;
-    volume->SetMapper(mapper);
-    volume->SetProperty(property);
+    auto volume = vgtest::MakeVolume(mapper, property);
     vtkNew<vtkRenderer> renderer;
     renderer->AddVolume(volume);
     vtkCamera* camera = renderer->GetActiveCamera();
@@ -346,9 +332,7 @@ int main()
     Expect(mapper->GetExactExtremum(), "the exact search is the default");
     mapper->ExactExtremumOff(); // first the sampled search
     mapper->SetSampleDistance(0.37);
-    vtkNew<vtkVolume> volume;
-    volume->SetMapper(mapper);
-    volume->SetProperty(property);
+    auto volume = vgtest::MakeVolume(mapper, property);
     vtkNew<vtkRenderer> renderer;
     renderer->AddVolume(volume);
     renderer->ResetCamera();
@@ -450,35 +434,28 @@ int main()
     // against the unseeded search without blocks (SpaceLeapingOff), bit for bit.
     mapper->ExactExtremumOff();
     mapper->SetSampleDistance(0.37);
-    vtkNew<vtkImageData> sampledOne, sampledTwo, sampledPlain;
-    mapper->SetNumberOfThreads(1);
-    mapper->RenderToImage(renderer, volume, 100, 90, sampledOne);
-    mapper->SetNumberOfThreads(2);
-    mapper->RenderToImage(renderer, volume, 100, 90, sampledTwo);
-    mapper->SpaceLeapingOff();
-    mapper->RenderToImage(renderer, volume, 100, 90, sampledPlain);
-    mapper->SpaceLeapingOn();
-    Expect(sameBits(sampledOne, sampledTwo),
-      "sampled MIP: 1 and 2 threads give bit-identical colour and depth");
-    Expect(sameBits(sampledTwo, sampledPlain),
-      "sampled MIP: seeds and blocks give the plain search's colour and depth bit for bit");
+    // 1 thread, 2 threads, 2 threads without blocks (so without seeds): the same bits.
+    auto threadsAndPlain = [&](const std::string& search)
+    {
+      vtkNew<vtkImageData> one, two, plain;
+      mapper->SetNumberOfThreads(1);
+      mapper->RenderToImage(renderer, volume, 100, 90, one);
+      mapper->SetNumberOfThreads(2);
+      mapper->RenderToImage(renderer, volume, 100, 90, two);
+      mapper->SpaceLeapingOff();
+      mapper->RenderToImage(renderer, volume, 100, 90, plain);
+      mapper->SpaceLeapingOn();
+      Expect(sameBits(one, two), search + ": 1 and 2 threads give bit-identical colour and depth");
+      Expect(sameBits(two, plain),
+        search + ": seeds and blocks give the plain search's colour and depth bit for bit");
+    };
+    threadsAndPlain("sampled MIP");
 
     // Refinement about the extreme sample (SetExtremumRefinement) refines the search's own
     // result, so the same holds with it on; and on the plateau, where the maximum is a tie
     // along a segment, a refinement that took a tie would move the depth with the lattice.
     mapper->SetExtremumRefinement(3);
-    vtkNew<vtkImageData> refinedOne, refinedTwo, refinedPlain;
-    mapper->SetNumberOfThreads(1);
-    mapper->RenderToImage(renderer, volume, 100, 90, refinedOne);
-    mapper->SetNumberOfThreads(2);
-    mapper->RenderToImage(renderer, volume, 100, 90, refinedTwo);
-    mapper->SpaceLeapingOff();
-    mapper->RenderToImage(renderer, volume, 100, 90, refinedPlain);
-    mapper->SpaceLeapingOn();
-    Expect(sameBits(refinedOne, refinedTwo),
-      "refined MIP: 1 and 2 threads give bit-identical colour and depth");
-    Expect(sameBits(refinedTwo, refinedPlain),
-      "refined MIP: seeds and blocks give the plain search's colour and depth bit for bit");
+    threadsAndPlain("refined MIP");
     mapper->SetExtremumRefinement(0);
   }
   {
@@ -513,9 +490,7 @@ int main()
     mapper->SetInputData(blob);
     mapper->SetBlendModeToMaximumIntensity();
     mapper->SetSampleDistance(3.0);
-    vtkNew<vtkVolume> volume;
-    volume->SetMapper(mapper);
-    volume->SetProperty(property);
+    auto volume = vgtest::MakeVolume(mapper, property);
     vtkNew<vtkRenderer> renderer;
     renderer->AddVolume(volume);
     renderer->ResetCamera();
@@ -593,6 +568,5 @@ int main()
     }
   }
 
-  std::cout << (failures ? "FAILED" : "passed") << "\n";
-  return failures ? EXIT_FAILURE : EXIT_SUCCESS;
+  return Expect.Finish();
 }

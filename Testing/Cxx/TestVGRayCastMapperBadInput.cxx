@@ -2,6 +2,7 @@
 // every case must either report a clear vtkErrorMacro and leave a blank (all-zero) image of
 // the requested size, or follow its documented behaviour (checked here). Runs under ASan and
 // UBSan in CI, so out-of-range table lookups or voxel reads fail it too.
+#include "vgTestChecks.h"
 #include "vtkVGRayCastMapper.h"
 
 #include "vtkCamera.h"
@@ -32,12 +33,7 @@
 
 namespace
 {
-int failures = 0;
-void Expect(bool ok, const std::string& what)
-{
-  std::cout << (ok ? "ok: " : "FAILED: ") << what << "\n";
-  failures += ok ? 0 : 1;
-}
+vgtest::Checks Expect;
 
 struct Scene
 {
@@ -483,6 +479,5 @@ int main()
   }
 
   HostileSettings();
-  std::cout << (failures ? "FAILED" : "passed") << "\n";
-  return failures ? EXIT_FAILURE : EXIT_SUCCESS;
+  return Expect.Finish();
 }

@@ -4,6 +4,8 @@
 // the chord exactly (per ray), general cropping regions per sample (error below a·Δs), and an
 // opaque polygon through the box in the same window must stop the rays at its depth, the
 // volume in front blending over the polygon's colour.
+#include "vgTestChecks.h"
+#include "vgTestScenes.h"
 #include "vtkVGRayCastMapper.h"
 
 #include "vgTestCompare.h"
@@ -34,12 +36,7 @@
 
 namespace
 {
-int failures = 0;
-void Expect(bool ok, const std::string& what)
-{
-  std::cout << (ok ? "ok: " : "FAILED: ") << what << "\n";
-  failures += ok ? 0 : 1;
-}
+vgtest::Checks Expect;
 const double a = 0.1;
 double Composite(double chord)
 {
@@ -69,9 +66,7 @@ int main()
   mapper->SetInputData(box);
   mapper->SetSampleDistance(0.3);
   mapper->SetEarlyRayTerminationOpacity(1.0);
-  vtkNew<vtkVolume> volume;
-  volume->SetMapper(mapper);
-  volume->SetProperty(property);
+  auto volume = vgtest::MakeVolume(mapper, property);
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(0, 0, 0);
   renderer->AddVolume(volume);
@@ -175,6 +170,5 @@ int main()
     "square seen through it: blue " + std::to_string(blue) + " == 255");
   Expect(std::abs(red - 255 * Composite(10)) > 20, "the half behind the square is not drawn");
 
-  std::cout << (failures ? "FAILED" : "passed") << "\n";
-  return failures ? EXIT_FAILURE : EXIT_SUCCESS;
+  return Expect.Finish();
 }

@@ -7,6 +7,8 @@
 //    z* = (2/π) asin(0.25) up to the reconstruction error of the 41³ sampling;
 //  - shading of the ramp's plane with a headlight: (ka + kd)·c·a + ks·a exactly (normal, two-sided
 //    flip, Blinn–Phong half vector).
+#include "vgTestChecks.h"
+#include "vgTestScenes.h"
 #include "vtkVGMarschnerLobbSource.h"
 #include "vtkVGRayCastMapper.h"
 
@@ -30,12 +32,7 @@
 
 namespace
 {
-int failures = 0;
-void Expect(bool ok, const std::string& what)
-{
-  std::cout << (ok ? "ok: " : "FAILED: ") << what << "\n";
-  failures += ok ? 0 : 1;
-}
+vgtest::Checks Expect;
 
 vtkSmartPointer<vtkImageData> Field(
   int nx, int ny, int nz, const std::function<float(int, int, int)>& f)
@@ -87,21 +84,12 @@ Hit RenderDown(
   mapper->SetBlendModeToIsoSurface();
   mapper->SetSampleDistance(ds);
   mapper->SetEarlyRayTerminationOpacity(1.0);
-  vtkNew<vtkVolume> volume;
-  volume->SetMapper(mapper);
-  volume->SetProperty(property);
+  auto volume = vgtest::MakeVolume(mapper, property);
   vtkNew<vtkRenderer> renderer;
   renderer->AddVolume(volume);
   double b[6];
   image->GetBounds(b);
-  const double cx = 0.5 * (b[0] + b[1]), cy = 0.5 * (b[2] + b[3]);
-  vtkCamera* camera = renderer->GetActiveCamera();
-  camera->SetFocalPoint(cx, cy, 0.5 * (b[4] + b[5]));
-  camera->SetPosition(cx, cy, b[5] + 40);
-  camera->SetViewUp(0, 1, 0);
-  camera->SetParallelProjection(parallel);
-  camera->SetParallelScale(0.6 * (b[3] - b[2]));
-  camera->SetClippingRange(10, 100);
+  vgtest::LookDownZ(renderer, b, 40, parallel, 10, 100);
   vtkNew<vtkImageData> out;
   mapper->RenderToImage(renderer, volume, 31, 31, out);
   const std::size_t centre = 15 * 31 + 15;
@@ -178,7 +166,8 @@ int main()
   // (one-sided at the faces, still 1). A gradient opacity function that is 1 there leaves the
   // image as without it; one that is 0 there removes the volume.
   {
-    auto render = [&](double goAtOne) {
+    auto render = [&](double goAtOne)
+    {
       vtkNew<vtkColorTransferFunction> color;
       color->AddRGBPoint(0, 1, 1, 1);
       color->AddRGBPoint(20, 1, 1, 1);
@@ -202,9 +191,7 @@ int main()
       mapper->SetInputData(ramp);
       mapper->SetSampleDistance(0.5);
       mapper->SetEarlyRayTerminationOpacity(1.0);
-      vtkNew<vtkVolume> volume;
-      volume->SetMapper(mapper);
-      volume->SetProperty(property);
+      auto volume = vgtest::MakeVolume(mapper, property);
       vtkNew<vtkRenderer> renderer;
       renderer->AddVolume(volume);
       vtkCamera* camera = renderer->GetActiveCamera();
@@ -222,6 +209,5 @@ int main()
         std::to_string(kept) + "), 0 removes it (" + std::to_string(removed) + ")");
   }
 
-  std::cout << (failures ? "FAILED" : "passed") << "\n";
-  return failures ? EXIT_FAILURE : EXIT_SUCCESS;
+  return Expect.Finish();
 }

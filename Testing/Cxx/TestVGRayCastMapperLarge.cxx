@@ -5,6 +5,7 @@
 // in MIP and in composite, with space leaping on (its block ranges index the same way).
 // When the 2.2 GB cannot be allocated it exits with 77, which ctest reports as skipped (not as
 // passed).
+#include "vgTestScenes.h"
 #include "vtkVGRayCastMapper.h"
 
 #include "vtkCamera.h"
@@ -81,9 +82,7 @@ int main()
   property->SetInterpolationTypeToLinear();
   vtkNew<vtkVGRayCastMapper> mapper;
   mapper->SetInputData(image);
-  vtkNew<vtkVolume> volume;
-  volume->SetMapper(mapper);
-  volume->SetProperty(property);
+  auto volume = vgtest::MakeVolume(mapper, property);
 
   // Orthographic view down -z over the cube's corner of the volume: 64 x 64 pixels cover
   // x, y in [dims - 65, dims - 1] (one world unit per pixel), the cube at pixels [43, 63).
@@ -111,8 +110,10 @@ int main()
       {
         // Pixel centre (i + 0.5) maps to x = cx - 32 + i + 0.5; the cube spans [lo, lo + 19].
         const double x = cx - 32 + i + 0.5, y = cy - 32 + j + 0.5;
-        const bool inCube = x > lo[0] + 0.5 && x < lo[0] + 18.5 && y > lo[1] + 0.5 && y < lo[1] + 18.5;
-        const bool outCube = x < lo[0] - 1.5 || x > lo[0] + 20.5 || y < lo[1] - 1.5 || y > lo[1] + 20.5;
+        const bool inCube =
+          x > lo[0] + 0.5 && x < lo[0] + 18.5 && y > lo[1] + 0.5 && y < lo[1] + 18.5;
+        const bool outCube =
+          x < lo[0] - 1.5 || x > lo[0] + 20.5 || y < lo[1] - 1.5 || y > lo[1] + 20.5;
         const float a = rgba->GetTypedComponent(j * 64 + i, 3);
         inside += inCube ? 1 : 0;
         insideLit += inCube && a > 0.9f ? 1 : 0;

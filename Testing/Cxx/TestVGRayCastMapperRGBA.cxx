@@ -6,6 +6,7 @@
 // taken through the opacity function from component 3, or a missing step correction each
 // moves most pixels by far more. Also: RGBA input in a mode other than COMPOSITE is refused, and
 // its property is checked as every other path's (NaN nodes, unit distance, missing opacity).
+#include "vgTestChecks.h"
 #include "vtkVGClassifier.h"
 #include "vtkVGMarschnerLobbSource.h"
 #include "vtkVGRayCastMapper.h"
@@ -30,12 +31,7 @@
 
 int main()
 {
-  int failures = 0;
-  auto expect = [&](bool ok, const std::string& what)
-  {
-    std::cout << (ok ? "ok: " : "FAILED: ") << what << "\n";
-    failures += ok ? 0 : 1;
-  };
+  vgtest::Checks expect;
 
   vtkNew<vtkVGMarschnerLobbSource> source;
   source->SetDimensions(41, 41, 41);
@@ -145,6 +141,5 @@ int main()
       observer->Errors == 0 && vgtest::MaxAbs(again) > 0,
     "RGBA input without a colour function renders (the colour is the data's)");
 
-  std::cout << (failures ? "FAILED" : "passed") << "\n";
-  return failures ? EXIT_FAILURE : EXIT_SUCCESS;
+  return expect.Finish();
 }

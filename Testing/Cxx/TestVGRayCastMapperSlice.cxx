@@ -6,6 +6,7 @@
 // at threshold τ changes no channel by more than 1 − τ.
 //
 // usage: TestVGRayCastMapperSlice ortho|persp nearest|linear -V baseline.png -T tempdir
+#include "vgTestChecks.h"
 #include "vtkVGMarschnerLobbSource.h"
 #include "vtkVGRayCastMapper.h"
 
@@ -49,12 +50,7 @@ int main(int argc, char* argv[])
   }
   const bool parallel = std::strcmp(argv[1], "ortho") == 0;
   const bool linear = std::strcmp(argv[2], "linear") == 0;
-  int failures = 0;
-  auto expect = [&](bool ok, const std::string& what)
-  {
-    std::cout << (ok ? "ok: " : "FAILED: ") << what << "\n";
-    failures += ok ? 0 : 1;
-  };
+  vgtest::Checks expect;
 
   vtkNew<vtkVGMarschnerLobbSource> source;
   source->SetDimensions(41, 41, 41);
@@ -62,9 +58,7 @@ int main(int argc, char* argv[])
   mapper->SetInputConnection(source->GetOutputPort());
   mapper->SetSampleDistance(0.02);            // 0.4 voxel (spacing 0.05)
   mapper->SetEarlyRayTerminationOpacity(1.0); // the full integral: the reference for the checks
-  vtkNew<vtkVolume> volume;
-  volume->SetMapper(mapper);
-  volume->SetProperty(vgtest::MarschnerLobbProperty(linear));
+  auto volume = vgtest::MakeVolume(mapper, vgtest::MarschnerLobbProperty(linear));
   vtkNew<vtkRenderer> renderer;
   renderer->AddVolume(volume);
   source->Update();
@@ -158,6 +152,5 @@ int main(int argc, char* argv[])
   }
 
   expect(vgtest::MatchesBaseline(argc, argv, vgtest::ToRGB8(image)), "matches the baseline");
-  std::cout << (failures ? "FAILED" : "passed") << "\n";
-  return failures ? EXIT_FAILURE : EXIT_SUCCESS;
+  return expect.Finish();
 }

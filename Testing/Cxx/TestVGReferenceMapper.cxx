@@ -4,6 +4,7 @@
 // answers for a constant box and a linear ramp, composite and X-ray, trilinear and nearest),
 // inexact extremum/iso solvers, the ray caster losing its second-order convergence towards it,
 // and bad input that would crash or silently render.
+#include "vgTestChecks.h"
 #include "vtkVGImageMetrics.h"
 #include "vtkVGMarschnerLobbSource.h"
 #include "vtkVGRayCastMapper.h"
@@ -33,12 +34,7 @@
 
 namespace
 {
-int failures = 0;
-void Expect(bool ok, const std::string& what)
-{
-  std::cout << (ok ? "ok: " : "FAILED: ") << what << "\n";
-  failures += ok ? 0 : 1;
-}
+vgtest::Checks Expect;
 
 // Camera on the +z axis looking down -z at (cx, cy, cz), orthographic; an odd image so the
 // centre pixel's ray is the axis x = cx, y = cy.
@@ -408,6 +404,5 @@ int main()
   UnupdatedPipeline();
   BadInput();
   HostileInput();
-  std::cout << (failures ? "FAILED" : "PASSED") << " (" << failures << " failures)\n";
-  return failures ? 1 : 0;
+  return Expect.Finish();
 }

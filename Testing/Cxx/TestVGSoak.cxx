@@ -26,6 +26,7 @@
 #include "vtkVolumeProperty.h"
 
 #include "vgTestCompare.h"
+#include "vgTestScenes.h"
 #include "vgTestUtilities.h"
 
 #include <cstdlib>
@@ -180,9 +181,7 @@ int TestVGSoak(int argc, char* argv[])
     o->AddObserver(vtkCommand::ErrorEvent, messages);
     o->AddObserver(vtkCommand::WarningEvent, messages);
   }
-  vtkNew<vtkVolume> volume;
-  volume->SetMapper(rayCaster);
-  volume->SetProperty(property);
+  auto volume = vgtest::MakeVolume(rayCaster, property);
   vtkNew<vtkRenderer> renderer;
   renderer->AddVolume(volume);
   auto window = vgtest::OffscreenWindow(renderer, 64, 64);

@@ -7,6 +7,7 @@
 // 1 and 2 threads must give bit-identical images; opaque-pixel skipping must save splats
 // without changing the composite by more than 1 - the termination opacity; GetBounds() must
 // contain every pixel the splats draw (IceT crops each rank's image to the props' bounds).
+#include "vgTestChecks.h"
 #include "vtkVGRayCastMapper.h"
 #include "vtkVGSplatMapper.h"
 
@@ -37,12 +38,7 @@
 
 namespace
 {
-int failures = 0;
-void Expect(bool ok, const std::string& what)
-{
-  std::cout << (ok ? "ok: " : "FAILED: ") << what << "\n";
-  failures += ok ? 0 : 1;
-}
+vgtest::Checks Expect;
 
 const char* ModeName(int mode)
 {
@@ -125,9 +121,7 @@ void SingleVoxelMass()
         mapper->SetInputData(image);
         mapper->SetSplatMode(mode);
         mapper->SetBlendModeToAdditive();
-        vtkNew<vtkVolume> volume;
-        volume->SetMapper(mapper);
-        volume->SetProperty(property);
+        auto volume = vgtest::MakeVolume(mapper, property);
         vtkNew<vtkRenderer> ren;
         const double span = anisotropic ? 24.0 : 12.0, distance = 40.0;
         CameraAlongZ(ren, volume, parallel, span, distance);
@@ -175,9 +169,7 @@ void XRayOfConstantBlock()
     caster->SetInputData(image);
     caster->SetBlendModeToAdditive();
     caster->SetSampleDistance(0.25);
-    vtkNew<vtkVolume> volume;
-    volume->SetMapper(caster);
-    volume->SetProperty(property);
+    auto volume = vgtest::MakeVolume(caster, property);
     vtkNew<vtkRenderer> ren;
     CameraAlongZ(ren, volume, parallel, 30.0, 200.0);
     const int n = 61;
@@ -324,9 +316,7 @@ void OpaqueSkippingSavesSplats()
     vtkNew<vtkVGSplatMapper> mapper;
     mapper->SetInputData(image);
     mapper->SetSplatMode(mode);
-    vtkNew<vtkVolume> volume;
-    volume->SetMapper(mapper);
-    volume->SetProperty(property);
+    auto volume = vgtest::MakeVolume(mapper, property);
     vtkNew<vtkRenderer> ren;
     CameraAlongZ(ren, volume, true, 14.0, 100.0);
     vtkNew<vtkImageData> skipped;
@@ -421,9 +411,7 @@ void BoundsCoverEveryDrawnPixel()
           vtkNew<vtkVGSplatMapper> mapper;
           mapper->SetInputData(image);
           mapper->SetSplatMode(mode);
-          vtkNew<vtkVolume> volume;
-          volume->SetMapper(mapper);
-          volume->SetProperty(property);
+          auto volume = vgtest::MakeVolume(mapper, property);
           if (transformed)
           {
             volume->RotateZ(30);
@@ -481,10 +469,5 @@ int main()
   VoxelListFollowsDataAndTransferFunction();
   OpaqueSkippingSavesSplats();
   BoundsCoverEveryDrawnPixel();
-  if (failures)
-  {
-    std::cout << failures << " check(s) failed\n";
-    return EXIT_FAILURE;
-  }
-  return EXIT_SUCCESS;
+  return Expect.Finish();
 }

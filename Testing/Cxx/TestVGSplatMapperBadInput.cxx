@@ -3,6 +3,7 @@
 // requested size; every accepted hard case (empty volume, a single voxel, NaN voxels, a camera
 // inside the volume, voxels behind the camera or straddling the near plane, very anisotropic
 // spacing) follows its documented behaviour, checked here. Runs under ASan and UBSan in CI.
+#include "vgTestChecks.h"
 #include "vtkVGSplatMapper.h"
 
 #include "vtkCamera.h"
@@ -26,12 +27,7 @@
 
 namespace
 {
-int failures = 0;
-void Expect(bool ok, const std::string& what)
-{
-  std::cout << (ok ? "ok: " : "FAILED: ") << what << "\n";
-  failures += ok ? 0 : 1;
-}
+vgtest::Checks Expect;
 
 vtkSmartPointer<vtkImageData> Cube(int n, double value, int components = 1)
 {
@@ -359,10 +355,5 @@ int main()
       }
     }
   }
-  if (failures)
-  {
-    std::cout << failures << " check(s) failed\n";
-    return EXIT_FAILURE;
-  }
-  return EXIT_SUCCESS;
+  return Expect.Finish();
 }

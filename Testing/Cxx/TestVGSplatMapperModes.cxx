@@ -64,9 +64,7 @@ int main(int argc, char* argv[])
     mapper->SetSplatModeToImageAlignedSheets();
   }
   mapper->SetBlendMode(blends.at(blend));
-  vtkNew<vtkVolume> volume;
-  volume->SetMapper(mapper);
-  volume->SetProperty(vgtest::MarschnerLobbProperty(true));
+  auto volume = vgtest::MakeVolume(mapper, vgtest::MarschnerLobbProperty(true));
   vtkNew<vtkRenderer> ren;
   ren->AddVolume(volume);
   vgtest::ObliqueCamera(ren, projection == "ortho");

@@ -3,6 +3,7 @@
 // measured error bound for float data with sharp kinks and curved segments, exact Clamping-off
 // jumps, the MTime cache (rebuild on every change, and only then), the property checks and the
 // gradient-opacity table.
+#include "vgTestChecks.h"
 #include "vtkVGTransferTable.h"
 
 #include "vtkColorTransferFunction.h"
@@ -22,12 +23,7 @@
 
 namespace
 {
-int failures = 0;
-void Expect(bool ok, const std::string& what)
-{
-  std::cout << (ok ? "ok: " : "FAILED: ") << what << "\n";
-  failures += ok ? 0 : 1;
-}
+vgtest::Checks Expect;
 
 double Clamp01(double v)
 {
@@ -374,6 +370,5 @@ int main()
   Expect(print.str().find("Tolerance") != std::string::npos &&
       print.str().find("MaximumNumberOfCells") != std::string::npos,
     "PrintSelf prints the settings");
-  std::cout << (failures ? "FAILED" : "passed") << "\n";
-  return failures ? EXIT_FAILURE : EXIT_SUCCESS;
+  return Expect.Finish();
 }

@@ -12,6 +12,7 @@
 // buffer in this case, its intermixing path).
 //
 // usage: TestVGWindowDisplay
+#include "vgTestChecks.h"
 #include "vtkVGMarschnerLobbSource.h"
 #include "vtkVGRayCastMapper.h"
 #include "vtkVGReferenceMapper.h"
@@ -96,12 +97,7 @@ unsigned char Byte(double v)
 
 int main(int, char*[])
 {
-  int failures = 0;
-  auto expect = [&](bool ok, const std::string& what)
-  {
-    std::cout << (ok ? "ok: " : "FAILED: ") << what << "\n";
-    failures += ok ? 0 : 1;
-  };
+  vgtest::Checks expect;
 
   vtkNew<vtkVGMarschnerLobbSource> source;
   source->SetDimensions(41, 41, 41);
@@ -238,6 +234,5 @@ int main(int, char*[])
       }
     }
   }
-  std::cout << (failures ? "FAILED" : "passed") << "\n";
-  return failures ? EXIT_FAILURE : EXIT_SUCCESS;
+  return expect.Finish();
 }

@@ -7,6 +7,8 @@
 #ifndef vgTestCompare_h
 #define vgTestCompare_h
 
+#include "vgExampleUtilities.h" // Capture
+
 #include "vtkFixedPointRayCastImage.h"
 #include "vtkFixedPointVolumeRayCastMapper.h"
 #include "vtkImageData.h"
@@ -143,17 +145,8 @@ inline vtkSmartPointer<vtkRenderWindow> OffscreenWindow(vtkRenderer* renderer, i
   return window;
 }
 
-inline vtkSmartPointer<vtkImageData> Capture(vtkRenderWindow* window)
-{
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(window);
-  grab->SetInputBufferTypeToRGB();
-  grab->ReadFrontBufferOff();
-  grab->Update();
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->DeepCopy(grab->GetOutput());
-  return image;
-}
+/// The window's back buffer as RGB, as the example programs grab it (one definition).
+using vgexample::Capture;
 }
 
 #endif

@@ -5,6 +5,7 @@
 #ifndef vgTestScenes_h
 #define vgTestScenes_h
 
+#include "vtkAbstractVolumeMapper.h"
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkFloatArray.h"
@@ -19,6 +20,16 @@
 
 namespace vgtest
 {
+
+/// A vtkVolume of `mapper` and `property`, the start of every test scene.
+inline vtkSmartPointer<vtkVolume> MakeVolume(
+  vtkAbstractVolumeMapper* mapper, vtkVolumeProperty* property)
+{
+  auto volume = vtkSmartPointer<vtkVolume>::New();
+  volume->SetMapper(mapper);
+  volume->SetProperty(property);
+  return volume;
+}
 
 /// A white transfer function whose opacity ramps linearly from a0 at x0 to a1 at x1.
 inline vtkSmartPointer<vtkVolumeProperty> WhiteRampProperty(
@@ -85,6 +96,23 @@ inline void ObliqueCamera(vtkRenderer* ren, bool parallel)
   camera->SetParallelProjection(parallel);
   camera->SetParallelScale(1.6);
   ren->ResetCameraClippingRange();
+}
+
+/**
+ * A camera on the +z side of `bounds`, `above` world units beyond their top face, looking down
+ * −z at their centre, y up; parallel scale 0.6 of their height; clipping range [nearZ, farZ].
+ */
+inline void LookDownZ(
+  vtkRenderer* ren, const double bounds[6], double above, bool parallel, double nearZ, double farZ)
+{
+  const double cx = 0.5 * (bounds[0] + bounds[1]), cy = 0.5 * (bounds[2] + bounds[3]);
+  vtkCamera* camera = ren->GetActiveCamera();
+  camera->SetFocalPoint(cx, cy, 0.5 * (bounds[4] + bounds[5]));
+  camera->SetPosition(cx, cy, bounds[5] + above);
+  camera->SetViewUp(0, 1, 0);
+  camera->SetParallelProjection(parallel);
+  camera->SetParallelScale(0.6 * (bounds[3] - bounds[2]));
+  camera->SetClippingRange(nearZ, farZ);
 }
 
 } // namespace vgtest

@@ -161,8 +161,7 @@ void CheckCornersAtIsTrilinear(double lo, double hi)
   {
     const vg::Vec3 p(u(rng) * (dims[0] - 1), u(rng) * (dims[1] - 1), u(rng) * (dims[2] - 1));
     double w[3];
-    std::int64_t cell[3];
-    const std::int64_t base = volume.CellOf(p.x, p.y, p.z, w, cell);
+    const std::int64_t base = volume.CellBase(p, w);
     ASSERT_EQ(volume.CornersAt(base, w), volume.Trilinear(p))
       << "at " << p.x << "," << p.y << "," << p.z;
   }

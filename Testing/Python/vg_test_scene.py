@@ -102,16 +102,14 @@ def render_window_image(renderer, width, height):
 
 
 def black_render_view(width, height):
-    """A ParaView render view of the given size on a black background (the palette's override
-    off where ParaView has it), without the orientation axes: the window then holds only what
-    the tests draw."""
-    from paraview.simple import CreateRenderView
-    view = CreateRenderView()
-    view.ViewSize = [width, height]
-    view.OrientationAxesVisibility = 0
-    view.Background = [0, 0, 0]
-    try:
-        view.UseColorPaletteForBackground = 0
-    except AttributeError:
-        pass
-    return view
+    """A ParaView render view of the given size on a black background without the orientation
+    axes (the examples' render_view, one definition): the window then holds only what the tests
+    draw."""
+    import os
+    import sys
+    examples = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "Examples",
+                            "Python")
+    if examples not in sys.path:
+        sys.path.append(examples)
+    import vg_pv_example
+    return vg_pv_example.render_view(width, height, black=True)

@@ -411,13 +411,20 @@ private:
     double UnitOpacity = 0;
   };
 
+  /// Stores an entry with each value clamped into [0, 1] and NaN made 0: the functions'
+  /// contract, enforced where entries are stored, so a function evaluated where its own
+  /// arithmetic overflows (w = inf / inf between nodes near ±1e308) cannot store NaN.
   static void Fill(Entry& entry, double r, double g, double b, double unitOpacity)
   {
-    entry.R = static_cast<float>(r);
-    entry.G = static_cast<float>(g);
-    entry.B = static_cast<float>(b);
-    entry.UnitOpacity = unitOpacity;
-    entry.StepOpacity = static_cast<float>(unitOpacity);
+    auto unit = [](double v)
+    {
+      return v > 0.0 ? (v < 1.0 ? v : 1.0) : 0.0;
+    };
+    entry.R = static_cast<float>(unit(r));
+    entry.G = static_cast<float>(unit(g));
+    entry.B = static_cast<float>(unit(b));
+    entry.UnitOpacity = unit(unitOpacity);
+    entry.StepOpacity = static_cast<float>(entry.UnitOpacity);
   }
 
   VG_ALWAYS_INLINE void Split(double c, std::size_t& e0, float& w) const

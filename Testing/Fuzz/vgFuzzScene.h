@@ -92,10 +92,12 @@ struct PiecewiseFunction
         const double w = (s - this->X[k - 1]) / (this->X[k] - this->X[k - 1]);
         const vg::StraightRGBA& a = this->Y[k - 1];
         const vg::StraightRGBA& b = this->Y[k];
+        // Clamped as vtkVGTransferTable clamps VTK's values, NaN to 0: nodes near ±1e308 make
+        // w = inf / inf, which the module's own function wrapper maps to 0 too.
         auto mix = [w](double p, double q)
         {
           const double v = p + w * (q - p);
-          return v < 0 ? 0.0 : (v > 1 ? 1.0 : v);
+          return v > 0 ? (v < 1 ? v : 1.0) : 0.0;
         };
         return vg::StraightRGBA{ mix(a.R, b.R), mix(a.G, b.G), mix(a.B, b.B), mix(a.A, b.A) };
       }

@@ -503,6 +503,33 @@ void vtkVGClassifier::PrepareOutput(Execution& e)
 }
 
 //------------------------------------------------------------------------------
+namespace
+{
+/// The job every slab of one execution shares; `lookup` holds the per-value table of exact
+/// integer tables (without gradient opacity), which the job points into.
+template <typename OutT>
+Job<OutT> MakeJob(vtkVGTransferTable& table, bool gradientOpacity, const int inExt[6],
+  const int outExt[6], OutT* out, std::atomic<vtkIdType>& nonFinite, std::vector<OutT>& lookup)
+{
+  Job<OutT> job;
+  job.Table = &table.GetTable();
+  job.GradientTable = gradientOpacity ? &table.GetGradientOpacityTable() : nullptr;
+  if (table.GetExactPerValue() && !gradientOpacity)
+  {
+    lookup = BuildLookup<OutT>(table.GetTable());
+    job.Lookup = lookup.data();
+    job.LookupSize = table.GetTable().GetSize();
+    job.LookupMin = table.GetTable().GetScalarMin();
+  }
+  std::copy(inExt, inExt + 6, job.InExtent);
+  std::copy(outExt, outExt + 6, job.OutExtent);
+  job.Out = out;
+  job.NonFinite = &nonFinite;
+  return job;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
 bool vtkVGClassifier::ClassifySlabs(Execution& e)
 {
   vtkVGTransferTable* table = this->Internal->Table;
@@ -535,21 +562,8 @@ bool vtkVGClassifier::ClassifySlabs(Execution& e)
   auto run = [&](auto* out)
   {
     using OutT = std::remove_pointer_t<decltype(out)>;
-    Job<OutT> job;
-    job.Table = &table->GetTable();
-    job.GradientTable = gradientOpacity ? &table->GetGradientOpacityTable() : nullptr;
     std::vector<OutT> lookup;
-    if (table->GetExactPerValue() && !gradientOpacity)
-    {
-      lookup = BuildLookup<OutT>(table->GetTable());
-      job.Lookup = lookup.data();
-      job.LookupSize = table->GetTable().GetSize();
-      job.LookupMin = table->GetTable().GetScalarMin();
-    }
-    std::copy(inExt, inExt + 6, job.InExtent);
-    std::copy(outExt, outExt + 6, job.OutExtent);
-    job.Out = out;
-    job.NonFinite = &nonFinite;
+    const Job<OutT> job = MakeJob(*table, gradientOpacity, inExt, outExt, out, nonFinite, lookup);
     ClassifyWorker<OutT> worker;
     for (int s = 0; s < slabs; ++s)
     {

@@ -52,7 +52,7 @@ struct LabelMapBase
   std::string Error; // set when the table cannot be turned into a map
 };
 
-template<typename T>
+template <typename T>
 struct LabelMap : LabelMapBase
 {
   using U = std::make_unsigned_t<T>;
@@ -75,7 +75,7 @@ struct LabelMap : LabelMapBase
   }
 };
 
-template<typename T>
+template <typename T>
 bool InRange(std::int64_t a)
 {
   if (std::is_signed<T>::value)
@@ -87,120 +87,140 @@ bool InRange(std::int64_t a)
     static_cast<std::uint64_t>(a) <= static_cast<std::uint64_t>(std::numeric_limits<T>::max());
 }
 
-template<typename T>
+template <typename T>
 bool InRange(std::uint64_t a)
 {
   return a <= static_cast<std::uint64_t>(std::numeric_limits<T>::max());
+}
+
+/// Appends label c to `out` if VTK's own comparison matches it with `value` and it is not
+/// listed yet.
+template <typename T>
+void OfferLabel(const vtkVariant& value, T c, std::vector<T>& out)
+{
+  if (value == vtkVariant(c) && std::find(out.begin(), out.end(), c) == out.end())
+  {
+    out.push_back(c);
+  }
+}
+
+/// A string is compared with the label's ToString(): its decimal form, or for 1-byte types
+/// possibly the character itself. Both readings are offered.
+template <typename T>
+void AppendStringLabels(const vtkVariant& value, std::vector<T>& out)
+{
+  const std::string s = value.ToString();
+  if (s.size() == 1 && sizeof(T) == 1)
+  {
+    OfferLabel(value, static_cast<T>(s[0]), out);
+  }
+  if (s.empty())
+  {
+    return;
+  }
+  char* end = nullptr;
+  errno = 0;
+  const long long a = std::strtoll(s.c_str(), &end, 10);
+  if (errno == 0 && end && *end == '\0' && InRange<T>(static_cast<std::int64_t>(a)))
+  {
+    OfferLabel(value, static_cast<T>(a), out);
+  }
+  errno = 0;
+  const unsigned long long b = std::strtoull(s.c_str(), &end, 10);
+  if (errno == 0 && end && *end == '\0' && s[0] != '-' && InRange<T>(static_cast<std::uint64_t>(b)))
+  {
+    OfferLabel(value, static_cast<T>(b), out);
+  }
+}
+
+/// Labels are compared after conversion to float (double): rounding is monotone, so the labels
+/// equal to f form one interval, which holds the in-range integer nearest to f when it is not
+/// empty. Start there and widen while labels still compare equal. False (with `error`) when
+/// the interval holds more than MaxLabelsPerAnnotation labels.
+template <typename T>
+bool AppendFloatLabels(const vtkVariant& value, std::vector<T>& out, std::string& error)
+{
+  auto matches = [&](T c)
+  {
+    return value == vtkVariant(c);
+  };
+  const double f = value.ToDouble();
+  if (!std::isfinite(f))
+  {
+    return true;
+  }
+  const T lowest = std::numeric_limits<T>::min();
+  const T highest = std::numeric_limits<T>::max();
+  const double lo = static_cast<double>(lowest);                              // 0 or -2^k: exact
+  const double hiExclusive = std::ldexp(1.0, std::numeric_limits<T>::digits); // max + 1
+  T start = f <= lo ? lowest : (f >= hiExclusive ? highest : static_cast<T>(std::floor(f)));
+  if (!matches(start))
+  {
+    if (start == highest || !matches(static_cast<T>(start + 1)))
+    {
+      return true;
+    }
+    start = static_cast<T>(start + 1);
+  }
+  T first = start, last = start;
+  std::uint64_t count = 1;
+  while (first != lowest && matches(static_cast<T>(first - 1)))
+  {
+    first = static_cast<T>(first - 1);
+    ++count;
+    if (count > MaxLabelsPerAnnotation)
+    {
+      break;
+    }
+  }
+  while (count <= MaxLabelsPerAnnotation && last != highest && matches(static_cast<T>(last + 1)))
+  {
+    last = static_cast<T>(last + 1);
+    ++count;
+  }
+  if (count > MaxLabelsPerAnnotation)
+  {
+    std::ostringstream message;
+    message.precision(17);
+    message << "The annotated value " << f << " stands for more than " << MaxLabelsPerAnnotation
+            << " labels of the input's type (all round to it); "
+            << "annotate integer labels with integer values.";
+    error = message.str();
+    return false;
+  }
+  for (T c = first;; c = static_cast<T>(c + 1))
+  {
+    out.push_back(c); // matched while widening; distinct by construction
+    if (c == last)
+    {
+      break;
+    }
+  }
+  return true;
 }
 
 /**
  * Appends to `out` every label c of type T with `value == vtkVariant(c)`, the comparison that
  * vtkScalarsToColors::GetAnnotatedValueIndex makes. Candidates come from the value and each is
  * confirmed with vtkVariant's own operator==, so nothing is listed that VTK would not match;
- * each case below says why no label VTK would match is missed. Returns false (with `error`) for
- * a floating-point value that stands for more than MaxLabelsPerAnnotation labels.
+ * each case says why no label VTK would match is missed. Returns false (with `error`) for a
+ * floating-point value that stands for more than MaxLabelsPerAnnotation labels.
  */
-template<typename T>
+template <typename T>
 bool AppendEqualLabels(const vtkVariant& value, std::vector<T>& out, std::string& error)
 {
-  auto matches = [&](T c) { return value == vtkVariant(c); };
-  auto offer = [&](T c)
-  {
-    if (matches(c) && std::find(out.begin(), out.end(), c) == out.end())
-    {
-      out.push_back(c);
-    }
-  };
   if (!value.IsValid() || value.IsVTKObject())
   {
     return true; // equal to no number
   }
   if (value.IsString())
   {
-    // A string is compared with the label's ToString(): its decimal form, or for 1-byte types
-    // possibly the character itself. Both readings are offered.
-    const std::string s = value.ToString();
-    if (s.size() == 1 && sizeof(T) == 1)
-    {
-      offer(static_cast<T>(s[0]));
-    }
-    if (!s.empty())
-    {
-      char* end = nullptr;
-      errno = 0;
-      const long long a = std::strtoll(s.c_str(), &end, 10);
-      if (errno == 0 && end && *end == '\0' && InRange<T>(static_cast<std::int64_t>(a)))
-      {
-        offer(static_cast<T>(a));
-      }
-      errno = 0;
-      const unsigned long long b = std::strtoull(s.c_str(), &end, 10);
-      if (errno == 0 && end && *end == '\0' && s[0] != '-' &&
-        InRange<T>(static_cast<std::uint64_t>(b)))
-      {
-        offer(static_cast<T>(b));
-      }
-    }
+    AppendStringLabels(value, out);
     return true;
   }
   if (value.IsFloat() || value.IsDouble())
   {
-    // Labels are compared after conversion to float (double): rounding is monotone, so the
-    // labels equal to f form one interval, which holds the in-range integer nearest to f when
-    // it is not empty. Start there and widen while labels still compare equal.
-    const double f = value.ToDouble();
-    if (!std::isfinite(f))
-    {
-      return true;
-    }
-    const T lowest = std::numeric_limits<T>::min();
-    const T highest = std::numeric_limits<T>::max();
-    const double lo = static_cast<double>(lowest);                              // 0 or -2^k: exact
-    const double hiExclusive = std::ldexp(1.0, std::numeric_limits<T>::digits); // max + 1
-    T start = f <= lo ? lowest : (f >= hiExclusive ? highest : static_cast<T>(std::floor(f)));
-    if (!matches(start))
-    {
-      if (start == highest || !matches(static_cast<T>(start + 1)))
-      {
-        return true;
-      }
-      start = static_cast<T>(start + 1);
-    }
-    T first = start, last = start;
-    std::uint64_t count = 1;
-    while (first != lowest && matches(static_cast<T>(first - 1)))
-    {
-      first = static_cast<T>(first - 1);
-      ++count;
-      if (count > MaxLabelsPerAnnotation)
-      {
-        break;
-      }
-    }
-    while (count <= MaxLabelsPerAnnotation && last != highest && matches(static_cast<T>(last + 1)))
-    {
-      last = static_cast<T>(last + 1);
-      ++count;
-    }
-    if (count > MaxLabelsPerAnnotation)
-    {
-      std::ostringstream message;
-      message.precision(17);
-      message << "The annotated value " << f << " stands for more than " << MaxLabelsPerAnnotation
-              << " labels of the input's type (all round to it); "
-              << "annotate integer labels with integer values.";
-      error = message.str();
-      return false;
-    }
-    for (T c = first;; c = static_cast<T>(c + 1))
-    {
-      out.push_back(c); // matched while widening; distinct by construction
-      if (c == last)
-      {
-        break;
-      }
-    }
-    return true;
+    return AppendFloatLabels(value, out, error);
   }
   // Integer values compare numerically (signed against unsigned correctly): the value itself,
   // read as signed and as unsigned, is the only candidate.
@@ -208,12 +228,12 @@ bool AppendEqualLabels(const vtkVariant& value, std::vector<T>& out, std::string
   const vtkTypeInt64 a = value.ToTypeInt64(&valid);
   if (valid && InRange<T>(static_cast<std::int64_t>(a)))
   {
-    offer(static_cast<T>(a));
+    OfferLabel(value, static_cast<T>(a), out);
   }
   const vtkTypeUInt64 b = value.ToTypeUInt64(&valid);
   if (valid && InRange<T>(static_cast<std::uint64_t>(b)))
   {
-    offer(static_cast<T>(b));
+    OfferLabel(value, static_cast<T>(b), out);
   }
   return true;
 }
@@ -221,7 +241,7 @@ bool AppendEqualLabels(const vtkVariant& value, std::vector<T>& out, std::string
 // Builds the map for label type T: annotation j stands for the labels equal to it, and the
 // first annotation equal to a label decides its entry (j modulo the number of table values),
 // as in vtkScalarsToColors::GetAnnotatedValueIndexInternal; the colour is GetIndexedColor().
-template<typename T>
+template <typename T>
 std::unique_ptr<LabelMapBase> BuildLabelMap(vtkScalarsToColors* table)
 {
   auto map = std::unique_ptr<LabelMap<T>>(new LabelMap<T>);
@@ -303,12 +323,9 @@ std::unique_ptr<LabelMapBase> BuildLabelMap(vtkScalarsToColors* table)
 
 // Maps [begin, end) of the labels into 4-per-voxel output, counting unlisted voxels (counts[0])
 // or every slot (counts[slot]).
-template<bool CountAll, bool Dense, typename Range, typename T, typename OutT>
-void MapBlock(const Range& labels,
-  const LabelMap<T>& map,
-  const std::array<OutT, 4>* colors,
-  OutT* out,
-  std::vector<vtkIdType>& counts)
+template <bool CountAll, bool Dense, typename Range, typename T, typename OutT>
+void MapBlock(const Range& labels, const LabelMap<T>& map, const std::array<OutT, 4>* colors,
+  OutT* out, std::vector<vtkIdType>& counts)
 {
   vtkIdType unlisted = 0;
   for (const T v : labels)
@@ -349,7 +366,7 @@ struct MapContext
 
 struct MapWorker
 {
-  template<typename ArrayT>
+  template <typename ArrayT>
   void operator()(ArrayT* array, MapContext& ctx)
   {
     using T = vtk::GetAPIType<ArrayT>;
@@ -364,11 +381,8 @@ struct MapWorker
     }
   }
 
-  template<typename T, typename ArrayT, typename OutT>
-  void Run(ArrayT* array,
-    const LabelMap<T>& map,
-    const std::array<OutT, 4>* colors,
-    OutT* output,
+  template <typename T, typename ArrayT, typename OutT>
+  void Run(ArrayT* array, const LabelMap<T>& map, const std::array<OutT, 4>* colors, OutT* output,
     MapContext& ctx)
   {
     const vtkIdType n = array->GetNumberOfValues();
@@ -427,7 +441,7 @@ struct MapWorker
 
 struct BuildWorker
 {
-  template<typename ArrayT>
+  template <typename ArrayT>
   void operator()(ArrayT*, vtkScalarsToColors* table, std::unique_ptr<LabelMapBase>& map)
   {
     map = BuildLabelMap<vtk::GetAPIType<ArrayT>>(table);
@@ -520,9 +534,8 @@ vtkMTimeType vtkVGLabelClassifier::GetMTime()
 }
 
 //------------------------------------------------------------------------------
-int vtkVGLabelClassifier::RequestInformation(vtkInformation*,
-  vtkInformationVector**,
-  vtkInformationVector* outputVector)
+int vtkVGLabelClassifier::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   vtkDataObject::SetPointDataActiveScalarInfo(outInfo, this->OutputScalarType, 4);
@@ -530,77 +543,89 @@ int vtkVGLabelClassifier::RequestInformation(vtkInformation*,
 }
 
 //------------------------------------------------------------------------------
-int vtkVGLabelClassifier::RequestData(vtkInformation*,
-  vtkInformationVector** inputVector,
-  vtkInformationVector* outputVector)
+/// One execution of RequestData: what its steps find, in the order they run.
+struct vtkVGLabelClassifier::Execution
 {
-  vtkImageData* input = vtkImageData::GetData(inputVector[0]);
-  vtkImageData* output = vtkImageData::GetData(outputVector);
+  vtkImageData* Input = nullptr;
+  vtkImageData* Output = nullptr;
+  vtkScalarsToColors* Table = nullptr;
+  vtkDataArray* Labels = nullptr;
+};
+
+//------------------------------------------------------------------------------
+int vtkVGLabelClassifier::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  Execution e;
+  e.Input = vtkImageData::GetData(inputVector[0]);
+  e.Output = vtkImageData::GetData(outputVector);
   this->NumberOfUnlistedVoxels = 0;
   this->Internal->LabelCounts.clear();
-  if (!input || !output)
+  if (!e.Input || !e.Output)
   {
     vtkErrorMacro("No input image.");
     return 0;
   }
+  if (this->CheckTable(e) && this->CheckLabels(inputVector, e) && this->UpdateMap(e) &&
+    this->MapVoxels(e))
+  {
+    return 1;
+  }
   // A failed execution leaves an empty output, not the previous one's scalars (which
   // vtkImageData keeps across executions for reuse).
-  struct ClearOnFailure
-  {
-    vtkImageData* Output;
-    bool Succeeded = false;
-    ~ClearOnFailure()
-    {
-      if (!this->Succeeded)
-      {
-        this->Output->Initialize();
-      }
-    }
-  } guard{ output };
+  e.Output->Initialize();
+  return 0;
+}
 
-  // The table.
-  vtkScalarsToColors* table = this->LookupTable;
+//------------------------------------------------------------------------------
+bool vtkVGLabelClassifier::CheckTable(Execution& e)
+{
+  vtkScalarsToColors* table = e.Table = this->LookupTable;
   if (!table)
   {
     vtkErrorMacro("No lookup table: SetLookupTable() with one annotated value per label.");
-    return 0;
+    return false;
   }
   table->Build();
   if (table->GetNumberOfAvailableColors() < 1)
   {
     vtkErrorMacro("The lookup table has no entries (no table values to colour labels with).");
-    return 0;
+    return false;
   }
   if (table->GetNumberOfAnnotatedValues() < 1)
   {
     vtkErrorMacro("The lookup table has no annotations: in indexed lookup the annotated values "
                   "are the labels, so a table without any lists no label.");
-    return 0;
+    return false;
   }
+  return true;
+}
 
-  // The labels.
-  const int* extent = input->GetExtent();
+//------------------------------------------------------------------------------
+bool vtkVGLabelClassifier::CheckLabels(vtkInformationVector** inputVector, Execution& e)
+{
+  const int* extent = e.Input->GetExtent();
   if (extent[1] < extent[0] || extent[3] < extent[2] || extent[5] < extent[4])
   {
     vtkErrorMacro("The input has an empty extent ("
       << extent[0] << " " << extent[1] << " " << extent[2] << " " << extent[3] << " " << extent[4]
       << " " << extent[5] << ").");
-    return 0;
+    return false;
   }
   vtkAbstractArray* abstractLabels = this->GetInputAbstractArrayToProcess(0, inputVector);
   if (!abstractLabels)
   {
     vtkErrorMacro("The input has no label scalars (no point scalars, or the selected array is "
                   "missing).");
-    return 0;
+    return false;
   }
-  vtkDataArray* labels = vtkDataArray::SafeDownCast(abstractLabels);
+  vtkDataArray* labels = e.Labels = vtkDataArray::SafeDownCast(abstractLabels);
   if (!labels)
   {
     vtkErrorMacro("The label array '"
       << (abstractLabels->GetName() ? abstractLabels->GetName() : "") << "' is a "
       << abstractLabels->GetClassName() << ", not a numeric array: labels must be integers.");
-    return 0;
+    return false;
   }
   const int scalarType = labels->GetDataType();
   if (scalarType == VTK_FLOAT || scalarType == VTK_DOUBLE)
@@ -608,38 +633,45 @@ int vtkVGLabelClassifier::RequestData(vtkInformation*,
     vtkErrorMacro("Labels must be integers; the input is " << labels->GetDataTypeAsString()
                                                            << " (classify densities with "
                                                               "vtkVGClassifier).");
-    return 0;
+    return false;
   }
   if (labels->GetNumberOfComponents() != 1)
   {
     vtkErrorMacro(
       "Labels must have one component; the input has " << labels->GetNumberOfComponents() << ".");
-    return 0;
+    return false;
   }
-  const vtkIdType numberOfVoxels = input->GetNumberOfPoints();
+  const vtkIdType numberOfVoxels = e.Input->GetNumberOfPoints();
   if (labels->GetNumberOfTuples() != numberOfVoxels)
   {
     vtkErrorMacro("The label array has " << labels->GetNumberOfTuples() << " values for "
                                          << numberOfVoxels
                                          << " points: labels must be point "
                                             "data, one per voxel.");
-    return 0;
+    return false;
   }
+  return true;
+}
 
+//------------------------------------------------------------------------------
+bool vtkVGLabelClassifier::UpdateMap(Execution& e)
+{
   // The label -> RGBA map, rebuilt only when the table or the label type changed.
   Internals& internal = *this->Internal;
+  vtkScalarsToColors* table = e.Table;
+  const int scalarType = e.Labels->GetDataType();
   const vtkMTimeType tableTime = TableTime(table);
   if (!internal.Map || internal.MapTable != table || internal.MapTableTime != tableTime ||
     internal.MapScalarType != scalarType)
   {
     BuildWorker build;
     std::unique_ptr<LabelMapBase> map;
-    if (!LabelDispatch::Execute(labels, build, table, map))
+    if (!LabelDispatch::Execute(e.Labels, build, table, map))
     {
-      vtkErrorMacro("Unsupported label array " << labels->GetClassName() << " ("
-                                               << labels->GetDataTypeAsString()
+      vtkErrorMacro("Unsupported label array " << e.Labels->GetClassName() << " ("
+                                               << e.Labels->GetDataTypeAsString()
                                                << "): labels must be of an integer type.");
-      return 0;
+      return false;
     }
     internal.Map = std::move(map);
     internal.MapTable = table;
@@ -649,13 +681,21 @@ int vtkVGLabelClassifier::RequestData(vtkInformation*,
   if (!internal.Map->Error.empty())
   {
     vtkErrorMacro(<< internal.Map->Error);
-    return 0;
+    return false;
   }
+  return true;
+}
 
-  // The voxels. AllocateScalars reuses the previous execution's array when nothing else holds
-  // it (vtkImageData keeps its scalars across PrepareForNewData; CopyStructure would drop
-  // them): a fresh array of this size can cost more in first-touch page faults than the
-  // mapping itself.
+//------------------------------------------------------------------------------
+bool vtkVGLabelClassifier::MapVoxels(Execution& e)
+{
+  Internals& internal = *this->Internal;
+  vtkImageData* input = e.Input;
+  vtkImageData* output = e.Output;
+  // AllocateScalars reuses the previous execution's array when nothing else holds it
+  // (vtkImageData keeps its scalars across PrepareForNewData; CopyStructure would drop them):
+  // a fresh array of this size can cost more in first-touch page faults than the mapping
+  // itself.
   output->SetExtent(input->GetExtent());
   output->SetSpacing(input->GetSpacing());
   output->SetOrigin(input->GetOrigin());
@@ -673,10 +713,10 @@ int vtkVGLabelClassifier::RequestData(vtkInformation*,
   ctx.Threads = this->NumberOfThreads;
   MapWorker worker;
   this->UpdateProgress(0.0);
-  if (!LabelDispatch::Execute(labels, worker, ctx))
+  if (!LabelDispatch::Execute(e.Labels, worker, ctx))
   {
-    vtkErrorMacro("Unsupported label array " << labels->GetClassName() << ".");
-    return 0;
+    vtkErrorMacro("Unsupported label array " << e.Labels->GetClassName() << ".");
+    return false;
   }
 
   const std::size_t listed = internal.Map->Labels.size();
@@ -690,8 +730,7 @@ int vtkVGLabelClassifier::RequestData(vtkInformation*,
     this->NumberOfUnlistedVoxels = ctx.Counts[0];
   }
   this->LastLookupDense = internal.Map->Dense ? 1 : 0;
-  guard.Succeeded = true;
-  return 1;
+  return true;
 }
 
 //------------------------------------------------------------------------------
@@ -743,7 +782,8 @@ void vtkVGLabelClassifier::PrintSelf(ostream& os, vtkIndent indent)
   if (this->LookupTable)
   {
     os << this->LookupTable << " (" << this->LookupTable->GetClassName() << ", "
-       << this->LookupTable->GetNumberOfAvailableColors() << " entries, " << this->LookupTable->GetNumberOfAnnotatedValues()
+       << this->LookupTable->GetNumberOfAvailableColors() << " entries, "
+       << this->LookupTable->GetNumberOfAnnotatedValues()
        << " annotated values; looked up indexed whatever its IndexedLookup flag)\n";
   }
   else

@@ -150,6 +150,14 @@ private:
   void operator=(const vtkVGLabelClassifier&) = delete;
 
   struct Internals;
+
+  // RequestData's steps, in the order it runs them; each reports an error and returns false
+  // when the execution cannot go on.
+  struct Execution;
+  bool CheckTable(Execution& e);                                      // the lookup table
+  bool CheckLabels(vtkInformationVector** inputVector, Execution& e); // the label array
+  bool UpdateMap(Execution& e);                                       // label -> RGBA, cached
+  bool MapVoxels(Execution& e);                                       // the output, the counts
   std::unique_ptr<Internals> Internal;
 };
 

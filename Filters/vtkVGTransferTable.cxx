@@ -239,6 +239,40 @@ vg::TableOptions vtkVGTransferTable::Options() const
 }
 
 //------------------------------------------------------------------------------
+namespace
+{
+/// Where the functions can vary and where the table must be checked: every VTK function is
+/// constant outside its nodes (end values with Clamping on; 0, black or the below/above-range
+/// colour with it off), so outside the union of the nodes all are; the check points are the
+/// nodes (AddCheckPoints).
+void FunctionsDomain(vtkPiecewiseFunction* opacity, vtkColorTransferFunction* rgb,
+  vtkPiecewiseFunction* gray, double constantOutside[2], std::vector<double>& checkPoints)
+{
+  double opacityRange[2], colorRange[2];
+  opacity->GetRange(opacityRange);
+  if (rgb)
+  {
+    rgb->GetRange(colorRange);
+  }
+  else
+  {
+    gray->GetRange(colorRange);
+  }
+  constantOutside[0] = std::min(opacityRange[0], colorRange[0]);
+  constantOutside[1] = std::max(opacityRange[1], colorRange[1]);
+  AddCheckPoints(opacity, checkPoints);
+  if (rgb)
+  {
+    AddCheckPoints(rgb, checkPoints);
+  }
+  else
+  {
+    AddCheckPoints(gray, checkPoints);
+  }
+}
+} // namespace
+
+//------------------------------------------------------------------------------
 bool vtkVGTransferTable::Update(
   vtkVolumeProperty* property, int scalarType, const double finiteRange[2])
 {
@@ -290,30 +324,9 @@ bool vtkVGTransferTable::Update(
     return true;
   }
 
-  // Every VTK function is constant outside its nodes (end values with Clamping on; 0, black or
-  // the below/above-range colour with it off), so outside the union of the nodes all are.
-  double opacityRange[2], colorRange[2];
-  opacity->GetRange(opacityRange);
-  if (rgb)
-  {
-    rgb->GetRange(colorRange);
-  }
-  else
-  {
-    grayFunction->GetRange(colorRange);
-  }
-  const double constantOutside[2] = { std::min(opacityRange[0], colorRange[0]),
-    std::max(opacityRange[1], colorRange[1]) };
+  double constantOutside[2];
   std::vector<double> checkPoints;
-  AddCheckPoints(opacity, checkPoints);
-  if (rgb)
-  {
-    AddCheckPoints(rgb, checkPoints);
-  }
-  else
-  {
-    AddCheckPoints(grayFunction, checkPoints);
-  }
+  FunctionsDomain(opacity, rgb, grayFunction, constantOutside, checkPoints);
 
   // The VTK functions evaluated at the scalar itself: the reference every entry and every error
   // measurement uses. Called on this thread only (VTK's functions sort lazily, not thread-safe).

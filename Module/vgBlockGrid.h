@@ -573,7 +573,7 @@ private:
 /**
  * The face a 3D DDA crosses next, from the t of the face ahead on each axis: the nearest, the
  * lowest axis first on ties. Branch-free (the three flags are selects), and the one rule of
- * every walk: the block walks below and the exact extremum's cell walk.
+ * every walk: the block walks below use it, the exact extremum's cell walk writes it out.
  */
 struct NextFace
 {

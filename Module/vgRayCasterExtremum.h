@@ -570,9 +570,11 @@ inline RGBA RayCaster<Scalar_t>::ExactExtremum(
         done = true;
         break;
       }
-      // Next cell: across the nearest face (NextFace: ties take the lowest axis first).
-      const NextFace next(tx, ty, tz);
-      const bool stepX = next.X, stepY = next.Y, stepZ = next.Z;
+      // Next cell: across the nearest face, NextFace's rule (ties: the lowest axis first)
+      // written out: through NextFace this loop ran 10-15 % slower (docs/ray-caster.md).
+      const bool stepX = tx <= ty && tx <= tz;
+      const bool stepY = !stepX && ty <= tz;
+      const bool stepZ = !stepX && !stepY;
       cx += stepX ? sx : 0;
       cy += stepY ? sy : 0;
       cz += stepZ ? sz : 0;

@@ -72,73 +72,56 @@ void SetOutOfRangeEntries(
 
 } // namespace
 
-TableReport BuildTransferTable(TransferTable& table, const TransferFunction& f,
-  const double dataRange[2], bool integerData, const double constantOutside[2],
-  const std::vector<double>& checkPoints, const TableOptions& options)
+namespace
+{
+/// Integer data with few values: one entry per value, exact at every value the data can hold.
+TableReport ExactTable(
+  TransferTable& table, const TransferFunction& f, double dataMin, double dataMax)
 {
   TableReport report;
-  double dataMin = dataRange[0];
-  double dataMax = dataRange[1];
-  if (!(dataMin <= dataMax)) // no finite value at all (or NaN): every scalar is empty anyway
+  const std::size_t n = static_cast<std::size_t>(dataMax - dataMin + 1);
+  table.Resize(n, dataMin, dataMax);
+  std::vector<Probe> probes(n);
+  for (std::size_t e = 0; e < n; ++e)
   {
-    dataMin = dataMax = 0;
+    const double s = dataMin + static_cast<double>(e);
+    probes[e] = Probe{ s, f(s) };
+    SetEntry(table, e, probes[e].Value);
   }
+  report.Entries = n;
+  report.ExactPerValue = true;
+  report.MaximumError = MaximumProbeError(table, probes);
+  report.WithinTolerance = true;
+  report.Sizes = 1;
+  return report;
+}
 
-  // Integer data with few values: one entry per value, exact at every value the data can hold.
-  const double values = dataMax - dataMin + 1;
-  if (integerData && std::floor(dataMin) == dataMin && std::floor(dataMax) == dataMax &&
-    values <= options.MaximumExactEntries)
-  {
-    const std::size_t n = static_cast<std::size_t>(values);
-    table.Resize(n, dataMin, dataMax);
-    std::vector<Probe> probes(n);
-    for (std::size_t e = 0; e < n; ++e)
-    {
-      const double s = dataMin + static_cast<double>(e);
-      probes[e] = Probe{ s, f(s) };
-      SetEntry(table, e, probes[e].Value);
-    }
-    report.Entries = n;
-    report.ExactPerValue = true;
-    report.MaximumError = MaximumProbeError(table, probes);
-    report.WithinTolerance = true;
-    report.Sizes = 1;
-    return report;
-  }
+/// The data lies in one constant part of the function, or the non-constant part [lo, hi] meets
+/// the data range in one point: one entry at that point, out-of-range entries for the rest.
+TableReport ConstantTable(TransferTable& table, const TransferFunction& f, double dataMin,
+  double dataMax, double lo, double hi, const std::vector<Probe>& probes, double tolerance)
+{
+  TableReport report;
+  const double at = lo <= hi ? lo : dataMin;
+  const double min = lo <= hi ? lo : dataMin;
+  const double max = lo <= hi ? lo : dataMax;
+  table.Resize(1, min, max);
+  SetEntry(table, 0, f(at));
+  SetOutOfRangeEntries(table, probes, (dataMin < min), (dataMax > max));
+  report.Entries = 1;
+  report.MaximumError = MaximumProbeError(table, probes);
+  report.WithinTolerance = report.MaximumError <= tolerance;
+  report.Sizes = 1;
+  return report;
+}
 
-  // The probes every size is measured at: both ends of the data range (they exercise the
-  // out-of-range entries) and the check points inside it.
-  std::vector<Probe> probes;
-  probes.push_back(Probe{ dataMin, f(dataMin) });
-  probes.push_back(Probe{ dataMax, f(dataMax) });
-  for (double s : checkPoints)
-  {
-    if (s >= dataMin && s <= dataMax)
-    {
-      probes.push_back(Probe{ s, f(s) });
-    }
-  }
-
-  // Only the part of the data range where the function is not constant needs entries.
-  const double lo = std::max(dataMin, constantOutside[0]);
-  const double hi = std::min(dataMax, constantOutside[1]);
-  if (!(lo < hi))
-  {
-    // The data lies in one constant part of the function, or the non-constant part meets the
-    // data range in one point: one entry at that point, out-of-range entries for the rest.
-    const double at = lo <= hi ? lo : dataMin;
-    const double min = lo <= hi ? lo : dataMin;
-    const double max = lo <= hi ? lo : dataMax;
-    table.Resize(1, min, max);
-    SetEntry(table, 0, f(at));
-    SetOutOfRangeEntries(table, probes, dataMin<min, dataMax> max);
-    report.Entries = 1;
-    report.MaximumError = MaximumProbeError(table, probes);
-    report.WithinTolerance = report.MaximumError <= options.Tolerance;
-    report.Sizes = 1;
-    return report;
-  }
-
+/// Entries over the non-constant part [lo, hi], doubled from InitialCells until the probes and
+/// every cell midpoint are within the tolerance or MaximumCells is reached.
+TableReport RefinedTable(TransferTable& table, const TransferFunction& f, double dataMin,
+  double dataMax, double lo, double hi, const std::vector<Probe>& probes,
+  const TableOptions& options)
+{
+  TableReport report;
   const std::size_t maximumCells = std::max<std::size_t>(options.MaximumCells, 1);
   std::size_t cells = std::min(std::max<std::size_t>(options.InitialCells, 1), maximumCells);
   std::vector<StraightRGBA> samples(cells + 1);
@@ -165,7 +148,7 @@ TableReport BuildTransferTable(TransferTable& table, const TransferFunction& f,
     }
     table.SetAtMinimumEntry(atMin.R, atMin.G, atMin.B, atMin.A);
     table.SetAtMaximumEntry(atMax.R, atMax.G, atMax.B, atMax.A);
-    SetOutOfRangeEntries(table, probes, dataMin<lo, dataMax> hi);
+    SetOutOfRangeEntries(table, probes, (dataMin < lo), (dataMax > hi));
 
     double worst = MaximumProbeError(table, probes);
     // Cell midpoints: the entries of the next size.
@@ -194,6 +177,46 @@ TableReport BuildTransferTable(TransferTable& table, const TransferFunction& f,
     cells *= 2;
   }
   return report;
+}
+} // namespace
+
+TableReport BuildTransferTable(TransferTable& table, const TransferFunction& f,
+  const double dataRange[2], bool integerData, const double constantOutside[2],
+  const std::vector<double>& checkPoints, const TableOptions& options)
+{
+  double dataMin = dataRange[0];
+  double dataMax = dataRange[1];
+  if (!(dataMin <= dataMax)) // no finite value at all (or NaN): every scalar is empty anyway
+  {
+    dataMin = dataMax = 0;
+  }
+  const double values = dataMax - dataMin + 1;
+  if (integerData && std::floor(dataMin) == dataMin && std::floor(dataMax) == dataMax &&
+    values <= options.MaximumExactEntries)
+  {
+    return ExactTable(table, f, dataMin, dataMax);
+  }
+
+  // The probes every size is measured at: both ends of the data range (they exercise the
+  // out-of-range entries) and the check points inside it.
+  std::vector<Probe> probes;
+  probes.push_back(Probe{ dataMin, f(dataMin) });
+  probes.push_back(Probe{ dataMax, f(dataMax) });
+  for (double s : checkPoints)
+  {
+    if (s >= dataMin && s <= dataMax)
+    {
+      probes.push_back(Probe{ s, f(s) });
+    }
+  }
+  // Only the part of the data range where the function is not constant needs entries.
+  const double lo = std::max(dataMin, constantOutside[0]);
+  const double hi = std::min(dataMax, constantOutside[1]);
+  if (!(lo < hi))
+  {
+    return ConstantTable(table, f, dataMin, dataMax, lo, hi, probes, options.Tolerance);
+  }
+  return RefinedTable(table, f, dataMin, dataMax, lo, hi, probes, options);
 }
 
 } // namespace vg

@@ -19,14 +19,13 @@ import sys
 
 import numpy
 import volumegraphics as vg
-from vg_test_scene import black_render_view  # noqa: F401 (makes the mapper classes known to the wrapping)
+from vg_test_scene import black_render_view, view_pixels  # noqa: F401 (also makes the mapper classes known to the wrapping)
 from paraview import servermanager
 from paraview.simple import (ColorBy, Contour, GetColorTransferFunction,
                              GetOpacityTransferFunction, Hide, LoadPlugin, OpenDataFile, Render,
                              Show, Transform, Wavelet)
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkCommonDataModel import vtkImageData
-from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
 
 failures = []
 
@@ -78,13 +77,7 @@ rep = display.GetClientSideObject().GetActiveRepresentation()
 
 
 def grab_window():
-    grab = vtkWindowToImageFilter()
-    grab.SetInput(view.GetRenderWindow())
-    grab.SetInputBufferTypeToRGB()
-    grab.ReadFrontBufferOff()
-    grab.ShouldRerenderOff()
-    grab.Update()
-    return vtk_to_numpy(grab.GetOutput().GetPointData().GetScalars()).astype(float)
+    return view_pixels(view)
 
 
 def computed_pixels():

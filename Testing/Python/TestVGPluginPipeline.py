@@ -14,7 +14,7 @@ import os
 import sys
 
 import volumegraphics as vg
-from vg_test_scene import black_render_view
+from vg_test_scene import black_render_view, view_pixels
 from paraview import servermanager
 from paraview.simple import (ColorBy, GetColorTransferFunction,
                              GetOpacityTransferFunction, LoadPlugin, OpenDataFile, Render,
@@ -22,7 +22,7 @@ from paraview.simple import (ColorBy, GetColorTransferFunction,
 from vtkmodules.vtkCommonExecutionModel import vtkTrivialProducer
 from vtkmodules.vtkIOImage import vtkPNGReader
 from vtkmodules.vtkCommonDataModel import vtkImageData
-from vtkmodules.vtkRenderingCore import vtkVolumeProperty, vtkWindowToImageFilter
+from vtkmodules.vtkRenderingCore import vtkVolumeProperty
 from vtkmodules.vtkTestingRendering import vtkTesting
 
 failures = []
@@ -187,13 +187,7 @@ def window_matches_render_to_image(what):
     renderer and volume composited over the black background and rounded to 8 bits."""
     from vtkmodules.util.numpy_support import vtk_to_numpy
     import numpy
-    grab = vtkWindowToImageFilter()
-    grab.SetInput(view.GetRenderWindow())
-    grab.SetInputBufferTypeToRGB()
-    grab.ReadFrontBufferOff()
-    grab.ShouldRerenderOff()
-    grab.Update()
-    shown = vtk_to_numpy(grab.GetOutput().GetPointData().GetScalars()).astype(float)
+    shown = view_pixels(view)
     renderer = view.GetRenderer()
     width, height = renderer.GetSize()
     computed = vtkImageData()

@@ -101,6 +101,19 @@ def render_window_image(renderer, width, height):
     return grab.GetOutput()
 
 
+def view_pixels(view):
+    """The render window of a ParaView view as it stands (not rendered again): an (N, 3) float
+    array of its 8-bit RGB pixels, bottom row first."""
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    grab = vtkWindowToImageFilter()
+    grab.SetInput(view.GetRenderWindow())
+    grab.SetInputBufferTypeToRGB()
+    grab.ReadFrontBufferOff()
+    grab.ShouldRerenderOff()
+    grab.Update()
+    return vtk_to_numpy(grab.GetOutput().GetPointData().GetScalars()).astype(float)
+
+
 def black_render_view(width, height):
     """A ParaView render view of the given size on a black background without the orientation
     axes (the examples' render_view, one definition): the window then holds only what the tests

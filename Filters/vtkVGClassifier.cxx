@@ -505,6 +505,19 @@ void vtkVGClassifier::PrepareOutput(Execution& e)
 //------------------------------------------------------------------------------
 namespace
 {
+/// vtkImageGradient over `scalars` on the input's geometry: 3D, boundaries handled, threaded
+/// under the caller's vtkSMPTools scope.
+void SetUpGradients(vtkImageGradient* filter, vtkImageData* input, vtkDataArray* scalars)
+{
+  vtkNew<vtkImageData> gradientInput;
+  gradientInput->ShallowCopy(input);
+  gradientInput->GetPointData()->SetScalars(scalars);
+  filter->SetInputData(gradientInput); // the filter keeps a reference
+  filter->SetDimensionality(3);
+  filter->HandleBoundariesOn();
+  filter->SetEnableSMP(true);
+}
+
 /// The job every slab of one execution shares; `lookup` holds the per-value table of exact
 /// integer tables (without gradient opacity), which the job points into.
 template <typename OutT>
@@ -539,16 +552,10 @@ bool vtkVGClassifier::ClassifySlabs(Execution& e)
   const int* inExt = e.Input->GetExtent();
   const vtkIdType voxels = e.Output->GetNumberOfPoints();
   // Gradients by VTK's own filter, slab by slab (3 doubles per voxel of one slab at a time).
-  vtkNew<vtkImageData> gradientInput;
   vtkNew<vtkImageGradient> gradientFilter;
   if (gradientOpacity)
   {
-    gradientInput->ShallowCopy(e.Input);
-    gradientInput->GetPointData()->SetScalars(scalars);
-    gradientFilter->SetInputData(gradientInput);
-    gradientFilter->SetDimensionality(3);
-    gradientFilter->HandleBoundariesOn();
-    gradientFilter->SetEnableSMP(true); // threads under this filter's vtkSMPTools scope
+    SetUpGradients(gradientFilter, e.Input, scalars);
   }
 
   const vtkIdType slice =

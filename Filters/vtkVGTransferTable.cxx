@@ -241,6 +241,34 @@ vg::TableOptions vtkVGTransferTable::Options() const
 //------------------------------------------------------------------------------
 namespace
 {
+/// The range a table is built over from the data's finite range: empty becomes 0 0, a span the
+/// table cannot resolve (denormal data) a zero range. An error sentence for a scalar type that
+/// cannot be classified or a range that is not finite, else empty.
+std::string TableRange(int scalarType, const double finiteRange[2], double range[2])
+{
+  if (!IsIntegerType(scalarType) && scalarType != VTK_FLOAT && scalarType != VTK_DOUBLE)
+  {
+    std::ostringstream error;
+    error << "Scalar type " << scalarType << " is not a numeric type that can be classified.";
+    return error.str();
+  }
+  range[0] = finiteRange[0];
+  range[1] = finiteRange[1];
+  if (!(range[0] <= range[1]))
+  {
+    range[0] = range[1] = 0; // no finite value at all: every voxel or sample is empty anyway
+  }
+  if (!std::isfinite(range[0]) || !std::isfinite(range[1]))
+  {
+    return "The scalar range must be finite (pass the finite range of the data).";
+  }
+  if (range[1] - range[0] < vg::SmallestScalarSpan)
+  {
+    range[1] = range[0]; // denormal data: a range the table cannot resolve is a zero range
+  }
+  return std::string();
+}
+
 /// Where the functions can vary and where the table must be checked: every VTK function is
 /// constant outside its nodes (end values with Clamping on; 0, black or the below/above-range
 /// colour with it off), so outside the union of the nodes all are; the check points are the
@@ -282,26 +310,11 @@ bool vtkVGTransferTable::Update(
     return false;
   }
   const bool integer = IsIntegerType(scalarType);
-  if (!integer && scalarType != VTK_FLOAT && scalarType != VTK_DOUBLE)
+  double range[2];
+  this->LastError = TableRange(scalarType, finiteRange, range);
+  if (!this->LastError.empty())
   {
-    std::ostringstream error;
-    error << "Scalar type " << scalarType << " is not a numeric type that can be classified.";
-    this->LastError = error.str();
     return false;
-  }
-  double range[2] = { finiteRange[0], finiteRange[1] };
-  if (!(range[0] <= range[1]))
-  {
-    range[0] = range[1] = 0; // no finite value at all: every voxel or sample is empty anyway
-  }
-  if (!std::isfinite(range[0]) || !std::isfinite(range[1]))
-  {
-    this->LastError = "The scalar range must be finite (pass the finite range of the data).";
-    return false;
-  }
-  if (range[1] - range[0] < vg::SmallestScalarSpan)
-  {
-    range[1] = range[0]; // denormal data: a range the table cannot resolve is a zero range
   }
 
   const bool gray = property->GetColorChannels(0) == 1;

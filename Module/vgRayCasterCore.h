@@ -53,6 +53,10 @@ public:
     const double span = settings.ScalarRange[1] - settings.ScalarRange[0];
     this->NormalisedScale = InverseScalarSpan(span); // 0 (every value 1) for a zero range
     this->PerStep = 1.0 / settings.SampleDistance;
+    // How far rounding can put a trilinear value beyond its cell's corners (JustBeyond).
+    const double magnitude =
+      std::max(std::abs(settings.ScalarRange[0]), std::abs(settings.ScalarRange[1]));
+    this->ExtremeRounding = std::isfinite(magnitude) ? 0x1p-47 * magnitude : 0.0;
   }
 
   /**
@@ -306,7 +310,7 @@ private:
   template <bool Maximum>
   RGBA ExactExtremum(const RaySegment& s, std::int64_t& samples, RayScratch& scratch) const;
   template <bool Maximum>
-  VG_ALWAYS_INLINE static double JustBeyond(double v);
+  VG_ALWAYS_INLINE double JustBeyond(double v) const;
   VG_ALWAYS_INLINE static bool FiniteCorners(const double c[8]);
   template <class Offer>
   VG_ALWAYS_INLINE void CellExtreme(const double c[8], const std::int64_t cell[3], const Vec3& o,
@@ -358,6 +362,7 @@ private:
   static constexpr int CompositeBatchOpaque = 4;
   double NormalisedScale; ///< 1 / (max - min) of the scalar range, 0 for a zero range
   double PerStep;         ///< 1 / SampleDistance
+  double ExtremeRounding; ///< 2^-47 times the data's largest magnitude (JustBeyond)
 };
 
 } // namespace vg

@@ -616,15 +616,21 @@ inline RGBA RayCaster<Scalar_t>::ExactExtremum(
 /**
  * A value a little below v (above, for the minimum), for the extreme searches' prune: a
  * block, brick or cell is then looked at when it only reaches the bar v. Any value beyond v
- * would do (one further away only prunes less): v moved by 2^-50 of itself and 2^-1000, at
- * least 4 ulps for a normal v (the libm nextafter, per ray, cost more). Infinite v stays, and
- * a v within 2^-50 of the largest double may become infinite, which only prunes nothing.
+ * would do (one further away only prunes less). The bar is a computed trilinear value, which
+ * rounding can put above the largest of its cell's corners (below the smallest): each of the
+ * 7 lerps a + t (b - a) rounds by a few ulps of |b - a| <= 2M (M the data's largest
+ * magnitude), so the value lies within about 18·2^-53·M of the corners' range (2^-47·M is
+ * margin enough, ExtremeRounding). Without that, a bar just above a plateau's value passed
+ * over every cell of the plateau, the cell the bar came from included, and the ray found no
+ * extreme at all. To that, v's own 2^-50 and 2^-1000 (at least 4 ulps of a normal v; the
+ * libm nextafter, per ray, cost more). Infinite v stays, and a v within the margin of the
+ * largest double may become infinite, which only prunes nothing.
  */
 template <typename Scalar_t>
 template <bool Maximum>
-VG_ALWAYS_INLINE double RayCaster<Scalar_t>::JustBeyond(double v)
+VG_ALWAYS_INLINE double RayCaster<Scalar_t>::JustBeyond(double v) const
 {
-  const double margin = std::abs(v) * 0x1p-50 + 0x1p-1000;
+  const double margin = std::abs(v) * 0x1p-50 + this->ExtremeRounding + 0x1p-1000;
   return Maximum ? v - margin : v + margin;
 }
 

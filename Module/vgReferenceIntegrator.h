@@ -420,18 +420,22 @@ private:
         }
       }
     }
-    if (s.Mode == BlendMode::Additive)
+    this->Finish(sum, weight, colour, opticalDepth, out);
+  }
+
+  /// Integrate's pixel from its sums: additive and average intensity as opaque grey in
+  /// [0, 1] (an average over no kept sample stays transparent), composite as colour and
+  /// opacity 1 - exp(-τ).
+  void Finish(double sum, double weight, const double colour[3], double opticalDepth,
+    ReferenceResult& out) const
+  {
+    const BlendMode mode = this->Settings.Mode;
+    if (mode == BlendMode::Additive || mode == BlendMode::AverageIntensity)
     {
-      const double grey = std::max(0.0, std::min(sum, 1.0));
-      out.RGBA[0] = out.RGBA[1] = out.RGBA[2] = grey;
-      out.RGBA[3] = 1;
-      return;
-    }
-    if (s.Mode == BlendMode::AverageIntensity)
-    {
-      if (weight > 0)
+      if (mode == BlendMode::Additive || weight > 0)
       {
-        const double grey = std::max(0.0, std::min(sum / weight, 1.0));
+        const double value = mode == BlendMode::Additive ? sum : sum / weight;
+        const double grey = std::max(0.0, std::min(value, 1.0));
         out.RGBA[0] = out.RGBA[1] = out.RGBA[2] = grey;
         out.RGBA[3] = 1;
       }

@@ -153,7 +153,8 @@ public:
 
   void Begin(const SplatFrameSettings& settings, const SplatKernel& kernel,
     const std::vector<SplatVoxel>& voxels);
-  /// Projects voxels [first, last): writes only their own records (thread-safe).
+  /// Projects voxels [first, last): writes only their own records (thread-safe). One loop on
+  /// purpose: it runs once per voxel, and the frame's projection stays in registers.
   void Project(std::size_t first, std::size_t last);
   /// Front-to-back order of the visible splats, and the per-tile lists. Serial.
   void Sort();

@@ -9,6 +9,56 @@ namespace vg
 
 namespace
 {
+/// A clip-space point's pixel coordinates: the centre of pixel (i, j) is at (i, j), i.e. NDC
+/// 2 (i + 0.5) / width - 1.
+void PixelCoordinates(const glm::dvec4& clip, int width, int height, double& px, double& py)
+{
+  px = 0.5 * (clip.x / clip.w + 1.0) * width - 0.5;
+  py = 0.5 * (clip.y / clip.w + 1.0) * height - 0.5;
+}
+
+/// The x extent [lo, hi] of the box's 12 projected edges (corner pixel coordinates px, py)
+/// clipped to the rows [bandLo, bandHi]; lo > hi when no edge meets them.
+void BandExtent(
+  const double px[8], const double py[8], double bandLo, double bandHi, double& lo, double& hi)
+{
+  lo = std::numeric_limits<double>::infinity();
+  hi = -std::numeric_limits<double>::infinity();
+  for (int a = 0; a < 3; ++a)
+  {
+    for (int corner = 0; corner < 8; ++corner)
+    {
+      if (corner & (1 << a))
+      {
+        continue;
+      }
+      const int other = corner | (1 << a);
+      const double x0 = px[corner], y0 = py[corner], x1 = px[other], y1 = py[other];
+      double t0 = 0.0, t1 = 1.0;
+      if (y0 == y1)
+      {
+        if (y0 < bandLo || y0 > bandHi)
+        {
+          continue;
+        }
+      }
+      else
+      {
+        const double ta = (bandLo - y0) / (y1 - y0), tb = (bandHi - y0) / (y1 - y0);
+        t0 = std::max(t0, std::min(ta, tb));
+        t1 = std::min(t1, std::max(ta, tb));
+        if (t0 > t1)
+        {
+          continue;
+        }
+      }
+      const double xa = x0 + t0 * (x1 - x0), xb = x0 + t1 * (x1 - x0);
+      lo = std::min(lo, std::min(xa, xb));
+      hi = std::max(hi, std::max(xa, xb));
+    }
+  }
+}
+
 /// Distance from the camera's near plane, affine in index coordinates: Gradient · c + Offset.
 struct NearPlaneDepth
 {
@@ -74,8 +124,8 @@ bool BlockFootprint(const std::int64_t b[3], const NearPlaneDepth& depth,
     {
       return false;
     }
-    const double px = 0.5 * (clip.x / clip.w + 1.0) * width - 0.5;
-    const double py = 0.5 * (clip.y / clip.w + 1.0) * height - 0.5;
+    double px, py;
+    PixelCoordinates(clip, width, height, px, py);
     lo[0] = std::min(lo[0], px);
     hi[0] = std::max(hi[0], px);
     lo[1] = std::min(lo[1], py);
@@ -169,7 +219,7 @@ bool BoxRowSpans(const RayGenerator& rays, const glm::dmat4& indexToWorld, const
   {
     return false;
   }
-  // The corners in pixel coordinates: the centre of pixel (i, j) is at (i, j).
+  // The corners in pixel coordinates (PixelCoordinates).
   const glm::dmat4 indexToClip = rays.GetViewProjection() * indexToWorld;
   double px[8], py[8];
   for (int corner = 0; corner < 8; ++corner)
@@ -181,8 +231,7 @@ bool BoxRowSpans(const RayGenerator& rays, const glm::dmat4& indexToWorld, const
     {
       return false;
     }
-    px[corner] = 0.5 * (clip.x / clip.w + 1.0) * width - 0.5;
-    py[corner] = 0.5 * (clip.y / clip.w + 1.0) * height - 0.5;
+    PixelCoordinates(clip, width, height, px[corner], py[corner]);
     if (!std::isfinite(px[corner]) || !std::isfinite(py[corner]))
     {
       return false;
@@ -193,42 +242,8 @@ bool BoxRowSpans(const RayGenerator& rays, const glm::dmat4& indexToWorld, const
   for (int j = 0; j < height; ++j)
   {
     // The hull's extent within the rows [j - 1, j + 1]: that of the 12 edges clipped to them.
-    const double bandLo = j - 1.0, bandHi = j + 1.0;
-    double lo = std::numeric_limits<double>::infinity();
-    double hi = -std::numeric_limits<double>::infinity();
-    for (int a = 0; a < 3; ++a)
-    {
-      for (int corner = 0; corner < 8; ++corner)
-      {
-        if (corner & (1 << a))
-        {
-          continue;
-        }
-        const int other = corner | (1 << a);
-        const double x0 = px[corner], y0 = py[corner], x1 = px[other], y1 = py[other];
-        double t0 = 0.0, t1 = 1.0;
-        if (y0 == y1)
-        {
-          if (y0 < bandLo || y0 > bandHi)
-          {
-            continue;
-          }
-        }
-        else
-        {
-          const double ta = (bandLo - y0) / (y1 - y0), tb = (bandHi - y0) / (y1 - y0);
-          t0 = std::max(t0, std::min(ta, tb));
-          t1 = std::min(t1, std::max(ta, tb));
-          if (t0 > t1)
-          {
-            continue;
-          }
-        }
-        const double xa = x0 + t0 * (x1 - x0), xb = x0 + t1 * (x1 - x0);
-        lo = std::min(lo, std::min(xa, xb));
-        hi = std::max(hi, std::max(xa, xb));
-      }
-    }
+    double lo, hi;
+    BandExtent(px, py, j - 1.0, j + 1.0, lo, hi);
     if (lo <= hi)
     {
       // A pixel whose centre lies within a pixel of the extent is kept.

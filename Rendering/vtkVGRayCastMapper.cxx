@@ -151,12 +151,7 @@ struct TileCaster
         {
           for (int i = x0; i < std::min(x0 + TileSize, width); ++i)
           {
-            const std::size_t index = static_cast<std::size_t>(j) * width + i;
-            this->Write(index, vg::RGBA{ 0.f, 0.f, 0.f, 0.f });
-            if (this->Depth)
-            {
-              this->Depth[index] = 1.0f;
-            }
+            this->WriteEmpty(static_cast<std::size_t>(j) * width + i);
           }
         }
         continue;
@@ -178,12 +173,7 @@ struct TileCaster
         {
           if (i < inFirst || i > inLast)
           {
-            const std::size_t index = static_cast<std::size_t>(j) * width + i;
-            this->Write(index, vg::RGBA{ 0.f, 0.f, 0.f, 0.f });
-            if (this->Depth)
-            {
-              this->Depth[index] = 1.0f;
-            }
+            this->WriteEmpty(static_cast<std::size_t>(j) * width + i);
             scratch.Seed[0] = none;
             above[i - x0] = none;
             continue;
@@ -217,6 +207,16 @@ struct TileCaster
       }
     }
     *this->Samples += static_cast<vtkIdType>(samples);
+  }
+
+  /// What Cast returns for a ray that meets nothing: transparent, depth 1.
+  void WriteEmpty(std::size_t index) const
+  {
+    this->Write(index, vg::RGBA{ 0.f, 0.f, 0.f, 0.f });
+    if (this->Depth)
+    {
+      this->Depth[index] = 1.0f;
+    }
   }
 
   void Write(std::size_t index, const vg::RGBA& pixel) const

@@ -316,6 +316,55 @@ void vtkVGSplatMapper::SetBoundsRenderer(vtkRenderer* ren)
 }
 
 //------------------------------------------------------------------------------
+namespace
+{
+/// The data distance one pixel spans at the far corner of `bounds` (grown by `pad`), where a
+/// pixel is widest under perspective, through the smallest scale of `matrix` (the vtkVolume's,
+/// or none).
+double DataPerPixel(
+  vtkCamera* camera, vtkMatrix4x4* matrix, const int size[2], const double bounds[6], double pad)
+{
+  double smallestScale = 1.0;
+  if (matrix)
+  {
+    smallestScale = VTK_DOUBLE_MAX;
+    for (int c = 0; c < 3; ++c)
+    {
+      const double column[3] = { matrix->GetElement(0, c), matrix->GetElement(1, c),
+        matrix->GetElement(2, c) };
+      smallestScale = std::min(smallestScale, vtkMath::Norm(column));
+    }
+  }
+  double worldPerPixel = 0;
+  if (camera->GetParallelProjection())
+  {
+    worldPerPixel = 2.0 * camera->GetParallelScale() / size[1];
+  }
+  else
+  {
+    const double* eye = camera->GetPosition();
+    const double* forward = camera->GetDirectionOfProjection();
+    double farthest = 0;
+    for (int corner = 0; corner < 8; ++corner)
+    {
+      double p[4] = { bounds[(corner & 1) ? 1 : 0], bounds[(corner & 2) ? 3 : 2],
+        bounds[(corner & 4) ? 5 : 4], 1.0 };
+      if (matrix)
+      {
+        matrix->MultiplyPoint(p, p);
+      }
+      farthest = std::max(farthest,
+        (p[0] - eye[0]) * forward[0] + (p[1] - eye[1]) * forward[1] + (p[2] - eye[2]) * forward[2]);
+    }
+    const double halfAngle = 0.5 * vtkMath::RadiansFromDegrees(camera->GetViewAngle());
+    const int across = camera->GetUseHorizontalViewAngle() ? size[0] : size[1];
+    worldPerPixel = 2.0 * (farthest + pad * smallestScale) * std::tan(halfAngle) / across;
+  }
+  return worldPerPixel / smallestScale;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
 double* vtkVGSplatMapper::GetBounds()
 {
   double* bounds = this->Superclass::GetBounds(); // the data's box, in data coordinates
@@ -353,47 +402,10 @@ double* vtkVGSplatMapper::GetBounds()
   if (camera && size[0] > 0 && size[1] > 0)
   {
     vtkVolume* vol = this->Internal->BoundsVolume;
-    vtkMatrix4x4* matrix = vol ? vol->GetMatrix() : nullptr;
-    double smallestScale = 1.0;
-    if (matrix)
-    {
-      smallestScale = VTK_DOUBLE_MAX;
-      for (int c = 0; c < 3; ++c)
-      {
-        const double column[3] = { matrix->GetElement(0, c), matrix->GetElement(1, c),
-          matrix->GetElement(2, c) };
-        smallestScale = std::min(smallestScale, vtkMath::Norm(column));
-      }
-    }
     const double lowPass = this->SplatMode == EWA ? this->LowPassVariance : 0.0;
     const double pixels = this->KernelRadius / this->KernelSigma * std::sqrt(lowPass) + 1.0;
-    double worldPerPixel = 0;
-    if (camera->GetParallelProjection())
-    {
-      worldPerPixel = 2.0 * camera->GetParallelScale() / size[1];
-    }
-    else
-    {
-      const double* eye = camera->GetPosition();
-      const double* forward = camera->GetDirectionOfProjection();
-      double farthest = 0;
-      for (int corner = 0; corner < 8; ++corner)
-      {
-        double p[4] = { this->Bounds[(corner & 1) ? 1 : 0], this->Bounds[(corner & 2) ? 3 : 2],
-          this->Bounds[(corner & 4) ? 5 : 4], 1.0 };
-        if (matrix)
-        {
-          matrix->MultiplyPoint(p, p);
-        }
-        farthest = std::max(farthest,
-          (p[0] - eye[0]) * forward[0] + (p[1] - eye[1]) * forward[1] +
-            (p[2] - eye[2]) * forward[2]);
-      }
-      const double halfAngle = 0.5 * vtkMath::RadiansFromDegrees(camera->GetViewAngle());
-      const int across = camera->GetUseHorizontalViewAngle() ? size[0] : size[1];
-      worldPerPixel = 2.0 * (farthest + pad * smallestScale) * std::tan(halfAngle) / across;
-    }
-    const double dataPerPixel = worldPerPixel / smallestScale;
+    const double dataPerPixel =
+      DataPerPixel(camera, vol ? vol->GetMatrix() : nullptr, size, this->Bounds, pad);
     if (std::isfinite(dataPerPixel) && dataPerPixel > 0)
     {
       pad += pixels * dataPerPixel;

@@ -571,7 +571,7 @@ inline RGBA RayCaster<Scalar_t>::ExactExtremum(
         break;
       }
       // Next cell: across the nearest face, NextFace's rule (ties: the lowest axis first)
-      // written out: through NextFace this loop ran 10-15 % slower (docs/ray-caster.md).
+      // written out, which measured faster here than the struct (docs/ray-caster.md).
       const bool stepX = tx <= ty && tx <= tz;
       const bool stepY = !stepX && ty <= tz;
       const bool stepZ = !stepX && !stepY;

@@ -160,8 +160,7 @@ Run Classify(vtkImageData* image, vtkVolumeProperty* property, int outputType, i
 {
   vtkNew<vtkVGClassifier> classifier;
   vtkNew<vgtest::MessageObserver> observer;
-  classifier->AddObserver(vtkCommand::ErrorEvent, observer);
-  classifier->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, observer);
+  vgtest::ObserveErrors(classifier, observer);
   classifier->SetInputData(image);
   classifier->SetVolumeProperty(property);
   classifier->SetOutputScalarType(outputType);
@@ -441,8 +440,7 @@ void TestFunctionSetters()
 
   vtkNew<vtkVGClassifier> classifier;
   vtkNew<vgtest::MessageObserver> observer;
-  classifier->AddObserver(vtkCommand::ErrorEvent, observer);
-  classifier->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, observer);
+  vgtest::ObserveErrors(classifier, observer);
   Expect(classifier->GetColorTransferFunction() == nullptr &&
       classifier->GetScalarOpacityFunction() == nullptr,
     "the function getters create nothing");
@@ -460,8 +458,7 @@ void TestFunctionSetters()
     return a && b && a->GetNumberOfValues() == b->GetNumberOfValues() &&
       std::memcmp(a->GetVoidPointer(0), b->GetVoidPointer(0), a->GetNumberOfValues()) == 0;
   };
-  Expect(observer->Errors == 0 &&
-      same(classifier->GetOutput()->GetPointData()->GetScalars(), want),
+  Expect(observer->Errors == 0 && same(classifier->GetOutput()->GetPointData()->GetScalars(), want),
     "functions set one by one classify byte for byte as the property holding them");
 
   // An edit of the function reaches the output (the owned property's MTime includes it).
@@ -484,8 +481,8 @@ void TestFunctionSetters()
       owned->GetRGBTransferFunction(0) == property->GetRGBTransferFunction(0),
     "a setter switches back to the owned property, which kept the colour function");
   classifier->Update();
-  Expect(same(classifier->GetOutput()->GetPointData()->GetScalars(), want),
-    "and classifies as before");
+  Expect(
+    same(classifier->GetOutput()->GetPointData()->GetScalars(), want), "and classifies as before");
 
   // A removed function is an error, not a placeholder ramp.
   observer->Reset();

@@ -37,8 +37,7 @@ void ExpectRefused(vtkImageData* input, vtkVolumeProperty* property, const std::
 {
   vtkNew<vtkVGClassifier> classifier;
   vtkNew<vgtest::MessageObserver> observer;
-  classifier->AddObserver(vtkCommand::ErrorEvent, observer);
-  classifier->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, observer);
+  vgtest::ObserveErrors(classifier, observer);
   classifier->SetInputData(input);
   classifier->SetVolumeProperty(property);
   if (arrayName)
@@ -191,8 +190,7 @@ int main()
     // A refused execution after a good one leaves no stale RGBA behind.
     vtkNew<vtkVGClassifier> classifier;
     vtkNew<vgtest::MessageObserver> observer;
-    classifier->AddObserver(vtkCommand::ErrorEvent, observer);
-    classifier->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, observer);
+    vgtest::ObserveErrors(classifier, observer);
     auto property = vgtest::WhiteRampProperty(0, 0.5, 1, 0.5, 1.0, false);
     classifier->SetInputData(vgtest::FloatCube(4, 0.5));
     classifier->SetVolumeProperty(property);

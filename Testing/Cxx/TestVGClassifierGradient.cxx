@@ -115,8 +115,7 @@ Result Classify(
 {
   vtkNew<vtkVGClassifier> classifier;
   vtkNew<vgtest::MessageObserver> observer;
-  classifier->AddObserver(vtkCommand::ErrorEvent, observer);
-  classifier->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, observer);
+  vgtest::ObserveErrors(classifier, observer);
   classifier->SetInputData(image);
   classifier->SetVolumeProperty(property);
   classifier->SetOutputScalarTypeToFloat();

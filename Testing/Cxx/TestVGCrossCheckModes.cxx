@@ -107,9 +107,7 @@ int main(int argc, char* argv[])
   vgtest::Checks expect;
 
   const int w = 240, h = 200;
-  vtkNew<vtkVGMarschnerLobbSource> source;
-  source->SetDimensions(41, 41, 41);
-  source->Update();
+  auto source = vgtest::MarschnerLobbSource(41);
   auto property = vgtest::MarschnerLobbProperty(true);
   int blend = vtkVolumeMapper::COMPOSITE_BLEND;
   bool gpuReference = false;

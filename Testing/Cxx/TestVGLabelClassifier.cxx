@@ -52,13 +52,9 @@ void Expect(bool ok, const std::string& what)
 }
 
 // An image of the given VTK integer type whose voxels cycle through `labels`.
-template<typename T>
-vtkSmartPointer<vtkImageData> LabelImage(int vtkType,
-  const std::vector<T>& labels,
-  int nx,
-  int ny,
-  int nz,
-  unsigned seed = 0)
+template <typename T>
+vtkSmartPointer<vtkImageData> LabelImage(
+  int vtkType, const std::vector<T>& labels, int nx, int ny, int nz, unsigned seed = 0)
 {
   auto image = vtkSmartPointer<vtkImageData>::New();
   image->SetDimensions(nx, ny, nz);
@@ -89,10 +85,8 @@ vtkSmartPointer<vtkLookupTable> FourEntryTable()
 }
 
 // What VTK's indexed lookup gives for one label: entry colour as bytes, or (0,0,0,0).
-void Expected(vtkLookupTable* table,
-  const vtkVariant& label,
-  unsigned char bytes[4],
-  float floats[4])
+void Expected(
+  vtkLookupTable* table, const vtkVariant& label, unsigned char bytes[4], float floats[4])
 {
   const vtkIdType index = table->GetAnnotatedValueIndex(label);
   double rgba[4] = { 0, 0, 0, 0 };
@@ -108,11 +102,9 @@ void Expected(vtkLookupTable* table,
 }
 
 // Runs the classifier and compares every voxel and the counts with VTK's lookup.
-template<typename T>
-void CheckAgainstVTK(vtkImageData* image,
-  vtkLookupTable* table,
-  const std::string& what,
-  bool expectDense)
+template <typename T>
+void CheckAgainstVTK(
+  vtkImageData* image, vtkLookupTable* table, const std::string& what, bool expectDense)
 {
   vtkNew<vtkVGLabelClassifier> classifier;
   classifier->SetInputData(image);
@@ -188,7 +180,7 @@ void CheckAgainstVTK(vtkImageData* image,
   }
 }
 
-template<typename T>
+template <typename T>
 void CheckType(int vtkType, const char* name)
 {
   const T lowest = std::numeric_limits<T>::lowest();
@@ -246,8 +238,7 @@ void CheckFloatAnnotationIntervals()
   bigTable->SetAnnotation(vtkVariant(1e19f), "float 1e19");
   vtkNew<vtkVGLabelClassifier> classifier;
   vtkNew<vgtest::MessageObserver> observer;
-  classifier->AddObserver(vtkCommand::ErrorEvent, observer);
-  classifier->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, observer);
+  vgtest::ObserveErrors(classifier, observer);
   classifier->SetInputData(bigImage);
   classifier->SetLookupTable(bigTable);
   classifier->Update();
@@ -269,11 +260,9 @@ void CheckHashPath()
 }
 
 // The output and counts must not depend on the number of threads (dense and hash paths).
-template<typename T>
-void CheckThreads(int vtkType,
-  const std::vector<T>& present,
-  vtkLookupTable* table,
-  const std::string& what)
+template <typename T>
+void CheckThreads(
+  int vtkType, const std::vector<T>& present, vtkLookupTable* table, const std::string& what)
 {
   auto image = LabelImage<T>(vtkType, present, 130, 100, 90, 12345);
   vtkNew<vtkVGLabelClassifier> one, two;
@@ -289,8 +278,7 @@ void CheckThreads(int vtkType,
   vtkDataArray* a = one->GetOutput()->GetPointData()->GetScalars();
   vtkDataArray* b = two->GetOutput()->GetPointData()->GetScalars();
   Expect(a && b &&
-      std::memcmp(a->GetVoidPointer(0),
-        b->GetVoidPointer(0),
+      std::memcmp(a->GetVoidPointer(0), b->GetVoidPointer(0),
         static_cast<std::size_t>(a->GetNumberOfValues())) == 0,
     what + ": 1 and 2 threads give identical bytes");
   Expect(one->GetNumberOfUnlistedVoxels() == two->GetNumberOfUnlistedVoxels() &&
@@ -528,14 +516,9 @@ void CheckPrintSelf()
   std::ostringstream os;
   c->PrintSelf(os, vtkIndent());
   const std::string s = os.str();
-  for (const char* key : { "LookupTable: ",
-         "vtkLookupTable, 4 entries",
-         "OutputScalarType: float",
-         "NumberOfThreads: 3",
-         "ComputeLabelCounts: Off",
-         "NumberOfUnlistedVoxels: ",
-         "NumberOfListedLabels: ",
-         "LastLookupDense: " })
+  for (const char* key : { "LookupTable: ", "vtkLookupTable, 4 entries", "OutputScalarType: float",
+         "NumberOfThreads: 3", "ComputeLabelCounts: Off",
+         "NumberOfUnlistedVoxels: ", "NumberOfListedLabels: ", "LastLookupDense: " })
   {
     Expect(s.find(key) != std::string::npos, std::string("PrintSelf prints '") + key + "'");
   }
@@ -561,8 +544,7 @@ void CheckDiscretizableTable()
   auto image = LabelImage<short>(VTK_SHORT, { 3, 7, 11, 5 }, 8, 6, 4);
   vtkNew<vtkVGLabelClassifier> classifier;
   vtkNew<vgtest::MessageObserver> observer;
-  classifier->AddObserver(vtkCommand::ErrorEvent, observer);
-  classifier->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, observer);
+  vgtest::ObserveErrors(classifier, observer);
   classifier->SetInputData(image);
   classifier->SetLookupTable(map);
   classifier->Update();

@@ -3,9 +3,9 @@
 // closed-form values at the centre and the poles against hand-computed constants.
 #include "vtkVGMarschnerLobbSource.h"
 
+#include "vtkExecutive.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
-#include "vtkExecutive.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 
@@ -18,7 +18,8 @@
 int main()
 {
   int failures = 0;
-  auto expect = [&](bool ok, const char* what) {
+  auto expect = [&](bool ok, const char* what)
+  {
     if (!ok)
     {
       std::cerr << "FAILED: " << what << "\n";
@@ -64,8 +65,10 @@ int main()
           const double x = -1.0 + 2.0 * i / (dims[0] - 1);
           const double y = -1.0 + 2.0 * j / (dims[1] - 1);
           const double z = -1.0 + 2.0 * k / (dims[2] - 1);
-          const float expected = static_cast<float>(vtkVGMarschnerLobbSource::Evaluate(x, y, z, a, 6));
-          const float got = values->GetValue(i + dims[0] * (j + static_cast<vtkIdType>(dims[1]) * k));
+          const float expected =
+            static_cast<float>(vtkVGMarschnerLobbSource::Evaluate(x, y, z, a, 6));
+          const float got =
+            values->GetValue(i + dims[0] * (j + static_cast<vtkIdType>(dims[1]) * k));
           worst = std::max(worst, std::abs(static_cast<double>(got - expected)));
         }
       }
@@ -79,12 +82,11 @@ int main()
   // Bad dimensions: an error and no output, never a crash.
   vtkNew<vgtest::MessageObserver> observer;
   vtkNew<vtkVGMarschnerLobbSource> bad;
-  bad->AddObserver(vtkCommand::ErrorEvent, observer);
-  bad->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, observer);
+  vgtest::ObserveErrors(bad, observer);
   bad->SetDimensions(1, 10, 10);
   bad->Update();
-  expect(observer->Errors > 0 && observer->ErrorContains("at least 2"),
-    "dimension 1 reports an error");
+  expect(
+    observer->Errors > 0 && observer->ErrorContains("at least 2"), "dimension 1 reports an error");
 
   std::cout << (failures ? "FAILED" : "passed") << "\n";
   return failures ? EXIT_FAILURE : EXIT_SUCCESS;

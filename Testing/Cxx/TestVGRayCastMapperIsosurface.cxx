@@ -141,9 +141,7 @@ int main()
   // z* = (2/π) asin(0.25). Measured error 9.2e-5 (trilinear reconstruction of the sampled
   // signal, O(h²) with h = 0.05); the bound 5e-4 is a hundredth of a voxel.
   {
-    vtkNew<vtkVGMarschnerLobbSource> source;
-    source->SetDimensions(41, 41, 41);
-    source->Update();
+    auto source = vgtest::MarschnerLobbSource(41);
     const double zStar = 2.0 / 3.14159265358979323846 * std::asin(0.25);
     const Hit hit = RenderDown(source->GetOutput(), 0.5, 1.0, 0.02, true);
     std::cout << "Marschner-Lobb centre-line hit error: " << hit.Z - zStar << "\n";

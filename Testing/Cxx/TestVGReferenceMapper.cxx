@@ -152,9 +152,7 @@ void Ramp()
 // steps (no early termination) approaches it.
 void MarschnerLobb()
 {
-  vtkNew<vtkVGMarschnerLobbSource> source;
-  source->SetDimensions(41, 41, 41);
-  source->Update();
+  auto source = vgtest::MarschnerLobbSource(41);
   vtkNew<vtkRenderer> ren;
   vgtest::ObliqueCamera(ren, false);
   vtkNew<vtkVolume> volume;

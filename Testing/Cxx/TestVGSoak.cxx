@@ -157,9 +157,7 @@ int TestVGSoak(int argc, char* argv[])
   const int frames = argc > 1 ? std::max(2, std::atoi(argv[1])) : 10000;
   const int warmup = std::min(frames - 1, std::max(200, frames / 10));
 
-  vtkNew<vtkVGMarschnerLobbSource> source;
-  source->SetDimensions(20, 20, 20);
-  source->Update();
+  auto source = vgtest::MarschnerLobbSource(20);
   vtkNew<vtkVolumeProperty> property;
   vtkNew<vtkColorTransferFunction> color;
   vtkNew<vtkPiecewiseFunction> opacity;

@@ -51,9 +51,7 @@ int main(int argc, char* argv[])
   const double bound = 1.25 * kMeasured.at(mode + " " + projection);
 
   const int w = 200, h = 200;
-  vtkNew<vtkVGMarschnerLobbSource> source;
-  source->SetDimensions(33, 33, 33);
-  source->Update();
+  auto source = vgtest::MarschnerLobbSource(33);
   vtkNew<vtkVGSplatMapper> splatter;
   splatter->SetInputConnection(source->GetOutputPort());
   splatter->SetSplatMode(mode == "axis" ? vtkVGSplatMapper::AXIS_ALIGNED_SHEETS

@@ -99,9 +99,7 @@ int main(int, char*[])
 {
   vgtest::Checks expect;
 
-  vtkNew<vtkVGMarschnerLobbSource> source;
-  source->SetDimensions(41, 41, 41);
-  source->Update();
+  auto source = vgtest::MarschnerLobbSource(41);
 
   vtkNew<vtkVGRayCastMapper> rayCaster;
   rayCaster->SetSampleDistance(0.02);

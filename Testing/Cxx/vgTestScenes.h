@@ -5,6 +5,8 @@
 #ifndef vgTestScenes_h
 #define vgTestScenes_h
 
+#include "vtkVGMarschnerLobbSource.h"
+
 #include "vtkAbstractVolumeMapper.h"
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
@@ -20,6 +22,15 @@
 
 namespace vgtest
 {
+
+/// The Marschner–Lobb signal sampled on n³ points, already updated.
+inline vtkSmartPointer<vtkVGMarschnerLobbSource> MarschnerLobbSource(int n)
+{
+  auto source = vtkSmartPointer<vtkVGMarschnerLobbSource>::New();
+  source->SetDimensions(n, n, n);
+  source->Update();
+  return source;
+}
 
 /// A vtkVolume of `mapper` and `property`, the start of every test scene.
 inline vtkSmartPointer<vtkVolume> MakeVolume(

@@ -7,7 +7,9 @@
 #ifndef vgTestUtilities_h
 #define vgTestUtilities_h
 
+#include "vtkAlgorithm.h"
 #include "vtkCommand.h"
+#include "vtkExecutive.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
@@ -117,6 +119,13 @@ public:
   std::string AllErrors;
   std::string AllWarnings;
 };
+
+/// Records the error events of a filter and of its executive (where pipeline errors go).
+inline void ObserveErrors(vtkAlgorithm* algorithm, MessageObserver* observer)
+{
+  algorithm->AddObserver(vtkCommand::ErrorEvent, observer);
+  algorithm->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, observer);
+}
 
 /// Largest |value| over all components of a float image: 0 for a blank (transparent) frame.
 inline double MaxAbs(vtkImageData* image)

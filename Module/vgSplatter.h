@@ -102,7 +102,9 @@ void CollectSplatVoxels(const T* data, const std::int64_t dims[3], const Transfe
           continue;
         }
         const StraightRGBA c = table.ClassifyScalar(v);
-        if (!(c.A > threshold))
+        // Compared as stored (a float): an opacity that rounds to the threshold or below, such
+        // as one under float's smallest denormal, is not listed.
+        if (!(static_cast<float>(c.A) > threshold))
         {
           continue;
         }

@@ -49,6 +49,20 @@ glm::dmat4 ToGlm(const vtkMatrix4x4* m)
   return g;
 }
 
+double SmallestSpacing(const glm::dmat4& indexToWorld)
+{
+  return std::min({ glm::length(glm::dvec3(indexToWorld[0])),
+    glm::length(glm::dvec3(indexToWorld[1])), glm::length(glm::dvec3(indexToWorld[2])) });
+}
+
+namespace
+{
+/**
+ * The checks every mapper makes before a frame: a renderer and a volume, and the mapper's input
+ * (its producer updated first, so RenderToImage works before any pipeline update) as non-empty
+ * image data with point scalars of as many tuples as points. Returns an empty string and sets
+ * image and scalars, or the sentence to report with vtkErrorMacro.
+ */
 std::string CheckImageInput(vtkVolumeMapper* mapper, vtkRenderer* ren, vtkVolume* vol,
   vtkImageData*& image, vtkDataArray*& scalars)
 {
@@ -102,6 +116,13 @@ std::string CheckImageInput(vtkVolumeMapper* mapper, vtkRenderer* ren, vtkVolume
   return std::string();
 }
 
+/**
+ * The ray caster's and the reference's extra rule: a volume needs two points along every axis.
+ * With one (a single slice, a line of voxels, a point) its box is flat, every ray crosses it in
+ * zero length and the integral is zero everywhere: an image that would be blank for a reason
+ * the user cannot see, so it is refused instead. Returns an empty string, or the error sentence.
+ * (The splatter draws such volumes: each voxel's kernel has its own extent.)
+ */
 std::string CheckThickness(vtkImageData* image)
 {
   int dims[3];
@@ -119,12 +140,10 @@ std::string CheckThickness(vtkImageData* image)
   return error.str();
 }
 
-double SmallestSpacing(const glm::dmat4& indexToWorld)
-{
-  return std::min({ glm::length(glm::dvec3(indexToWorld[0])),
-    glm::length(glm::dvec3(indexToWorld[1])), glm::length(glm::dvec3(indexToWorld[2])) });
-}
-
+/**
+ * Index → world: the vtkVolume's matrix after the image's origin, direction and spacing. Returns
+ * an empty string, or the error sentence when the transform is singular.
+ */
 std::string IndexToWorld(vtkVolume* volume, vtkImageData* image, glm::dmat4& indexToWorld)
 {
   vtkNew<vtkMatrix4x4> m;
@@ -138,6 +157,8 @@ std::string IndexToWorld(vtkVolume* volume, vtkImageData* image, glm::dmat4& ind
   }
   return std::string();
 }
+
+} // namespace
 
 namespace
 {

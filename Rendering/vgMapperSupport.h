@@ -37,36 +37,12 @@ namespace vgmapper
 /// A vtkMatrix4x4 as a glm matrix (glm is column-major: g[column][row]).
 glm::dmat4 ToGlm(const vtkMatrix4x4* m);
 
-/**
- * The checks every mapper makes before a frame: a renderer and a volume, and the mapper's input
- * (its producer updated first, so RenderToImage works before any pipeline update) as non-empty
- * image data with point scalars of as many tuples as points. Returns an empty string and sets
- * image and scalars, or the sentence to report with vtkErrorMacro.
- */
-std::string CheckImageInput(vtkVolumeMapper* mapper, vtkRenderer* ren, vtkVolume* vol,
-  vtkImageData*& image, vtkDataArray*& scalars);
-
-/**
- * The ray caster's and the reference's extra rule: a volume needs two points along every axis.
- * With one (a single slice, a line of voxels, a point) its box is flat, every ray crosses it in
- * zero length and the integral is zero everywhere: an image that would be blank for a reason
- * the user cannot see, so it is refused instead. Returns an empty string, or the error sentence.
- * (The splatter draws such volumes: each voxel's kernel has its own extent.)
- */
-std::string CheckThickness(vtkImageData* image);
-
-/**
- * Index → world: the vtkVolume's matrix after the image's origin, direction and spacing. Returns
- * an empty string, or the error sentence when the transform is singular.
- */
-std::string IndexToWorld(vtkVolume* volume, vtkImageData* image, glm::dmat4& indexToWorld);
-
 /// What a mapper renders: the rules OpenFrame checks its input against, and its name in the
 /// messages.
 struct InputRules
 {
   const char* Renderer = "";   ///< as the messages name it, "the ray caster"
-  bool NeedsThickness = false; ///< refuse flat volumes (CheckThickness)
+  bool NeedsThickness = false; ///< refuse flat volumes (an axis of one point)
   bool DependentRGBA = false;  ///< 4 dependent components too (IndependentComponents off)
   std::vector<int> BlendModes; ///< the VTK blend modes it renders
 };
@@ -84,9 +60,12 @@ struct FrameInput
 };
 
 /**
- * The one place a frame opens, in the order the checks run: CheckImageInput; CheckThickness
- * when the rules ask for it; one component, or four dependent ones where allowed; the mapper's
- * blend mode among the rules'; a vtkVolumeProperty; IndexToWorld. Returns an empty string and
+ * The one place a frame opens, in the order the checks run: the image (a renderer and a
+ * volume, non-empty image data with point scalars of as many tuples as points, its producer
+ * updated first); two points per axis when the rules ask for it (NeedsThickness: a flat box
+ * renders blank, so it is refused); one component, or four dependent ones where allowed; the
+ * mapper's blend mode among the rules'; a vtkVolumeProperty; a non-singular index → world (the
+ * vtkVolume's matrix after the image's origin, direction and spacing). Returns an empty string and
  * fills `in`, or the sentence to report with vtkErrorMacro. Each mapper then adds only the
  * checks and setup of its own.
  */
@@ -105,7 +84,7 @@ void PlaceBox(const glm::dmat4& indexToWorld, const int dims[3], vtkPlaneCollect
  * The world length of the shortest index step under indexToWorld (the smallest voxel edge, the
  * vtkVolume's scale, the direction matrix included): the one rule behind the ray caster's default
  * sample distance (half of it) and the reference's first step (InitialStepVoxels times it). Every
- * axis counts: flat volumes are refused before this is asked (CheckThickness).
+ * axis counts: flat volumes are refused before this is asked (OpenFrame).
  */
 double SmallestSpacing(const glm::dmat4& indexToWorld);
 

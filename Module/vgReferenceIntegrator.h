@@ -27,6 +27,7 @@
 
 #include "vgBlendMode.h"
 #include "vgShading.h"
+#include "vgTrilinear.h" // CentralDifferences
 #include "vgTypes.h"
 
 #include <algorithm>
@@ -276,26 +277,12 @@ private:
                                      : 1.0;
   }
 
-  /// Central differences of the reconstruction in index units, one-sided at the faces, 0 along
-  /// a one-voxel axis (the ray caster's definition of the gradient).
+  /// The gradient of the reconstruction in index units: vg::CentralDifferences, the ray
+  /// caster's definition, of this integrator's own field.
   Vec3 IndexGradient(const Vec3& p, double centre) const
   {
-    Vec3 g(0.0);
-    for (int a = 0; a < 3; ++a)
-    {
-      if (this->Dims[a] == 1)
-      {
-        continue;
-      }
-      Vec3 lo = p, hi = p;
-      lo[a] -= 1.0;
-      hi[a] += 1.0;
-      const bool hasLo = lo[a] >= 0.0, hasHi = hi[a] <= static_cast<double>(this->Dims[a] - 1);
-      const double fLo = hasLo ? this->Field(lo) : centre;
-      const double fHi = hasHi ? this->Field(hi) : centre;
-      g[a] = (hasLo && hasHi) ? 0.5 * (fHi - fLo) : (fHi - fLo);
-    }
-    return g;
+    return CentralDifferences(
+      p, this->Last, centre, [this](const Vec3& q) { return this->Field(q); });
   }
 
   /// Gradient-opacity weight and Blinn–Phong shading of a straight colour (the ray caster's

@@ -222,11 +222,7 @@ public:
   /// Premultiplied colour of a full step at table coordinate c (from Coordinate).
   VG_ALWAYS_INLINE RGBA StepColor(double c) const
   {
-    std::size_t e0;
-    float w;
-    this->Split(c, e0, w);
-    const Entry& a = this->Entries[e0];
-    const Entry& b = this->Entries[e0 + 1];
+    const auto [a, b, w] = this->Around(c);
 #if defined(__SSE2__)
     // The four lanes (R, G, B, step opacity) of an entry are one aligned load: interpolate all
     // four at once, then multiply the colour lanes by the interpolated opacity and the opacity
@@ -251,11 +247,7 @@ public:
   /// step of a ray), opacity-corrected for that length with the chosen model.
   VG_ALWAYS_INLINE RGBA PartialStepColor(double c, double stepOverUnitDistance, bool exact) const
   {
-    std::size_t e0;
-    float w;
-    this->Split(c, e0, w);
-    const Entry& a = this->Entries[e0];
-    const Entry& b = this->Entries[e0 + 1];
+    const auto [a, b, w] = this->Around(c);
     const double unit = a.UnitOpacity + w * (b.UnitOpacity - a.UnitOpacity);
     const float alpha = static_cast<float>(
       exact ? OpacityExact(unit, stepOverUnitDistance) : OpacityTaylor(unit, stepOverUnitDistance));
@@ -344,11 +336,7 @@ public:
   /// that classify one value per ray (maximum / minimum / average intensity, additive).
   VG_ALWAYS_INLINE RGBA UnitColor(double c) const
   {
-    std::size_t e0;
-    float w;
-    this->Split(c, e0, w);
-    const Entry& a = this->Entries[e0];
-    const Entry& b = this->Entries[e0 + 1];
+    const auto [a, b, w] = this->Around(c);
     const float alpha = static_cast<float>(a.UnitOpacity + w * (b.UnitOpacity - a.UnitOpacity));
     return RGBA{ alpha * (a.R + w * (b.R - a.R)), alpha * (a.G + w * (b.G - a.G)),
       alpha * (a.B + w * (b.B - a.B)), alpha };
@@ -427,15 +415,23 @@ private:
     entry.StepOpacity = static_cast<float>(entry.UnitOpacity);
   }
 
-  VG_ALWAYS_INLINE void Split(double c, std::size_t& e0, float& w) const
+  /// The two entries about table coordinate c (c >= 0, from Coordinate) and the weight of the
+  /// second: the colour at c is A + W (B - A).
+  struct Bracket
+  {
+    const Entry& A;
+    const Entry& B;
+    float W;
+  };
+  VG_ALWAYS_INLINE Bracket Around(double c) const
   {
     // c >= 0 (from Coordinate), so truncation is floor, without the libm call std::floor makes
     // on baseline x86-64: this runs once per ray sample. The conversion goes through a signed
     // integer (one cvttsd2si; c is far below 2^63), not straight to size_t, which baseline
     // x86-64 can only do with a compare-and-branch sequence.
     const std::int64_t i = static_cast<std::int64_t>(c);
-    e0 = static_cast<std::size_t>(i);
-    w = static_cast<float>(c - static_cast<double>(i));
+    std::size_t e0 = static_cast<std::size_t>(i);
+    float w = static_cast<float>(c - static_cast<double>(i));
     if (e0 + 1 >= this->Entries.size())
     {
       // The last entry as the end of the last cell (weight 1), so that e0 + 1 is always a valid
@@ -443,6 +439,7 @@ private:
       e0 = this->Entries.size() - 2;
       w = 1.0f;
     }
+    return Bracket{ this->Entries[e0], this->Entries[e0 + 1], w };
   }
 
   std::vector<Entry> Entries = std::vector<Entry>(5);

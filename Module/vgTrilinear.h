@@ -1,7 +1,8 @@
 /**
  * @file vgTrilinear.h
  * @brief The one trilinear cell lattice and the one trilinear interpolation every reconstruction
- * uses: the scalar sampler, the RGBA caster, pre-classified colours and shading's values.
+ * uses (the scalar sampler, the RGBA caster, pre-classified colours and shading's values), and
+ * the one gradient definition (CentralDifferences).
  *
  * Index space puts voxel (i, j, k) at the point (i, j, k); a volume of dims voxels occupies
  * [0, dims - 1]³ and its trilinear cells start at [0, dims - 2] (a one-voxel axis has no cell,
@@ -181,6 +182,38 @@ protected:
   std::int64_t Stride[3];
   std::int64_t CornerOffset[8];
 };
+
+/**
+ * The one definition of the gradient every integrator uses (the ray caster's sampler and the
+ * reference integrator): of a reconstructed field f at index point p, in index units (per voxel
+ * step), by central differences (f(p + e_a) - f(p - e_a)) / 2 along each index axis, one-sided
+ * (f(p + e_a) - f(p)) or (f(p) - f(p - e_a)) where p ± e_a leaves [0, last[a]], and 0 along a
+ * one-voxel axis (last[a] == 0). `centre` is f(p); `field(q)` reconstructs f at q. Central
+ * differences of a trilinear field are exact for fields linear in each axis; their error is
+ * O(h²) in the field's third derivative elsewhere.
+ */
+template <typename Field>
+VG_ALWAYS_INLINE Vec3 CentralDifferences(
+  const Vec3& p, const std::int64_t last[3], double centre, const Field& field)
+{
+  Vec3 g(0.0);
+  for (int a = 0; a < 3; ++a)
+  {
+    if (last[a] == 0)
+    {
+      continue;
+    }
+    Vec3 lo = p, hi = p;
+    lo[a] -= 1.0;
+    hi[a] += 1.0;
+    const bool hasLo = lo[a] >= 0.0;
+    const bool hasHi = hi[a] <= static_cast<double>(last[a]);
+    const double fLo = hasLo ? field(lo) : centre;
+    const double fHi = hasHi ? field(hi) : centre;
+    g[a] = (hasLo && hasHi) ? 0.5 * (fHi - fLo) : (fHi - fLo);
+  }
+  return g;
+}
 
 } // namespace vg
 

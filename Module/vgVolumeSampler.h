@@ -171,13 +171,8 @@ public:
     return linear ? this->Trilinear(p, cache) : this->Nearest(p);
   }
 
-  /**
-   * Gradient of the reconstructed field in index units (per voxel step) by central differences
-   * (f(p + e_a) - f(p - e_a)) / 2 along each index axis, one-sided (f(p + e_a) - f(p)) or
-   * (f(p) - f(p - e_a)) where p ± e_a leaves the volume, 0 along a one-voxel axis. Central
-   * differences of a trilinear field are exact for fields linear in each axis; their error is
-   * O(h²) in the field's third derivative elsewhere.
-   */
+  /// Gradient of the reconstructed field in index units: vg::CentralDifferences of the
+  /// trilinear or nearest reconstruction (`centre` is its value at p).
   Vec3 Gradient(const Vec3& p, bool linear, double centre) const
   {
     if (linear)
@@ -188,23 +183,8 @@ public:
         return g;
       }
     }
-    Vec3 g(0.0);
-    for (int a = 0; a < 3; ++a)
-    {
-      if (this->Last[a] == 0)
-      {
-        continue;
-      }
-      Vec3 lo = p, hi = p;
-      lo[a] -= 1.0;
-      hi[a] += 1.0;
-      const bool hasLo = lo[a] >= 0.0;
-      const bool hasHi = hi[a] <= static_cast<double>(this->Last[a]);
-      const double fLo = hasLo ? this->Sample(lo, linear) : centre;
-      const double fHi = hasHi ? this->Sample(hi, linear) : centre;
-      g[a] = (hasLo && hasHi) ? 0.5 * (fHi - fLo) : (fHi - fLo);
-    }
-    return g;
+    return CentralDifferences(
+      p, this->Last, centre, [this, linear](const Vec3& q) { return this->Sample(q, linear); });
   }
 
 private:

@@ -197,7 +197,8 @@ std::string OpenFrame(vtkVolumeMapper* mapper, vtkRenderer* ren, vtkVolume* vol,
   {
     return error;
   }
-  in.Image->GetDimensions(in.Dims);
+  const int* dims = in.Image->GetDimensions();
+  std::copy(dims, dims + 3, in.Dims);
   std::ostringstream message;
   const int components = in.Scalars->GetNumberOfComponents();
   in.RGBA = rules.DependentRGBA && components == 4 && vol->GetProperty() &&
@@ -232,8 +233,8 @@ std::string OpenFrame(vtkVolumeMapper* mapper, vtkRenderer* ren, vtkVolume* vol,
   return IndexToWorld(vol, in.Image, in.IndexToWorld);
 }
 
-void PlaceBox(const glm::dmat4& indexToWorld, const int dims[3], vtkPlaneCollection* planes,
-  vg::RayCastGeometry& geometry)
+void PlaceBox(const glm::dmat4& indexToWorld, const std::int64_t dims[3],
+  vtkPlaneCollection* planes, vg::RayCastGeometry& geometry)
 {
   geometry.WorldToIndex = glm::inverse(indexToWorld);
   geometry.WorldToIndexLinear = glm::dmat3(geometry.WorldToIndex);

@@ -14,6 +14,7 @@
 
 #include <glm/glm.hpp>
 
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
@@ -54,9 +55,13 @@ struct FrameInput
   vtkImageData* Image = nullptr;
   vtkDataArray* Scalars = nullptr;
   vtkVolumeProperty* Property = nullptr;
-  int Dims[3] = { 0, 0, 0 };
+  std::int64_t Dims[3] = { 0, 0, 0 }; ///< points per axis, in the core's index type
   bool RGBA = false; ///< dependent 4-component voxels (only with InputRules::DependentRGBA)
   glm::dmat4 IndexToWorld{ 1.0 };
+  /// The finite range of the component that is classified (3 for RGBA, else 0), set by each
+  /// mapper's table step from its RangeCache; {0, 0} when no value is finite (ZeroIfEmpty).
+  double Range[2] = { 0, 0 };
+  double UnitDistance = 1; ///< the opacity unit distance, world units (set with the tables)
 };
 
 /**
@@ -77,8 +82,8 @@ std::string OpenFrame(vtkVolumeMapper* mapper, vtkRenderer* ren, vtkVolume* vol,
  * `indexToWorld`, the whole volume [0, dims - 1]³ as the box (cropping narrows it after), and
  * the mapper's clipping planes (ClipPlanes).
  */
-void PlaceBox(const glm::dmat4& indexToWorld, const int dims[3], vtkPlaneCollection* planes,
-  vg::RayCastGeometry& geometry);
+void PlaceBox(const glm::dmat4& indexToWorld, const std::int64_t dims[3],
+  vtkPlaneCollection* planes, vg::RayCastGeometry& geometry);
 
 /**
  * The world length of the shortest index step under indexToWorld (the smallest voxel edge, the
@@ -175,6 +180,16 @@ private:
   int Component = -1;
   double Range[2] = { 0, 0 };
 };
+
+/// A range with no finite value in it (min > max, as RangeCache leaves it) becomes {0, 0}: every
+/// sample is then empty anyway, and a zero range is what the tables and kernels expect of it.
+inline void ZeroIfEmpty(double range[2])
+{
+  if (!(range[0] <= range[1]))
+  {
+    range[0] = range[1] = 0;
+  }
+}
 
 /// The property's finite iso-surface values, ascending, without repeats.
 std::vector<double> IsoValues(vtkVolumeProperty* property);

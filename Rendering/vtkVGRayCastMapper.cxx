@@ -69,7 +69,7 @@ struct FrameSetup
   vg::RayGenerator Rays = vg::RayGenerator::FromCamera(vg::CameraParameters{}, 1, 1);
   vg::RayCastGeometry Geometry;
   vg::RayCastSettings Settings;
-  std::int64_t Dims[3] = { 0, 0, 0 };
+  const std::int64_t* Dims = nullptr; ///< the input's points per axis (FrameInput::Dims)
   const vg::TransferTable* Table = nullptr;
   const vg::BlockGrid* Blocks = nullptr;
   const float* DepthLimit = nullptr; ///< window depth per pixel of opaque geometry, or null
@@ -326,8 +326,6 @@ vtkVGRayCastMapper::~vtkVGRayCastMapper()
 /// what the tiles read. RGBA: dependent 4-component voxels, colour 0-2, opacity from 3.
 struct vtkVGRayCastMapper::Frame : vgmapper::FrameInput
 {
-  double Range[2] = { 0, 0 }; ///< the scalars' finite range (of component 3 for RGBA), 0 0: none
-  double UnitDistance = 1;    ///< the opacity unit distance, world units
   FrameSetup Setup;
 };
 
@@ -407,10 +405,7 @@ bool vtkVGRayCastMapper::UpdateTables(Frame& f)
     vtkErrorMacro(<< in.Transfer->GetLastError());
     return false;
   }
-  if (!(range[0] <= range[1]))
-  {
-    range[0] = range[1] = 0; // no finite value at all: every sample is empty anyway
-  }
+  vgmapper::ZeroIfEmpty(range);
   f.UnitDistance =
     rgbaInput ? property->GetScalarOpacityUnitDistance(0) : in.Transfer->GetUnitDistance();
   return true;
@@ -421,10 +416,7 @@ void vtkVGRayCastMapper::PlaceVolume(Frame& f)
 {
   FrameSetup& frame = f.Setup;
   vgmapper::PlaceBox(f.IndexToWorld, f.Dims, this->ClippingPlanes, frame.Geometry);
-  for (int a = 0; a < 3; ++a)
-  {
-    frame.Dims[a] = f.Dims[a];
-  }
+  frame.Dims = f.Dims;
   if (this->Cropping)
   {
     // Cropping planes are in the data's physical coordinates; along each index axis they map
@@ -471,7 +463,7 @@ void vtkVGRayCastMapper::ChooseSampling(Frame& f)
   // tiny sample distance is raised to what the volume's longest chord allows (warned once per
   // setting and volume size).
   const double leastDs =
-    vg::LeastStep(vg::LongestChord(f.IndexToWorld, f.Setup.Dims), vg::MaxSamplesPerRay);
+    vg::LeastStep(vg::LongestChord(f.IndexToWorld, f.Dims), vg::MaxSamplesPerRay);
   if (ds < leastDs)
   {
     if (in.RaisedSampleDistance[0] != this->SampleDistance || in.RaisedSampleDistance[1] != leastDs)
@@ -524,8 +516,7 @@ bool vtkVGRayCastMapper::UpdateBlocks(Frame& f)
   {
     if (in.BlocksArray != scalars || scalars->GetMTime() > in.BlocksBuildTime)
     {
-      const std::int64_t voxelDims[3] = { f.Dims[0], f.Dims[1], f.Dims[2] };
-      in.Blocks.Resize(voxelDims);
+      in.Blocks.Resize(f.Dims);
       BlockWorker blockWorker;
       if (!vtkArrayDispatch::DispatchByArray<AOSArrays>::Execute(
             scalars, blockWorker, in.Blocks, this->NumberOfThreads))

@@ -86,7 +86,7 @@ struct ReferenceFrame
   vg::ReferenceSettings Settings;
   vg::ReferenceTransfer Transfer;
   vg::ReferenceTransfer GradientOpacity;
-  std::int64_t Dims[3] = { 0, 0, 0 };
+  const std::int64_t* Dims = nullptr; ///< the input's points per axis (FrameInput::Dims)
 };
 
 struct ReferenceWorker
@@ -158,7 +158,6 @@ vtkVGReferenceMapper::~vtkVGReferenceMapper()
 struct vtkVGReferenceMapper::Frame : vgmapper::FrameInput
 {
   ReferenceFrame Kernel;
-  double Range[2] = { 0, 0 }; ///< the scalars' finite range (a zero range for denormal data)
   double SmallestSpacing = 1; ///< vgmapper::SmallestSpacing of index → world
 };
 
@@ -209,17 +208,11 @@ void vtkVGReferenceMapper::Tabulate(Frame& f)
 {
   ReferenceFrame& frame = f.Kernel;
   vgmapper::PlaceBox(f.IndexToWorld, f.Dims, this->ClippingPlanes, frame.Geometry);
-  for (int a = 0; a < 3; ++a)
-  {
-    frame.Dims[a] = f.Dims[a];
-  }
+  frame.Dims = f.Dims;
   f.SmallestSpacing = vgmapper::SmallestSpacing(f.IndexToWorld);
   double* range = f.Range;
   vgmapper::RangeCache().Get(f.Scalars, 0, this->NumberOfThreads, range);
-  if (!(range[0] <= range[1]))
-  {
-    range[0] = range[1] = 0; // no finite value: every sample is empty
-  }
+  vgmapper::ZeroIfEmpty(range);
   if (range[1] - range[0] < vg::SmallestScalarSpan)
   {
     range[1] = range[0]; // denormal data: a zero range, as vtkVGTransferTable makes it
@@ -239,7 +232,7 @@ void vtkVGReferenceMapper::ChooseSteps(Frame& f)
   // The bound on a frame's work: no pass of a ray takes more than vg::MaxReferenceSamplesPerRay
   // samples along the volume's longest chord (plus one per cell face it crosses).
   s.LeastStep =
-    vg::LeastStep(vg::LongestChord(f.IndexToWorld, f.Kernel.Dims), vg::MaxReferenceSamplesPerRay);
+    vg::LeastStep(vg::LongestChord(f.IndexToWorld, f.Dims), vg::MaxReferenceSamplesPerRay);
   if (s.InitialStep < s.LeastStep)
   {
     vtkWarningMacro("InitialStepVoxels " << this->InitialStepVoxels << " would take more than "

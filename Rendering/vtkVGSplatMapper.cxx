@@ -91,7 +91,7 @@ struct vtkVGSplatMapper::Internals
   double VoxelsThreshold = -1;
   double VoxelsKeep[2] = { 0, 0 };
   double VoxelsUnitDistance = 0;
-  int VoxelsDims[3] = { 0, 0, 0 };
+  std::int64_t VoxelsDims[3] = { 0, 0, 0 };
   std::vector<float> Image;
   std::vector<unsigned char> Display;
   vtkWeakPointer<vtkRenderer> BoundsRenderer; // whose camera GetBounds() pads for
@@ -115,12 +115,10 @@ vtkVGSplatMapper::~vtkVGSplatMapper()
 }
 
 //------------------------------------------------------------------------------
-/// One frame of SplatImage after the opening every mapper shares (vgmapper::OpenFrame, the
-/// base): what its steps find in the input, in the order they run.
+/// One frame of SplatImage: what the opening every mapper shares (vgmapper::OpenFrame) and the
+/// table step find is all its steps read; the voxel list lives in Internals between frames.
 struct vtkVGSplatMapper::Frame : vgmapper::FrameInput
 {
-  double Range[2] = { 0, 0 }; ///< the scalars' finite range, 0 0: none
-  double UnitDistance = 1;    ///< the opacity unit distance, world units
 };
 
 //------------------------------------------------------------------------------
@@ -177,10 +175,7 @@ bool vtkVGSplatMapper::UpdateTables(Frame& f)
     vtkErrorMacro(<< in.Transfer->GetLastError());
     return false;
   }
-  if (!(range[0] <= range[1]))
-  {
-    range[0] = range[1] = 0; // no finite value: no voxel is listed
-  }
+  vgmapper::ZeroIfEmpty(range); // no finite value: no voxel is listed
   f.UnitDistance = in.Transfer->GetUnitDistance();
   return true;
 }
@@ -201,7 +196,7 @@ bool vtkVGSplatMapper::UpdateVoxels(Frame& f)
 
   // The voxel list: rebuilt when the scalars, the table, the threshold or the kept range change.
   vtkDataArray* scalars = f.Scalars;
-  const int* dims = f.Dims;
+  const std::int64_t* dims = f.Dims;
   const bool average = this->BlendMode == vtkVolumeMapper::AVERAGE_INTENSITY_BLEND;
   const double keep[2] = { average ? this->AverageIPScalarRange[0] : -VTK_DOUBLE_MAX,
     average ? this->AverageIPScalarRange[1] : VTK_DOUBLE_MAX };
@@ -213,11 +208,9 @@ bool vtkVGSplatMapper::UpdateVoxels(Frame& f)
     in.VoxelsDims[0] != dims[0] || in.VoxelsDims[1] != dims[1] || in.VoxelsDims[2] != dims[2])
   {
     in.Voxels.clear();
-    const std::int64_t voxelDims[3] = { dims[0], dims[1], dims[2] };
     CollectWorker worker;
-    if (!vtkArrayDispatch::DispatchByArray<vg::AOSNumericArrays>::Execute(scalars, worker,
-          voxelDims, in.Transfer->GetTable(), this->OpacityThreshold, f.Range, unitDistance, keep,
-          in.Voxels))
+    if (!vtkArrayDispatch::DispatchByArray<vg::AOSNumericArrays>::Execute(scalars, worker, dims,
+          in.Transfer->GetTable(), this->OpacityThreshold, f.Range, unitDistance, keep, in.Voxels))
     {
       vtkErrorMacro("Unsupported scalar array " << scalars->GetClassName()
                                                 << " (contiguous arrays of numeric types only).");

@@ -8,6 +8,7 @@
 #include "vtkVGRayCastMapper.h"
 
 #include "vgExampleUtilities.h"
+#include "vgVTKMappers.h" // FixSampleDistance
 
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
@@ -45,7 +46,37 @@ bool Write(vtkImageData* image, const std::string& path)
   writer->Write();
   return writer->GetErrorCode() == 0;
 }
+
+/// A three-quarter view from the front (NIfTI: +y anterior, +z superior), 800 mm away.
+void FrontCamera(vtkRenderer* renderer, vtkVolume* volume)
+{
+  double bounds[6];
+  volume->GetBounds(bounds);
+  const double centre[3] = { 0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]),
+    0.5 * (bounds[4] + bounds[5]) };
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetFocalPoint(centre);
+  camera->SetPosition(centre[0], centre[1] + 800, centre[2]);
+  camera->SetViewUp(0, 0, 1);
+  camera->Azimuth(30);
+  camera->Elevation(10);
+  camera->SetViewAngle(20);
+  renderer->ResetCameraClippingRange();
 }
+
+/// Both images, and the two side by side, as PNG files in outDir.
+bool WriteImages(vtkImageData* ours, vtkImageData* theirs, const std::string& outDir)
+{
+  vtkNew<vtkImageAppend> sideBySide;
+  sideBySide->SetAppendAxis(0);
+  sideBySide->AddInputData(ours);
+  sideBySide->AddInputData(theirs);
+  sideBySide->Update();
+  const bool written =
+    Write(ours, outDir + "/vg_raycast.png") && Write(theirs, outDir + "/vtk_fixedpoint.png");
+  return Write(sideBySide->GetOutput(), outDir + "/side_by_side.png") && written;
+}
+} // namespace
 
 int main(int argc, char* argv[])
 {
@@ -71,39 +102,16 @@ int main(int argc, char* argv[])
   std::printf("volume   %s: %d x %d x %d %s, range [%g, %g]\n", file.c_str(), dims[0], dims[1],
     dims[2], head->GetScalarTypeAsString(), range[0], range[1]);
 
-  // T1 MRI: air and noise transparent, soft tissue faint and warm, bright tissue opaque.
-  vtkNew<vtkColorTransferFunction> color;
-  color->AddRGBPoint(0, 0.0, 0.0, 0.0);
-  color->AddRGBPoint(60, 0.55, 0.25, 0.15);
-  color->AddRGBPoint(100, 0.9, 0.6, 0.45);
-  color->AddRGBPoint(160, 1.0, 0.9, 0.8);
-  color->AddRGBPoint(255, 1.0, 1.0, 1.0);
-  vtkNew<vtkPiecewiseFunction> opacity;
-  opacity->AddPoint(0, 0.0);
-  opacity->AddPoint(45, 0.0);
-  opacity->AddPoint(90, 0.08);
-  opacity->AddPoint(150, 0.5);
-  opacity->AddPoint(255, 0.8);
-  vtkNew<vtkVolumeProperty> property;
-  property->SetColor(color);
-  property->SetScalarOpacity(opacity);
-  property->SetScalarOpacityUnitDistance(1.0);
-  property->SetInterpolationTypeToLinear();
-  property->ShadeOff();
-
   const double sampleDistance = 0.5; // world units (mm): half the voxel spacing
   vtkNew<vtkVGRayCastMapper> ours;
   ours->SetInputConnection(reader->GetOutputPort());
   ours->SetSampleDistance(sampleDistance);
   vtkNew<vtkFixedPointVolumeRayCastMapper> theirs;
   theirs->SetInputConnection(reader->GetOutputPort());
-  theirs->SetSampleDistance(sampleDistance);
-  theirs->AutoAdjustSampleDistancesOff();
-  theirs->LockSampleDistanceToInputSpacingOff();
-  theirs->SetImageSampleDistance(1.0);
+  vgexample::FixSampleDistance(theirs, sampleDistance);
 
   vtkNew<vtkVolume> volume;
-  volume->SetProperty(property);
+  volume->SetProperty(vgexample::HeadProperty());
   volume->SetMapper(ours);
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(0, 0, 0);
@@ -114,20 +122,7 @@ int main(int argc, char* argv[])
   window->SetMultiSamples(0);
   window->OffScreenRenderingOn();
   window->AddRenderer(renderer);
-
-  // A three-quarter view from the front (NIfTI: +y anterior, +z superior).
-  double bounds[6];
-  volume->GetBounds(bounds);
-  const double centre[3] = { 0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]),
-    0.5 * (bounds[4] + bounds[5]) };
-  vtkCamera* camera = renderer->GetActiveCamera();
-  camera->SetFocalPoint(centre);
-  camera->SetPosition(centre[0], centre[1] + 800, centre[2]);
-  camera->SetViewUp(0, 0, 1);
-  camera->Azimuth(30);
-  camera->Elevation(10);
-  camera->SetViewAngle(20);
-  renderer->ResetCameraClippingRange();
+  FrontCamera(renderer, volume);
 
   const int frames = 5;
   const double oursTime = vgexample::TimeFrames(window, frames)[frames / 2]; // median
@@ -137,39 +132,8 @@ int main(int argc, char* argv[])
   volume->SetMapper(theirs);
   const double theirsTime = vgexample::TimeFrames(window, frames)[frames / 2];
   auto theirsImage = vgexample::Capture(window);
-
-  // Per-channel difference over the pixels either image covers.
-  auto* a = vtkUnsignedCharArray::SafeDownCast(oursImage->GetPointData()->GetScalars());
-  auto* b = vtkUnsignedCharArray::SafeDownCast(theirsImage->GetPointData()->GetScalars());
-  double sum = 0, sum2 = 0, worst = 0;
-  vtkIdType covered = 0;
-  for (vtkIdType p = 0; p < a->GetNumberOfTuples(); ++p)
-  {
-    if (std::max({ a->GetValue(3 * p), a->GetValue(3 * p + 1), a->GetValue(3 * p + 2),
-          b->GetValue(3 * p), b->GetValue(3 * p + 1), b->GetValue(3 * p + 2) }) <= 2)
-    {
-      continue;
-    }
-    ++covered;
-    for (int c = 0; c < 3; ++c)
-    {
-      const double e = std::abs(double(a->GetValue(3 * p + c)) - double(b->GetValue(3 * p + c)));
-      sum += e;
-      sum2 += e * e;
-      worst = std::max(worst, e);
-    }
-  }
-  const double n = 3.0 * std::max<vtkIdType>(covered, 1);
-  const double rms = std::sqrt(sum2 / n);
-
-  const bool written = Write(oursImage, outDir + "/vg_raycast.png") &&
-    Write(theirsImage, outDir + "/vtk_fixedpoint.png");
-  vtkNew<vtkImageAppend> sideBySide;
-  sideBySide->SetAppendAxis(0);
-  sideBySide->AddInputData(oursImage);
-  sideBySide->AddInputData(theirsImage);
-  sideBySide->Update();
-  const bool writtenBoth = Write(sideBySide->GetOutput(), outDir + "/side_by_side.png");
+  const vgexample::Difference d = vgexample::Compare(oursImage, theirsImage);
+  const bool written = WriteImages(oursImage, theirsImage, outDir);
 
   std::printf("scene    %dx%d, composite, trilinear, sample distance %g mm, unshaded\n", size, size,
     sampleDistance);
@@ -179,8 +143,8 @@ int main(int argc, char* argv[])
   std::printf("vtkFixedPointVolumeRayCastMapper %8.1f ms/frame\n", 1e3 * theirsTime);
   std::printf("time ratio ours/VTK              %8.2f\n", oursTime / theirsTime);
   std::printf("difference over %lld covered pixels: mean %.2f/255, RMS %.2f/255, max %.0f/255\n",
-    static_cast<long long>(covered), sum / n, rms, worst);
+    static_cast<long long>(d.Covered), d.Mean, d.RMS, d.Max);
   std::printf("wrote    %s/vg_raycast.png, %s/vtk_fixedpoint.png, %s/side_by_side.png\n",
     outDir.c_str(), outDir.c_str(), outDir.c_str());
-  return (written && writtenBoth && covered > 0) ? EXIT_SUCCESS : EXIT_FAILURE;
+  return (written && d.Covered > 0) ? EXIT_SUCCESS : EXIT_FAILURE;
 }

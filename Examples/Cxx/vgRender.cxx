@@ -312,13 +312,13 @@ bool CheckClaimedSize(vtkImageReader2* reader, const std::string& fileName,
   return true;
 }
 
-/**
- * Reads `fileName` with the reader its extension names, after that reader's CanReadFile
- * accepts it and the size its header claims fits the file and the machine (CheckClaimedSize),
- * and checks that the result is a volume of single-component scalars.
- */
-bool ReadVolume(
-  const std::string& fileName, vtkSmartPointer<vtkImageData>& volume, std::string& error)
+/// The format name of .vti files in the messages.
+const char* const VTIFormat = "VTK XML image (.vti)";
+
+/// The reader and format name of fileName's extension (case-insensitive), after the reader's
+/// CanReadFile accepted the file; false with `error` set otherwise.
+bool OpenReader(const std::string& fileName, vtkSmartPointer<vtkImageReader2>& imageReader,
+  vtkSmartPointer<vtkAlgorithm>& reader, std::string& format, std::string& error)
 {
   struct stat info;
   if (stat(fileName.c_str(), &info) != 0)
@@ -332,33 +332,31 @@ bool ReadVolume(
     return false;
   }
   const std::string name = Lowercase(fileName);
-  vtkSmartPointer<vtkAlgorithm> reader;
-  std::string format;
-  const std::string vtiFormat = "VTK XML image (.vti)";
+  auto is = [&](const char* a, const char* b)
+  {
+    return EndsWith(name, a) || EndsWith(name, b);
+  };
   bool canRead = false;
-  if (EndsWith(name, ".nii") || EndsWith(name, ".nii.gz"))
+  if (is(".nii", ".nii.gz") || is(".mha", ".mhd") || is(".nrrd", ".nhdr"))
   {
-    auto r = vtkSmartPointer<vtkNIFTIImageReader>::New();
-    canRead = r->CanReadFile(fileName.c_str()) != 0;
-    r->SetFileName(fileName.c_str());
-    reader = r;
-    format = "NIfTI";
-  }
-  else if (EndsWith(name, ".mha") || EndsWith(name, ".mhd"))
-  {
-    auto r = vtkSmartPointer<vtkMetaImageReader>::New();
-    canRead = r->CanReadFile(fileName.c_str()) != 0;
-    r->SetFileName(fileName.c_str());
-    reader = r;
-    format = "MetaImage";
-  }
-  else if (EndsWith(name, ".nrrd") || EndsWith(name, ".nhdr"))
-  {
-    auto r = vtkSmartPointer<vtkNrrdReader>::New();
-    canRead = r->CanReadFile(fileName.c_str()) != 0;
-    r->SetFileName(fileName.c_str());
-    reader = r;
-    format = "NRRD";
+    if (is(".nii", ".nii.gz"))
+    {
+      imageReader = vtkSmartPointer<vtkNIFTIImageReader>::New();
+      format = "NIfTI";
+    }
+    else if (is(".mha", ".mhd"))
+    {
+      imageReader = vtkSmartPointer<vtkMetaImageReader>::New();
+      format = "MetaImage";
+    }
+    else
+    {
+      imageReader = vtkSmartPointer<vtkNrrdReader>::New();
+      format = "NRRD";
+    }
+    canRead = imageReader->CanReadFile(fileName.c_str()) != 0;
+    imageReader->SetFileName(fileName.c_str());
+    reader = imageReader;
   }
   else if (EndsWith(name, ".vti"))
   {
@@ -366,7 +364,7 @@ bool ReadVolume(
     canRead = r->CanReadFile(fileName.c_str()) != 0;
     r->SetFileName(fileName.c_str());
     reader = r;
-    format = vtiFormat;
+    format = VTIFormat;
   }
   else
   {
@@ -379,12 +377,20 @@ bool ReadVolume(
     error = "'" + fileName + "' is not a readable " + format + " file";
     return false;
   }
+  return true;
+}
+
+/// Runs the reader: its header first and the size it claims (CheckClaimedSize) where it has
+/// one, then the voxels. Any error or warning while reading is a failed read.
+bool RunReader(vtkImageReader2* imageReader, vtkAlgorithm* reader, const std::string& fileName,
+  const std::string& format, vtkSmartPointer<vtkImageData>& volume, std::string& error)
+{
   // vtkImageReader2's readers (NRRD, MetaImage) report a short read of the voxels only as a
   // warning and hand out a volume with unread slices; so any warning while reading is a failed
   // read here, never a silently wrong picture.
   const size_t errorsBefore = Captured()->Errors.size();
   const size_t warningsBefore = Captured()->Warnings.size();
-  if (auto* imageReader = vtkImageReader2::SafeDownCast(reader))
+  if (imageReader)
   {
     imageReader->UpdateInformation();
     if (Captured()->Errors.size() > errorsBefore || imageReader->GetErrorCode() != 0)
@@ -402,7 +408,7 @@ bool ReadVolume(
   if (Captured()->Errors.size() > errorsBefore || reader->GetErrorCode() != 0 || !volume)
   {
     error = "'" + fileName + "': " + FirstErrorSince(errorsBefore, "the reader failed");
-    if (format == vtiFormat && error.find("vtkXMLDataParser") != std::string::npos)
+    if (format == VTIFormat && error.find("vtkXMLDataParser") != std::string::npos)
     {
       // Debian 12's expat (reparse-deferral backport) stops VTK 9.2's parser at an appended
       // data block; VTK 9.3.1 fixed it.
@@ -416,6 +422,13 @@ bool ReadVolume(
     error = "'" + fileName + "': " + Captured()->Warnings[warningsBefore];
     return false;
   }
+  return true;
+}
+
+/// What vg render renders: point scalars, at least 2 samples per axis, one component, some
+/// finite value, a positive spacing.
+bool CheckVolume(vtkImageData* volume, const std::string& fileName, std::string& error)
+{
   int dims[3];
   volume->GetDimensions(dims);
   vtkDataArray* scalars = volume->GetPointData()->GetScalars();
@@ -451,6 +464,22 @@ bool ReadVolume(
     return false;
   }
   return true;
+}
+
+/**
+ * Reads `fileName` with the reader its extension names, after that reader's CanReadFile
+ * accepts it and the size its header claims fits the file and the machine (CheckClaimedSize),
+ * and checks that the result is a volume of single-component scalars.
+ */
+bool ReadVolume(
+  const std::string& fileName, vtkSmartPointer<vtkImageData>& volume, std::string& error)
+{
+  vtkSmartPointer<vtkImageReader2> imageReader;
+  vtkSmartPointer<vtkAlgorithm> reader;
+  std::string format;
+  return OpenReader(fileName, imageReader, reader, format, error) &&
+    RunReader(imageReader, reader, fileName, format, volume, error) &&
+    CheckVolume(volume, fileName, error);
 }
 
 /// What the program needs of a mapper, whichever technique it is.
@@ -637,23 +666,19 @@ int Fail(int code, const std::string& message)
   return code;
 }
 
-int Run(const Options& options)
+/// The preset to render with: --preset (or the first of --tf's file, or "mri") among the
+/// built-in presets or those of --tf. Returns null after a message; `filePresets` keeps --tf's.
+const vgrender::Preset* ChoosePreset(
+  const Options& options, std::vector<vgrender::Preset>& filePresets, int& exitCode)
 {
-  if (!EndsWith(Lowercase(options.Output), ".png"))
-  {
-    return Fail(vgrender::ExitUsage, "-o must name a .png file, not '" + options.Output + "'");
-  }
-  Technique technique = CreateTechnique(options);
   std::string error;
-
-  // The transfer function first: a bad preset should not wait for a large volume to load.
-  std::vector<vgrender::Preset> filePresets;
   const std::vector<vgrender::Preset>* presets = &vgrender::BuiltInPresets();
   if (!options.TransferFunctionFile.empty())
   {
     if (!vgrender::ReadPresets(options.TransferFunctionFile, filePresets, error))
     {
-      return Fail(vgrender::ExitBadInput, error);
+      exitCode = Fail(vgrender::ExitBadInput, error);
+      return nullptr;
     }
     presets = &filePresets;
   }
@@ -663,40 +688,29 @@ int Run(const Options& options)
   const vgrender::Preset* preset = vgrender::FindPreset(*presets, presetName, error);
   if (!preset)
   {
-    return Fail(
+    exitCode = Fail(
       options.TransferFunctionFile.empty() ? vgrender::ExitUsage : vgrender::ExitBadInput, error);
   }
+  return preset;
+}
 
-  vtkNew<vtkTimerLog> timer;
-  timer->StartTimer();
-  vtkSmartPointer<vtkImageData> image;
-  if (!ReadVolume(options.Input, image, error))
-  {
-    return Fail(vgrender::ExitBadInput, error);
-  }
-  timer->StopTimer();
-  int dims[3];
-  image->GetDimensions(dims);
-  double range[2];
-  image->GetPointData()->GetScalars()->GetFiniteRange(range, 0);
-  const double* spacing = image->GetSpacing();
-  std::printf("volume    %s: %d x %d x %d %s, spacing %g x %g x %g, range [%g, %g] (%.2f s)\n",
-    options.Input.c_str(), dims[0], dims[1], dims[2], image->GetScalarTypeAsString(), spacing[0],
-    spacing[1], spacing[2], range[0], range[1], timer->GetElapsedTime());
-
+/// The volume property of the preset placed on the data `range` (or at its own positions, as
+/// --tf-range says), opacity per smallest voxel spacing, shading and the iso value as asked.
+vtkSmartPointer<vtkVolumeProperty> MakeProperty(const Options& options,
+  const vgrender::Preset& preset, const double range[2], const double spacing[3])
+{
   const vgrender::Preset::RangeType presetRange = options.TransferFunctionRange == "data"
     ? vgrender::Preset::DataRange
     : options.TransferFunctionRange == "preset" ? vgrender::Preset::PresetRange
-                                                : preset->DefaultRange;
+                                                : preset.DefaultRange;
   vtkNew<vtkColorTransferFunction> color;
   vtkNew<vtkPiecewiseFunction> opacity;
-  vgrender::ApplyPreset(*preset, presetRange, range, color, opacity);
-  std::printf("transfer  %s (%s), %s\n", preset->Name.c_str(),
+  vgrender::ApplyPreset(preset, presetRange, range, color, opacity);
+  std::printf("transfer  %s (%s), %s\n", preset.Name.c_str(),
     options.TransferFunctionFile.empty() ? "built-in" : options.TransferFunctionFile.c_str(),
     presetRange == vgrender::Preset::DataRange ? "positions rescaled onto the data range"
                                                : "positions used as scalar values");
-
-  vtkNew<vtkVolumeProperty> property;
+  auto property = vtkSmartPointer<vtkVolumeProperty>::New();
   property->SetColor(color);
   property->SetScalarOpacity(opacity);
   // Opacities are per voxel: the unit distance is the smallest spacing.
@@ -714,6 +728,14 @@ int Run(const Options& options)
         options.IsoValue);
     }
   }
+  return property;
+}
+
+/// Renders the volume with the technique into `rgba` and prints what it took; false after a
+/// message when the mapper refused.
+bool RenderVolume(const Options& options, Technique& technique, vtkImageData* image,
+  vtkVolumeProperty* property, vtkImageData* rgba)
+{
   technique.Mapper->SetInputData(image);
   technique.Mapper->SetBlendMode(BlendMode(options.Mode));
   vtkNew<vtkVolume> volume;
@@ -722,13 +744,12 @@ int Run(const Options& options)
   vtkNew<vtkRenderer> renderer;
   renderer->AddVolume(volume);
   PlaceCamera(renderer, volume->GetBounds(), options);
-
   std::printf("render    %d x %d, %s, %s%s, %s\n", options.Width, options.Height,
     options.Technique.c_str(), options.Mode.c_str(), property->GetShade() ? " shaded" : "",
     options.Parallel ? "parallel projection" : "perspective");
   std::fflush(stdout);
-  vtkNew<vtkImageData> rgba;
   const size_t errorsBefore = Captured()->Errors.size();
+  vtkNew<vtkTimerLog> timer;
   timer->StartTimer();
   int rendered = 0;
   {
@@ -738,8 +759,9 @@ int Run(const Options& options)
   timer->StopTimer();
   if (!rendered)
   {
-    return Fail(vgrender::ExitBadInput,
+    Fail(vgrender::ExitBadInput,
       "rendering failed: " + FirstErrorSince(errorsBefore, "the mapper gave no reason"));
+    return false;
   }
   const vtkIdType samples = technique.SampleCount();
   const double seconds = technique.RenderSeconds();
@@ -748,7 +770,12 @@ int Run(const Options& options)
   std::printf("done      %.3f s (%s %.3f s), %lld %s, %.1f M %s/s\n", timer->GetElapsedTime(),
     splat ? "splatting" : "ray casting", seconds, static_cast<long long>(samples), unit,
     seconds > 0 ? 1e-6 * samples / seconds : 0.0, unit);
+  return true;
+}
 
+/// Writes the image over the background as --output's PNG; false after a message.
+bool WritePNG(const Options& options, vtkImageData* rgba)
+{
   // Opened here first: vtkPNGWriter leaks its libpng structures when it cannot open the file,
   // and the system's reason is clearer than its message.
   if (FILE* probe = std::fopen(options.Output.c_str(), "wb"))
@@ -757,8 +784,8 @@ int Run(const Options& options)
   }
   else
   {
-    return Fail(
-      vgrender::ExitBadInput, "cannot write '" + options.Output + "': " + std::strerror(errno));
+    Fail(vgrender::ExitBadInput, "cannot write '" + options.Output + "': " + std::strerror(errno));
+    return false;
   }
   vtkNew<vtkPNGWriter> writer;
   writer->SetInputData(OverBackground(rgba, options.Background));
@@ -767,11 +794,53 @@ int Run(const Options& options)
   writer->Write();
   if (writer->GetErrorCode() != 0 || Captured()->Errors.size() > writeErrorsBefore)
   {
-    return Fail(vgrender::ExitBadInput,
+    Fail(vgrender::ExitBadInput,
       "cannot write '" + options.Output +
         "': " + FirstErrorSince(writeErrorsBefore, "the PNG writer failed"));
+    return false;
   }
   std::printf("wrote     %s\n", options.Output.c_str());
+  return true;
+}
+
+int Run(const Options& options)
+{
+  if (!EndsWith(Lowercase(options.Output), ".png"))
+  {
+    return Fail(vgrender::ExitUsage, "-o must name a .png file, not '" + options.Output + "'");
+  }
+  Technique technique = CreateTechnique(options);
+  // The transfer function first: a bad preset should not wait for a large volume to load.
+  std::vector<vgrender::Preset> filePresets;
+  int exitCode = vgrender::ExitSuccess;
+  const vgrender::Preset* preset = ChoosePreset(options, filePresets, exitCode);
+  if (!preset)
+  {
+    return exitCode;
+  }
+  vtkNew<vtkTimerLog> timer;
+  timer->StartTimer();
+  vtkSmartPointer<vtkImageData> image;
+  std::string error;
+  if (!ReadVolume(options.Input, image, error))
+  {
+    return Fail(vgrender::ExitBadInput, error);
+  }
+  timer->StopTimer();
+  int dims[3];
+  image->GetDimensions(dims);
+  double range[2];
+  image->GetPointData()->GetScalars()->GetFiniteRange(range, 0);
+  const double* spacing = image->GetSpacing();
+  std::printf("volume    %s: %d x %d x %d %s, spacing %g x %g x %g, range [%g, %g] (%.2f s)\n",
+    options.Input.c_str(), dims[0], dims[1], dims[2], image->GetScalarTypeAsString(), spacing[0],
+    spacing[1], spacing[2], range[0], range[1], timer->GetElapsedTime());
+  auto property = MakeProperty(options, *preset, range, spacing);
+  vtkNew<vtkImageData> rgba;
+  if (!RenderVolume(options, technique, image, property, rgba) || !WritePNG(options, rgba))
+  {
+    return vgrender::ExitBadInput;
+  }
   for (const std::string& warning : Captured()->Warnings)
   {
     std::fprintf(stderr, "vg render: warning: %s\n", warning.c_str());

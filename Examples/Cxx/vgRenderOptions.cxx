@@ -145,78 +145,88 @@ bool OneOf(const std::string& value, const std::vector<std::string>& allowed)
   }
   return false;
 }
-} // namespace
+using Parser = std::function<bool(const std::string&)>;
 
-bool ParseOptions(int argc, char* argv[], Options& o, std::string& error)
+/// --name's parser of a finite number into target; positive ones must be > 0.
+Parser Number(const char* name, double& target, bool positive, std::string& error)
 {
-  // Each option with a value: its parser, which returns false with `error` set.
-  using Parser = std::function<bool(const std::string&)>;
-  // A finite number; positive ones must be > 0.
-  auto number = [&](const char* name, double& target, bool positive)
+  return [&target, &error, name, positive](const std::string& v)
   {
-    return [&, name, positive](const std::string& v)
+    if (!ParseDouble(v, target) || (positive && !(target > 0.0)))
     {
-      if (!ParseDouble(v, target) || (positive && !(target > 0.0)))
-      {
-        error = std::string("--") + name + " needs a " +
-          (positive ? "number > 0" : "finite number") + ", not '" + v + "'";
-        return false;
-      }
-      return true;
-    };
+      error = std::string("--") + name + " needs a " + (positive ? "number > 0" : "finite number") +
+        ", not '" + v + "'";
+      return false;
+    }
+    return true;
   };
-  auto integer = [&](const char* name, int& target, int lo, int hi)
+}
+
+/// --name's parser of an integer in [lo, hi] into target.
+Parser Integer(const char* name, int& target, int lo, int hi, std::string& error)
+{
+  return [&target, &error, name, lo, hi](const std::string& v)
   {
-    return [&, name, lo, hi](const std::string& v)
+    if (!ParseInt(v, target) || target < lo || target > hi)
     {
-      if (!ParseInt(v, target) || target < lo || target > hi)
-      {
-        error = std::string("--") + name + " needs an integer in " + std::to_string(lo) + ".." +
-          std::to_string(hi) + ", not '" + v + "'";
-        return false;
-      }
-      return true;
-    };
+      error = std::string("--") + name + " needs an integer in " + std::to_string(lo) + ".." +
+        std::to_string(hi) + ", not '" + v + "'";
+      return false;
+    }
+    return true;
   };
-  auto choice = [&](const char* name, std::string& target, std::vector<std::string> a)
+}
+
+/// --name's parser of one of `allowed` into target.
+Parser Choice(
+  const char* name, std::string& target, std::vector<std::string> allowed, std::string& error)
+{
+  return [&target, &error, name, allowed](const std::string& v)
   {
-    return [&, name, a](const std::string& v)
+    if (!OneOf(v, allowed))
     {
-      if (!OneOf(v, a))
+      std::string list;
+      for (const std::string& s : allowed)
       {
-        std::string list;
-        for (const std::string& s : a)
-        {
-          list += (list.empty() ? "" : "|") + s;
-        }
-        error = std::string("--") + name + " must be one of " + list + ", not '" + v + "'";
-        return false;
+        list += (list.empty() ? "" : "|") + s;
       }
-      target = v;
-      return true;
-    };
+      error = std::string("--") + name + " must be one of " + list + ", not '" + v + "'";
+      return false;
+    }
+    target = v;
+    return true;
   };
-  auto text = [&](const char* name, std::string& target)
+}
+
+/// --name's parser of a non-empty text into target.
+Parser Text(const char* name, std::string& target, std::string& error)
+{
+  return [&target, &error, name](const std::string& v)
   {
-    return [&, name](const std::string& v)
+    if (v.empty())
     {
-      if (v.empty())
-      {
-        error = std::string("--") + name + " needs a non-empty value";
-        return false;
-      }
-      target = v;
-      return true;
-    };
+      error = std::string("--") + name + " needs a non-empty value";
+      return false;
+    }
+    target = v;
+    return true;
   };
-  const std::map<std::string, Parser> valued = {
-    { "output", text("output", o.Output) },
-    { "technique", choice("technique", o.Technique, { "raycast", "splat" }) },
+}
+
+/// The options with a value: each one's parser, which stores into `o` or returns false with
+/// `error` set (both must outlive the parsers).
+std::map<std::string, Parser> ValuedOptions(Options& o, std::string& error)
+{
+  return {
+    { "output", Text("output", o.Output, error) },
+    { "technique", Choice("technique", o.Technique, { "raycast", "splat" }, error) },
     { "mode",
-      choice("mode", o.Mode, { "composite", "mip", "minip", "average", "additive", "iso" }) },
-    { "preset", text("preset", o.Preset) },
-    { "tf", text("tf", o.TransferFunctionFile) },
-    { "tf-range", choice("tf-range", o.TransferFunctionRange, { "auto", "data", "preset" }) },
+      Choice(
+        "mode", o.Mode, { "composite", "mip", "minip", "average", "additive", "iso" }, error) },
+    { "preset", Text("preset", o.Preset, error) },
+    { "tf", Text("tf", o.TransferFunctionFile, error) },
+    { "tf-range",
+      Choice("tf-range", o.TransferFunctionRange, { "auto", "data", "preset" }, error) },
     { "size",
       [&](const std::string& v)
       {
@@ -227,9 +237,9 @@ bool ParseOptions(int argc, char* argv[], Options& o, std::string& error)
         }
         return true;
       } },
-    { "azimuth", number("azimuth", o.AzimuthDegrees, false) },
-    { "elevation", number("elevation", o.ElevationDegrees, false) },
-    { "zoom", number("zoom", o.Zoom, true) },
+    { "azimuth", Number("azimuth", o.AzimuthDegrees, false, error) },
+    { "elevation", Number("elevation", o.ElevationDegrees, false, error) },
+    { "zoom", Number("zoom", o.Zoom, true, error) },
     { "iso",
       [&](const std::string& v)
       {
@@ -240,9 +250,9 @@ bool ParseOptions(int argc, char* argv[], Options& o, std::string& error)
         }
         return o.HaveIsoValue;
       } },
-    { "sample-distance", number("sample-distance", o.SampleDistanceWorld, true) },
-    { "refine", integer("refine", o.Refinement, 0, 16) },
-    { "threads", integer("threads", o.Threads, 0, 256) },
+    { "sample-distance", Number("sample-distance", o.SampleDistanceWorld, true, error) },
+    { "refine", Integer("refine", o.Refinement, 0, 16, error) },
+    { "threads", Integer("threads", o.Threads, 0, 256, error) },
     { "background",
       [&](const std::string& v)
       {
@@ -254,14 +264,26 @@ bool ParseOptions(int argc, char* argv[], Options& o, std::string& error)
         return true;
       } },
   };
-  const std::map<std::string, bool*> flags = {
+}
+
+/// The options without a value: the flag each one sets.
+std::map<std::string, bool*> FlagOptions(Options& o)
+{
+  return {
     { "parallel", &o.Parallel },
     { "shade", &o.Shade },
     { "exact-extremum", &o.ExactExtremum },
     { "help", &o.Help },
   };
+}
 
-  std::vector<std::string> positional;
+/// Reads the command line: each option through its flag or parser (as --name VALUE or
+/// --name=VALUE, -o and -h for --output and --help), the rest into `positional`.
+bool ReadArguments(
+  int argc, char* argv[], Options& o, std::vector<std::string>& positional, std::string& error)
+{
+  const std::map<std::string, Parser> valued = ValuedOptions(o, error);
+  const std::map<std::string, bool*> flags = FlagOptions(o);
   for (int i = 1; i < argc; ++i)
   {
     std::string arg = argv[i];
@@ -321,6 +343,13 @@ bool ParseOptions(int argc, char* argv[], Options& o, std::string& error)
       return false;
     }
   }
+  return true;
+}
+
+/// The rules between options: one volume, an output, --iso with --mode iso only, the extremum
+/// options with MIP / MinIP ray casting only.
+bool CheckCombination(Options& o, const std::vector<std::string>& positional, std::string& error)
+{
   if (o.Help)
   {
     return true;
@@ -359,6 +388,13 @@ bool ParseOptions(int argc, char* argv[], Options& o, std::string& error)
     return false;
   }
   return true;
+}
+} // namespace
+
+bool ParseOptions(int argc, char* argv[], Options& o, std::string& error)
+{
+  std::vector<std::string> positional;
+  return ReadArguments(argc, argv, o, positional, error) && CheckCombination(o, positional, error);
 }
 
 } // namespace vgrender

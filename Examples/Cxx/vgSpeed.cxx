@@ -12,6 +12,7 @@
 #include "vtkVGRayCastMapper.h"
 
 #include "vgExampleUtilities.h"
+#include "vgVTKMappers.h" // FixSampleDistance
 
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
@@ -51,34 +52,71 @@ Timing TimeFrames(vtkRenderWindow* window, int frames)
   return Timing{ t[t.size() / 2], t.front() };
 }
 
-// RMS per-channel difference (/255) over the pixels either image covers.
-double RMS(vtkImageData* a, vtkImageData* b)
+/// The scene's property: the head's (vgexample::HeadProperty) or the Marschner-Lobb one
+/// (vgexample::MarschnerLobbProperty) with opacity per 0.05 world units (for 320³ in [-1, 1]³).
+vtkSmartPointer<vtkVolumeProperty> SceneProperty(bool head, bool shade)
 {
-  auto* x = vtkUnsignedCharArray::SafeDownCast(a->GetPointData()->GetScalars());
-  auto* y = vtkUnsignedCharArray::SafeDownCast(b->GetPointData()->GetScalars());
-  double sum2 = 0;
-  vtkIdType n = 0;
-  for (vtkIdType p = 0; p < x->GetNumberOfTuples(); ++p)
+  vtkSmartPointer<vtkVolumeProperty> property =
+    head ? vgexample::HeadProperty() : vgexample::MarschnerLobbProperty(true);
+  if (!head)
   {
-    bool covered = false;
-    for (int c = 0; c < 3; ++c)
-    {
-      covered = covered || x->GetValue(3 * p + c) > 2 || y->GetValue(3 * p + c) > 2;
-    }
-    if (!covered)
-    {
-      continue;
-    }
-    for (int c = 0; c < 3; ++c)
-    {
-      const double e = double(x->GetValue(3 * p + c)) - double(y->GetValue(3 * p + c));
-      sum2 += e * e;
-    }
-    n += 3;
+    property->SetScalarOpacityUnitDistance(0.05);
   }
-  return n ? std::sqrt(sum2 / n) : 0.0;
+  property->SetShade(shade);
+  return property;
 }
+
+struct Scene
+{
+  const char* Name;
+  vtkImageData* Data;
+  bool Shade;
+  int Blend;
+  double SampleDistance;
+};
+
+/// Times our ray caster, then the fixed-point mapper (and the GPU one with `gpu`) on the scene
+/// and prints each one's times, ratio to ours and RMS difference from our image.
+void TimeScene(const Scene& scene, bool head, bool gpu, int frames, vtkRenderer* renderer,
+  vtkRenderWindow* window)
+{
+  vtkNew<vtkVGRayCastMapper> ours;
+  ours->SetInputData(scene.Data);
+  ours->SetSampleDistance(scene.SampleDistance);
+  vtkNew<vtkFixedPointVolumeRayCastMapper> fixed;
+  fixed->SetInputData(scene.Data);
+  vgexample::FixSampleDistance(fixed, scene.SampleDistance);
+  vtkNew<vtkGPUVolumeRayCastMapper> gpuMapper;
+  gpuMapper->SetInputData(scene.Data);
+  vgexample::FixSampleDistance(gpuMapper, scene.SampleDistance);
+  vtkVolumeMapper* mappers[3] = { ours, fixed, gpuMapper };
+  for (vtkVolumeMapper* m : mappers)
+  {
+    m->SetBlendMode(scene.Blend);
+  }
+  vtkNew<vtkVolume> volume;
+  volume->SetProperty(SceneProperty(head, scene.Shade));
+  renderer->RemoveAllViewProps();
+  renderer->AddVolume(volume);
+  volume->SetMapper(ours);
+  vgexample::BenchCamera(renderer, volume, false);
+
+  const Timing oursTime = TimeFrames(window, frames);
+  auto oursImage = vgexample::Capture(window);
+  std::printf("%-24s %-14s %12.1f %12.1f %10s %12s\n", scene.Name, "vtkVG", 1e3 * oursTime.Median,
+    1e3 * oursTime.Minimum, "", "");
+  for (int k = 1; k < (gpu ? 3 : 2); ++k)
+  {
+    volume->SetMapper(mappers[k]);
+    const Timing t = TimeFrames(window, frames);
+    auto image = vgexample::Capture(window);
+    std::printf("%-24s %-14s %12.1f %12.1f %10.2f %12.2f\n", scene.Name,
+      k == 1 ? "FixedPoint" : "GPU(llvmpipe)", 1e3 * t.Median, 1e3 * t.Minimum,
+      oursTime.Median / t.Median, vgexample::Compare(oursImage, image).RMS);
+  }
+  std::fflush(stdout);
 }
+} // namespace
 
 int main(int argc, char* argv[])
 {
@@ -123,14 +161,6 @@ int main(int argc, char* argv[])
   std::printf("%-24s %-14s %12s %12s %10s %12s\n", "scene", "mapper", "median ms", "min ms",
     "ours/VTK", "RMS vs ours");
 
-  struct Scene
-  {
-    const char* Name;
-    vtkImageData* Data;
-    bool Shade;
-    int Blend;
-    double SampleDistance;
-  };
   const Scene scenes[] = {
     { "ch2 composite", reader->GetOutput(), false, vtkVolumeMapper::COMPOSITE_BLEND, 0.5 },
     { "ch2 composite shaded", reader->GetOutput(), true, vtkVolumeMapper::COMPOSITE_BLEND, 0.5 },
@@ -140,92 +170,7 @@ int main(int argc, char* argv[])
   };
   for (const Scene& scene : scenes)
   {
-    const bool head = scene.Data == reader->GetOutput();
-    vtkNew<vtkColorTransferFunction> color;
-    vtkNew<vtkPiecewiseFunction> opacity;
-    if (head)
-    {
-      color->AddRGBPoint(0, 0, 0, 0);
-      color->AddRGBPoint(60, 0.55, 0.25, 0.15);
-      color->AddRGBPoint(100, 0.9, 0.6, 0.45);
-      color->AddRGBPoint(160, 1.0, 0.9, 0.8);
-      color->AddRGBPoint(255, 1, 1, 1);
-      opacity->AddPoint(0, 0);
-      opacity->AddPoint(45, 0);
-      opacity->AddPoint(90, 0.08);
-      opacity->AddPoint(150, 0.5);
-      opacity->AddPoint(255, 0.8);
-    }
-    else
-    {
-      color->AddRGBPoint(0.0, 0.1, 0.2, 1.0);
-      color->AddRGBPoint(0.5, 1.0, 1.0, 1.0);
-      color->AddRGBPoint(1.0, 1.0, 0.2, 0.1);
-      opacity->AddPoint(0.0, 0.0);
-      opacity->AddPoint(0.45, 0.0);
-      opacity->AddPoint(0.9, 0.4);
-      opacity->AddPoint(1.0, 0.4);
-    }
-    vtkNew<vtkVolumeProperty> property;
-    property->SetColor(color);
-    property->SetScalarOpacity(opacity);
-    property->SetScalarOpacityUnitDistance(head ? 1.0 : 0.05);
-    property->SetInterpolationTypeToLinear();
-    property->SetShade(scene.Shade);
-
-    vtkNew<vtkVGRayCastMapper> ours;
-    ours->SetInputData(scene.Data);
-    vtkNew<vtkFixedPointVolumeRayCastMapper> fixed;
-    fixed->SetInputData(scene.Data);
-    fixed->AutoAdjustSampleDistancesOff();
-    fixed->LockSampleDistanceToInputSpacingOff();
-    fixed->SetImageSampleDistance(1.0);
-    vtkNew<vtkGPUVolumeRayCastMapper> gpuMapper;
-    gpuMapper->SetInputData(scene.Data);
-    gpuMapper->AutoAdjustSampleDistancesOff();
-    gpuMapper->LockSampleDistanceToInputSpacingOff();
-    gpuMapper->UseJitteringOff();
-    vtkVolumeMapper* mappers[3] = { ours, fixed, gpuMapper };
-    for (vtkVolumeMapper* m : mappers)
-    {
-      m->SetBlendMode(scene.Blend);
-    }
-    ours->SetSampleDistance(scene.SampleDistance);
-    fixed->SetSampleDistance(scene.SampleDistance);
-    gpuMapper->SetSampleDistance(scene.SampleDistance);
-
-    vtkNew<vtkVolume> volume;
-    volume->SetProperty(property);
-    renderer->RemoveAllViewProps();
-    renderer->AddVolume(volume);
-    volume->SetMapper(ours);
-    double b[6];
-    volume->GetBounds(b);
-    const double c[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
-    const double extent = std::max({ b[1] - b[0], b[3] - b[2], b[5] - b[4] });
-    vtkCamera* camera = renderer->GetActiveCamera();
-    camera->SetFocalPoint(c);
-    camera->SetPosition(c[0], c[1] + 4.2 * extent, c[2]);
-    camera->SetViewUp(0, 0, 1);
-    camera->Azimuth(30);
-    camera->Elevation(10);
-    camera->SetViewAngle(20);
-    renderer->ResetCameraClippingRange();
-
-    const Timing oursTime = TimeFrames(window, frames);
-    auto oursImage = vgexample::Capture(window);
-    std::printf("%-24s %-14s %12.1f %12.1f %10s %12s\n", scene.Name, "vtkVG", 1e3 * oursTime.Median,
-      1e3 * oursTime.Minimum, "", "");
-    for (int k = 1; k < (gpu ? 3 : 2); ++k)
-    {
-      volume->SetMapper(mappers[k]);
-      const Timing t = TimeFrames(window, frames);
-      auto image = vgexample::Capture(window);
-      std::printf("%-24s %-14s %12.1f %12.1f %10.2f %12.2f\n", scene.Name,
-        k == 1 ? "FixedPoint" : "GPU(llvmpipe)", 1e3 * t.Median, 1e3 * t.Minimum,
-        oursTime.Median / t.Median, RMS(oursImage, image));
-    }
-    std::fflush(stdout);
+    TimeScene(scene, scene.Data == reader->GetOutput(), gpu, frames, renderer, window);
   }
   return 0;
 }

@@ -4,11 +4,14 @@
 add_executable(vgClassifierBenchmark vgClassifierBenchmark.cxx)
 target_link_libraries(vgClassifierBenchmark PRIVATE
   VolumeGraphics::VolumeGraphics VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
-  VTK::RenderingCore VTK::IOImage)
+  VTK::CommonSystem VTK::RenderingCore VTK::IOImage)
+target_include_directories(vgClassifierBenchmark PRIVATE "${CMAKE_SOURCE_DIR}/Testing/Cxx"
+  "${CMAKE_SOURCE_DIR}/Examples/Cxx")
 target_compile_options(vgClassifierBenchmark PRIVATE -Wall -Wextra)
 
 # vgBench: speed against error for every technique and VTK's mappers (./vg bench [--quick]).
-add_executable(vgBench vgBench.cxx)
+add_executable(vgBench vgBench.cxx vgBenchMeasure.cxx vgBenchReference.cxx vgBenchReport.cxx
+  vgBenchResults.cxx vgBenchRunner.cxx vgBenchScenes.cxx)
 target_link_libraries(vgBench PRIVATE
   VolumeGraphics::VolumeGraphics VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem
   VTK::IOImage VTK::IOXML VTK::ImagingCore VTK::RenderingCore VTK::RenderingVolume VTK::RenderingOpenGL2

@@ -14,6 +14,8 @@
 #include "vtkVGClassifier.h"
 #include "vtkVGMarschnerLobbSource.h"
 
+#include "vgTestScenes.h" // CurvedRampProperty
+
 #include "vtkColorTransferFunction.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
@@ -38,30 +40,6 @@
 
 namespace
 {
-// A CT-like property over the data range [lo, hi]: a colour ramp with a curved segment and an
-// opacity function with a steep ramp (so float data get a refined table).
-vtkSmartPointer<vtkVolumeProperty> MakeProperty(double lo, double hi)
-{
-  auto at = [&](double f)
-  {
-    return lo + f * (hi - lo);
-  };
-  vtkNew<vtkColorTransferFunction> color;
-  color->AddRGBPoint(at(0.0), 0.0, 0.0, 0.0);
-  color->AddRGBPoint(at(0.3), 0.8, 0.3, 0.2, 0.4, 0.3);
-  color->AddRGBPoint(at(0.6), 1.0, 0.9, 0.6);
-  color->AddRGBPoint(at(1.0), 1.0, 1.0, 1.0);
-  vtkNew<vtkPiecewiseFunction> opacity;
-  opacity->AddPoint(at(0.0), 0.0);
-  opacity->AddPoint(at(0.25), 0.0);
-  opacity->AddPoint(at(0.3), 0.4);
-  opacity->AddPoint(at(0.6), 0.1);
-  opacity->AddPoint(at(1.0), 0.8);
-  auto property = vtkSmartPointer<vtkVolumeProperty>::New();
-  property->SetColor(color);
-  property->SetScalarOpacity(opacity);
-  return property;
-}
 
 double Seconds(std::chrono::steady_clock::time_point t0)
 {
@@ -90,7 +68,7 @@ void Benchmark(const char* name, vtkImageData* image, int runs)
   int dims[3];
   image->GetDimensions(dims);
   const double voxels = static_cast<double>(image->GetNumberOfPoints());
-  auto property = MakeProperty(range[0], range[1]);
+  auto property = vgtest::CurvedRampProperty(range[0], range[1], true);
   std::printf("\n%s: %d x %d x %d %s voxels (%.1f M), range [%g, %g]\n", name, dims[0], dims[1],
     dims[2], scalars->GetDataTypeAsString(), voxels / 1e6, range[0], range[1]);
   for (int outputType : { VTK_UNSIGNED_CHAR, VTK_FLOAT })

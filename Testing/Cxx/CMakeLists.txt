@@ -10,7 +10,7 @@ function (vg_add_test_executable name)
     VTK::ImagingCore VTK::RenderingCore VTK::RenderingVolume VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2
     VTK::TestingRendering VTK::IOImage VTK::InteractionStyle)
   target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}"
-    "${CMAKE_SOURCE_DIR}/Examples/Cxx") # vgExampleUtilities.h (Capture)
+    "${CMAKE_SOURCE_DIR}/Examples/Cxx") # vgExampleUtilities.h, vgVTKMappers.h
   target_compile_options(${name} PRIVATE -Wall -Wextra)
   vtk_module_autoinit(TARGETS ${name} MODULES
     VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::InteractionStyle)

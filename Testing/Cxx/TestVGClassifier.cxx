@@ -25,6 +25,7 @@
 #include "vtkUnsignedCharArray.h"
 #include "vtkVolumeProperty.h"
 
+#include "vgTestScenes.h"
 #include "vgTestUtilities.h"
 
 #include <algorithm>
@@ -70,46 +71,6 @@ void Reference(vtkVolumeProperty* property, double s, double out[4])
   {
     out[c] = Clamp01(out[c]);
   }
-}
-
-// Nodes at fractions 0.1 … 0.9 of [lo, hi]: the data covers more than the functions on both
-// sides. Both functions share their outermost nodes, so with Clamping off their jumps sit at
-// the table's ends (vtkVGTransferTable documents the other case). A curved colour segment
-// (midpoint 0.3, sharpness 0.4) and a steep opacity ramp.
-vtkSmartPointer<vtkVolumeProperty> MakeProperty(double lo, double hi, bool clamping, bool gray)
-{
-  auto at = [&](double f)
-  {
-    return lo + f * (hi - lo);
-  };
-  vtkNew<vtkPiecewiseFunction> opacity;
-  opacity->AddPoint(at(0.1), 0.1);
-  opacity->AddPoint(at(0.4), 0.2);
-  opacity->AddPoint(at(0.42), 0.9);
-  opacity->AddPoint(at(0.7), 0.3, 0.5, 0.5);
-  opacity->AddPoint(at(0.9), 0.6);
-  opacity->SetClamping(clamping);
-  auto property = vtkSmartPointer<vtkVolumeProperty>::New();
-  if (gray)
-  {
-    vtkNew<vtkPiecewiseFunction> ramp;
-    ramp->AddPoint(at(0.1), 0.9);
-    ramp->AddPoint(at(0.9), 0.1);
-    ramp->SetClamping(clamping);
-    property->SetColor(ramp);
-  }
-  else
-  {
-    vtkNew<vtkColorTransferFunction> color;
-    color->AddRGBPoint(at(0.1), 0.0, 0.0, 0.2);
-    color->AddRGBPoint(at(0.3), 1.0, 0.3, 0.0, 0.3, 0.4);
-    color->AddRGBPoint(at(0.6), 0.2, 1.0, 0.5);
-    color->AddRGBPoint(at(0.9), 1.0, 1.0, 1.0);
-    color->SetClamping(clamping);
-    property->SetColor(color);
-  }
-  property->SetScalarOpacity(opacity);
-  return property;
 }
 
 const int Dims[3] = { 23, 17, 11 };
@@ -188,7 +149,7 @@ void TestType(const std::string& name, double lo, double hi)
   scalars->GetFiniteRange(range, 0);
   for (bool clamping : { true, false })
   {
-    auto property = MakeProperty(lo, hi, clamping, false);
+    auto property = vgtest::CurvedRampProperty(lo, hi, clamping, false);
     // The core's own classification, as a mapper would build it.
     vtkNew<vtkVGTransferTable> core;
     core->Update(property, scalars->GetDataType(), range);
@@ -276,7 +237,7 @@ void TestNonFinite()
       values->SetComponent(where[i], 0, specials[i]);
     }
     values->SetComponent(60, 0, specials[0]);
-    auto property = MakeProperty(0, 2, true, false);
+    auto property = vgtest::CurvedRampProperty(0, 2, true, false);
     for (int out : { VTK_UNSIGNED_CHAR, VTK_FLOAT })
     {
       const Run run = Classify(image, property, out, 2);
@@ -311,7 +272,7 @@ void TestThreads()
   {
     values->SetValue(p, p % 1013 == 0 ? std::numeric_limits<float>::quiet_NaN() : u(generator));
   }
-  auto property = MakeProperty(0, 100, false, false);
+  auto property = vgtest::CurvedRampProperty(0, 100, false, false);
   for (int out : { VTK_UNSIGNED_CHAR, VTK_FLOAT })
   {
     const Run one = Classify(image, property, out, 1);
@@ -331,7 +292,7 @@ void TestThreads()
 void TestPipeline()
 {
   auto image = MakeImage<unsigned char>(0, 255);
-  auto property = MakeProperty(0, 255, true, false);
+  auto property = vgtest::CurvedRampProperty(0, 255, true, false);
   vtkNew<vtkVGClassifier> classifier;
   classifier->SetInputData(image);
   classifier->SetVolumeProperty(property);
@@ -378,7 +339,7 @@ void TestPipeline()
     "an array held elsewhere is left alone: the new execution allocates its own");
 
   // Gray colour function: R = G = B.
-  auto gray = MakeProperty(0, 255, true, true);
+  auto gray = vgtest::CurvedRampProperty(0, 255, true, true);
   const Run run = Classify(image, gray, VTK_UNSIGNED_CHAR, 0);
   vtkDataArray* rgba = run.Output->GetPointData()->GetScalars();
   bool equal = run.Errors == 0;
@@ -407,7 +368,7 @@ void TestPipeline()
         p, static_cast<float>(floats->GetPointData()->GetScalars()->GetComponent(p, 0)));
     }
     soaImage->GetPointData()->SetScalars(soa);
-    auto tf = MakeProperty(-10, 300, true, false);
+    auto tf = vgtest::CurvedRampProperty(-10, 300, true, false);
     const Run aos = Classify(floats, tf, VTK_UNSIGNED_CHAR, 2);
     const Run generic = Classify(soaImage, tf, VTK_UNSIGNED_CHAR, 2);
     vtkDataArray* a = aos.Output->GetPointData()->GetScalars();
@@ -434,7 +395,7 @@ void TestPipeline()
 void TestFunctionSetters()
 {
   auto image = MakeImage<unsigned char>(0, 255);
-  auto property = MakeProperty(0, 255, true, false);
+  auto property = vgtest::CurvedRampProperty(0, 255, true, false);
   const Run reference = Classify(image, property, VTK_UNSIGNED_CHAR, 0);
   vtkDataArray* want = reference.Output->GetPointData()->GetScalars();
 

@@ -25,6 +25,7 @@
 //
 // usage: TestVGCrossCheckFixedPoint ortho|persp -V baseline.png -T tempdir
 #include "vgTestChecks.h"
+#include "vgVTKMappers.h" // FixSampleDistance
 #include "vtkVGMarschnerLobbSource.h"
 #include "vtkVGRayCastMapper.h"
 
@@ -67,18 +68,12 @@ int main(int argc, char* argv[])
   ours->SetSampleDistance(0.02);
   vtkNew<vtkFixedPointVolumeRayCastMapper> theirs;
   theirs->SetInputConnection(source->GetOutputPort());
-  theirs->SetSampleDistance(0.02);
-  theirs->AutoAdjustSampleDistancesOff();
-  theirs->SetImageSampleDistance(1.0);
-  theirs->LockSampleDistanceToInputSpacingOff();
+  vgexample::FixSampleDistance(theirs, 0.02);
 
-  vtkNew<vtkVolume> volume;
-  volume->SetProperty(property);
-  vtkNew<vtkRenderer> renderer;
-  renderer->AddVolume(volume);
-  auto window = vgtest::OffscreenWindow(renderer, w, h);
-  vgtest::ObliqueCamera(renderer, parallel);
-  renderer->ResetCameraClippingRange();
+  const vgtest::WindowScene scene = vgtest::ObliqueWindowScene(property, w, h, parallel);
+  vtkVolume* volume = scene.Volume;
+  vtkRenderer* renderer = scene.Renderer;
+  vtkRenderWindow* window = scene.Window;
 
   // VTK's mapper, in the window, and the rectangle its display helper resampled.
   volume->SetMapper(theirs);

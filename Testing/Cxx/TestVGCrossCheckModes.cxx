@@ -19,6 +19,7 @@
 // usage: TestVGCrossCheckModes mip|minip|shaded|shadedgpu|iso|average|additive ortho|persp
 //          -V baseline.png -T tempdir
 #include "vgTestChecks.h"
+#include "vgVTKMappers.h" // FixSampleDistance
 #include "vtkVGMarschnerLobbSource.h"
 #include "vtkVGRayCastMapper.h"
 
@@ -163,30 +164,22 @@ int main(int argc, char* argv[])
   if (gpuReference)
   {
     auto gpu = vtkSmartPointer<vtkGPUVolumeRayCastMapper>::New();
-    gpu->AutoAdjustSampleDistancesOff();
-    gpu->LockSampleDistanceToInputSpacingOff();
-    gpu->SetSampleDistance(0.02);
-    gpu->UseJitteringOff();
+    vgexample::FixSampleDistance(gpu, 0.02);
     theirs = gpu;
   }
   else
   {
     auto fixed = vtkSmartPointer<vtkFixedPointVolumeRayCastMapper>::New();
-    fixed->AutoAdjustSampleDistancesOff();
-    fixed->LockSampleDistanceToInputSpacingOff();
-    fixed->SetSampleDistance(0.02);
-    fixed->SetImageSampleDistance(1.0);
+    vgexample::FixSampleDistance(fixed, 0.02);
     theirs = fixed;
   }
   theirs->SetInputConnection(source->GetOutputPort());
   theirs->SetBlendMode(blend);
 
-  vtkNew<vtkVolume> volume;
-  volume->SetProperty(property);
-  vtkNew<vtkRenderer> renderer;
-  renderer->AddVolume(volume);
-  auto window = vgtest::OffscreenWindow(renderer, w, h);
-  vgtest::ObliqueCamera(renderer, parallel);
+  const vgtest::WindowScene scene = vgtest::ObliqueWindowScene(property, w, h, parallel);
+  vtkVolume* volume = scene.Volume;
+  vtkRenderer* renderer = scene.Renderer;
+  vtkRenderWindow* window = scene.Window;
 
   volume->SetMapper(theirs);
   window->Render();

@@ -389,6 +389,16 @@ void ExpectError(vtkVGLabelClassifier* classifier, const std::string& text, cons
   classifier->GetExecutive()->RemoveObserver(b);
 }
 
+/// A new classifier of `input` through `table` refuses them with an error containing `text`.
+void ExpectRefused(
+  vtkImageData* input, vtkLookupTable* table, const std::string& text, const std::string& what)
+{
+  vtkNew<vtkVGLabelClassifier> c;
+  c->SetInputData(input);
+  c->SetLookupTable(table);
+  ExpectError(c, text, what);
+}
+
 void CheckBadInput()
 {
   std::vector<int> present = { 1, 2 };
@@ -411,36 +421,25 @@ void CheckBadInput()
     vtkNew<vtkLookupTable> empty;
     empty->SetNumberOfTableValues(0);
     empty->SetAnnotation(vtkVariant(1), "one");
-    vtkNew<vtkVGLabelClassifier> c;
-    c->SetInputData(good);
-    c->SetLookupTable(empty);
-    ExpectError(c, "no entries", "a table with no entries");
+    ExpectRefused(good, empty, "no entries", "a table with no entries");
   }
   {
     vtkSmartPointer<vtkLookupTable> bare = FourEntryTable();
-    vtkNew<vtkVGLabelClassifier> c;
-    c->SetInputData(good);
-    c->SetLookupTable(bare);
-    ExpectError(c, "no annotations", "a table without annotations");
+    ExpectRefused(good, bare, "no annotations", "a table without annotations");
   }
   for (int type : { VTK_FLOAT, VTK_DOUBLE })
   {
     vtkNew<vtkImageData> real;
     real->SetDimensions(2, 2, 2);
     real->AllocateScalars(type, 1);
-    vtkNew<vtkVGLabelClassifier> c;
-    c->SetInputData(real);
-    c->SetLookupTable(table);
-    ExpectError(c, "must be integers", std::string(vtkImageScalarTypeNameMacro(type)) + " input");
+    ExpectRefused(
+      real, table, "must be integers", std::string(vtkImageScalarTypeNameMacro(type)) + " input");
   }
   {
     vtkNew<vtkImageData> multi;
     multi->SetDimensions(2, 2, 2);
     multi->AllocateScalars(VTK_INT, 2);
-    vtkNew<vtkVGLabelClassifier> c;
-    c->SetInputData(multi);
-    c->SetLookupTable(table);
-    ExpectError(c, "one component", "2-component input");
+    ExpectRefused(multi, table, "one component", "2-component input");
   }
   {
     vtkNew<vtkImageData> strings;
@@ -461,25 +460,16 @@ void CheckBadInput()
     vtkNew<vtkBitArray> b;
     b->SetNumberOfValues(8);
     bits->GetPointData()->SetScalars(b);
-    vtkNew<vtkVGLabelClassifier> c;
-    c->SetInputData(bits);
-    c->SetLookupTable(table);
-    ExpectError(c, "integer type", "a bit array");
+    ExpectRefused(bits, table, "integer type", "a bit array");
   }
   {
     vtkNew<vtkImageData> empty;
-    vtkNew<vtkVGLabelClassifier> c;
-    c->SetInputData(empty);
-    c->SetLookupTable(table);
-    ExpectError(c, "empty extent", "an empty extent");
+    ExpectRefused(empty, table, "empty extent", "an empty extent");
   }
   {
     vtkNew<vtkImageData> noScalars;
     noScalars->SetDimensions(2, 2, 2);
-    vtkNew<vtkVGLabelClassifier> c;
-    c->SetInputData(noScalars);
-    c->SetLookupTable(table);
-    ExpectError(c, "no label scalars", "no scalars");
+    ExpectRefused(noScalars, table, "no label scalars", "no scalars");
   }
   {
     vtkNew<vtkImageData> cells;

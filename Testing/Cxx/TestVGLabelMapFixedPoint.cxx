@@ -23,6 +23,7 @@
 // usage: TestVGLabelMapFixedPoint aal.nii.gz -V LabelMapFixedPoint.png -T tempdir
 #include "vgTestChecks.h"
 #include "vgTestScenes.h"
+#include "vgVTKMappers.h" // FixSampleDistance
 #include "vtkVGLabelClassifier.h"
 
 #include "vtkCamera.h"
@@ -183,10 +184,7 @@ int main(int argc, char* argv[])
 
   vtkNew<vtkFixedPointVolumeRayCastMapper> mapper;
   mapper->SetInputConnection(classifier->GetOutputPort());
-  mapper->SetSampleDistance(0.5);
-  mapper->AutoAdjustSampleDistancesOff();
-  mapper->SetImageSampleDistance(1.0);
-  mapper->LockSampleDistanceToInputSpacingOff();
+  vgexample::FixSampleDistance(mapper, 0.5);
 
   auto volume = vgtest::MakeVolume(mapper, property);
   vtkNew<vtkRenderer> renderer;

@@ -163,13 +163,7 @@ int main()
 
   {
     // Anisotropic spacing and a far-away origin: chord = 10 × 0.25 = 2.5.
-    Box box;
-    box.Spacing[0] = 0.5;
-    box.Spacing[1] = 2.0;
-    box.Spacing[2] = 0.25;
-    box.Origin[0] = 1e4;
-    box.Origin[1] = -3e3;
-    box.Origin[2] = 5e3;
+    const Box box{ { 11, 11, 11 }, { 0.5, 2.0, 0.25 }, { 1e4, -3e3, 5e3 } };
     double r, al;
     RenderCentre(box, 0.3, 0.2, 0.07, true, true, r, al);
     const double expected = ExactComposite(0.3, 0.2, 2.5);
@@ -179,12 +173,7 @@ int main()
   }
   {
     // Direction matrix: index x (21 points, spacing 0.5 → 10) runs along world z.
-    Box box;
-    box.Dims[0] = 21;
-    box.Dims[1] = 7;
-    box.Dims[2] = 5;
-    box.Spacing[0] = 0.5;
-    box.RotateXToZ = true;
+    const Box box{ { 21, 7, 5 }, { 0.5, 1, 1 }, { 0, 0, 0 }, true };
     double r, al;
     RenderCentre(box, a, u, 0.3, true, true, r, al);
     const double expected = ExactComposite(a, u, 10.0);
@@ -278,10 +267,7 @@ int main()
     auto volume = vgtest::MakeVolume(mapper, property);
     vtkNew<vtkRenderer> renderer;
     renderer->AddVolume(volume);
-    vtkCamera* camera = renderer->GetActiveCamera();
-    camera->SetFocalPoint(4, 4, 4);
-    camera->SetPosition(4, 4, 40);
-    camera->SetClippingRange(1, 100);
+    vgtest::LookDownZ(renderer, layers->GetBounds(), 32, false, 1, 100);
     vtkNew<vtkImageData> post, pre;
     mapper->RenderToImage(renderer, volume, 21, 21, post);
     mapper->ClassifyBeforeInterpolationOn();

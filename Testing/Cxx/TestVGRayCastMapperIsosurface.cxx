@@ -192,10 +192,7 @@ int main()
       auto volume = vgtest::MakeVolume(mapper, property);
       vtkNew<vtkRenderer> renderer;
       renderer->AddVolume(volume);
-      vtkCamera* camera = renderer->GetActiveCamera();
-      camera->SetFocalPoint(5, 5, 10);
-      camera->SetPosition(5, 5, 60);
-      camera->SetClippingRange(10, 100);
+      vgtest::LookDownZ(renderer, ramp->GetBounds(), 40, false, 10, 100);
       vtkNew<vtkImageData> out;
       mapper->RenderToImage(renderer, volume, 11, 11, out);
       return static_cast<double>(

@@ -30,6 +30,7 @@
 #include "vgTestCompare.h"
 #include "vgTestScenes.h"
 #include "vgTestUtilities.h"
+#include "vgVTKMappers.h" // FixSampleDistance
 
 #include <cstdlib>
 #include <iostream>
@@ -59,17 +60,13 @@ int main(int argc, char* argv[])
                                         : vtkVGSplatMapper::EWA);
   vtkNew<vtkFixedPointVolumeRayCastMapper> theirs;
   theirs->SetInputConnection(source->GetOutputPort());
-  theirs->SetSampleDistance(0.5 * 2.0 / 32); // half a voxel
-  theirs->AutoAdjustSampleDistancesOff();
-  theirs->SetImageSampleDistance(1.0);
-  theirs->LockSampleDistanceToInputSpacingOff();
+  vgexample::FixSampleDistance(theirs, 0.5 * 2.0 / 32); // half a voxel
 
-  vtkNew<vtkVolume> volume;
-  volume->SetProperty(vgtest::MarschnerLobbProperty(true));
-  vtkNew<vtkRenderer> renderer;
-  renderer->AddVolume(volume);
-  auto window = vgtest::OffscreenWindow(renderer, w, h);
-  vgtest::ObliqueCamera(renderer, projection == "ortho");
+  const vgtest::WindowScene scene =
+    vgtest::ObliqueWindowScene(vgtest::MarschnerLobbProperty(true), w, h, projection == "ortho");
+  vtkVolume* volume = scene.Volume;
+  vtkRenderer* renderer = scene.Renderer;
+  vtkRenderWindow* window = scene.Window;
 
   volume->SetMapper(theirs);
   window->Render();

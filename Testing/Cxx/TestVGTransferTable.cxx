@@ -4,6 +4,7 @@
 // jumps, the MTime cache (rebuild on every change, and only then), the property checks and the
 // gradient-opacity table.
 #include "vgTestChecks.h"
+#include "vgTestScenes.h"
 #include "vtkVGTransferTable.h"
 
 #include "vtkColorTransferFunction.h"
@@ -52,34 +53,6 @@ double Error(const vg::StraightRGBA& a, const vg::StraightRGBA& b)
     std::max(std::abs(a.B - b.B), std::abs(a.A - b.A)));
 }
 
-// Nodes at fractions 0.1 … 0.9 of [lo, hi], the same outermost nodes for both functions (so
-// that with Clamping off their jumps sit at the table's ends); the colour function has a curved
-// segment (midpoint and sharpness), the opacity function a steep ramp over 1% of the range.
-vtkSmartPointer<vtkVolumeProperty> MakeProperty(double lo, double hi, bool clamping)
-{
-  auto at = [&](double f)
-  {
-    return lo + f * (hi - lo);
-  };
-  vtkNew<vtkColorTransferFunction> color;
-  color->AddRGBPoint(at(0.1), 0.0, 0.0, 0.2);
-  color->AddRGBPoint(at(0.3), 1.0, 0.3, 0.0, 0.3, 0.4);
-  color->AddRGBPoint(at(0.6), 0.2, 1.0, 0.5);
-  color->AddRGBPoint(at(0.9), 1.0, 1.0, 1.0);
-  color->SetClamping(clamping);
-  vtkNew<vtkPiecewiseFunction> opacity;
-  opacity->AddPoint(at(0.1), 0.05);
-  opacity->AddPoint(at(0.4), 0.1);
-  opacity->AddPoint(at(0.41), 0.8);
-  opacity->AddPoint(at(0.7), 0.3, 0.5, 0.5);
-  opacity->AddPoint(at(0.9), 0.6);
-  opacity->SetClamping(clamping);
-  auto property = vtkSmartPointer<vtkVolumeProperty>::New();
-  property->SetColor(color);
-  property->SetScalarOpacity(opacity);
-  return property;
-}
-
 double DenseError(vtkVGTransferTable* table, vtkVolumeProperty* property, double lo, double hi)
 {
   std::mt19937 generator(11);
@@ -95,7 +68,7 @@ double DenseError(vtkVGTransferTable* table, vtkVolumeProperty* property, double
 
 void TestExactIntegers()
 {
-  auto property = MakeProperty(0, 255, false);
+  auto property = vgtest::CurvedRampProperty(0, 255, false);
   vtkNew<vtkVGTransferTable> table;
   const double uchar[2] = { 0, 255 };
   Expect(table->Update(property, VTK_UNSIGNED_CHAR, uchar), "uchar table builds");
@@ -114,7 +87,7 @@ void TestExactIntegers()
   Expect(opacityExact, "uchar: opacity equal bit for bit (stored in double)");
   Expect(table->GetMaximumTableError() <= 1e-7, "uchar: reported error is float rounding only");
 
-  auto wide = MakeProperty(0, 65535, true);
+  auto wide = vgtest::CurvedRampProperty(0, 65535, true);
   const double ushort[2] = { 0, 65535 };
   Expect(table->Update(wide, VTK_UNSIGNED_SHORT, ushort), "ushort table builds");
   Expect(table->GetExactPerValue() && table->GetNumberOfEntries() == 65536,
@@ -126,7 +99,7 @@ void TestExactIntegers()
   }
   Expect(worst <= 1e-7, "ushort: values equal the VTK functions to float rounding");
 
-  auto signedShort = MakeProperty(-1000, 3000, true);
+  auto signedShort = vgtest::CurvedRampProperty(-1000, 3000, true);
   const double shortRange[2] = { -1200, 3100 }; // the data reaches past the nodes
   Expect(table->Update(signedShort, VTK_SHORT, shortRange), "short table builds");
   Expect(table->GetExactPerValue() && table->GetNumberOfEntries() == 4301,
@@ -139,7 +112,7 @@ void TestExactIntegers()
   Expect(worst <= 1e-7, "short: values outside the nodes included");
 
   const double intRange[2] = { 0, 100000 };
-  auto ints = MakeProperty(0, 100000, true);
+  auto ints = vgtest::CurvedRampProperty(0, 100000, true);
   Expect(table->Update(ints, VTK_INT, intRange) && !table->GetExactPerValue(),
     "int with 100001 values: adaptive, not per value");
 }
@@ -149,7 +122,7 @@ void TestFloatErrorBound()
   for (bool clamping : { true, false })
   {
     const std::string tag = clamping ? " (Clamping on)" : " (Clamping off)";
-    auto property = MakeProperty(-20.0, 980.0, clamping);
+    auto property = vgtest::CurvedRampProperty(-20.0, 980.0, clamping);
     vtkNew<vtkVGTransferTable> table;
     const double range[2] = { -75.5, 1033.25 }; // beyond the nodes on both sides
     vtkNew<vtkTimerLog> timer;
@@ -211,7 +184,7 @@ void TestFloatErrorBound()
 
 void TestCache()
 {
-  auto property = MakeProperty(0, 100, true);
+  auto property = vgtest::CurvedRampProperty(0, 100, true);
   vtkNew<vtkVGTransferTable> table;
   const double range[2] = { 0, 100 };
   table->Update(property, VTK_FLOAT, range);
@@ -243,9 +216,9 @@ void TestCache()
   Expect(table->GetNumberOfBuilds() == 7, "nothing changed: no rebuild");
 
   // A different property whose MTime is older than the last build still rebuilds.
-  auto older = MakeProperty(0, 100, true);
+  auto older = vgtest::CurvedRampProperty(0, 100, true);
   older->GetScalarOpacity(0)->AddPoint(10, 0.25);
-  auto newer = MakeProperty(0, 100, true);
+  auto newer = vgtest::CurvedRampProperty(0, 100, true);
   table->Update(newer, VTK_DOUBLE, other);
   const vtkIdType builds = table->GetNumberOfBuilds();
   table->Update(older, VTK_DOUBLE, other);
@@ -292,7 +265,7 @@ void TestChecks()
   emptyOpacity->SetColor(color);
   emptyOpacity->SetScalarOpacity(none);
   refused(emptyOpacity, "no points", "empty opacity function refused");
-  auto property = MakeProperty(0, 10, true);
+  auto property = vgtest::CurvedRampProperty(0, 10, true);
   property->SetScalarOpacityUnitDistance(0.0);
   refused(property, "ScalarOpacityUnitDistance", "zero unit distance refused");
   property->SetScalarOpacityUnitDistance(1.0);
@@ -316,7 +289,7 @@ void TestChecks()
 
 void TestGradientOpacity()
 {
-  auto property = MakeProperty(0, 10, true);
+  auto property = vgtest::CurvedRampProperty(0, 10, true);
   Expect(!vtkVGTransferTable::UsesGradientOpacity(property), "no gradient function: not used");
   vtkNew<vtkPiecewiseFunction> gradient;
   gradient->AddPoint(1, 0.0);
@@ -338,7 +311,7 @@ void TestGradientOpacity()
   // A function that is 1 at every magnitude multiplies by exactly 1: not applied. Guards the
   // placeholder vtkVolumeProperty creates when VTK's own mappers ask for a gradient opacity
   // none was set, which would otherwise cost every sample a gradient.
-  auto asked = MakeProperty(0, 10, true);
+  auto asked = vgtest::CurvedRampProperty(0, 10, true);
   asked->GetGradientOpacity(0); // what vtkFixedPointVolumeRayCastMapper does on every render
   Expect(asked->HasGradientOpacity(0) && !vtkVGTransferTable::UsesGradientOpacity(asked),
     "the placeholder a query creates: not used");
@@ -346,7 +319,7 @@ void TestGradientOpacity()
   ones->AddPoint(0, 1.0);
   ones->AddPoint(2, 1.0);
   ones->AddPoint(7, 1.0);
-  auto constant = MakeProperty(0, 10, true);
+  auto constant = vgtest::CurvedRampProperty(0, 10, true);
   constant->SetGradientOpacity(ones);
   Expect(!vtkVGTransferTable::UsesGradientOpacity(constant), "1 at every node, clamped: not used");
   ones->ClampingOff(); // 0 beyond the nodes: no longer the identity

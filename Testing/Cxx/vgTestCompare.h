@@ -1,13 +1,14 @@
 /**
  * @file vgTestCompare.h
  * @brief Image comparison for the cross-check tests: per-channel difference statistics of two
- * 8-bit RGB images over the pixels either covers, window capture, and the display helper's
- * known resampling.
+ * 8-bit RGB images over the pixels either covers, window capture, the display helper's known
+ * resampling, and the cross-check scene (ObliqueWindowScene).
  */
 #ifndef vgTestCompare_h
 #define vgTestCompare_h
 
 #include "vgExampleUtilities.h" // Capture
+#include "vgTestScenes.h"       // ObliqueCamera
 
 #include "vtkFixedPointRayCastImage.h"
 #include "vtkFixedPointVolumeRayCastMapper.h"
@@ -18,6 +19,8 @@
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
 #include "vtkUnsignedCharArray.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
 #include "vtkWindowToImageFilter.h"
 
 #include <algorithm>
@@ -25,50 +28,10 @@
 
 namespace vgtest
 {
-struct Difference
-{
-  double Mean = 0, RMS = 0, Max = 0, FractionOver8 = 0;
-  vtkIdType Covered = 0;
-};
-
-// Per-channel difference of two RGB8 images over the pixels that either image covers.
-inline Difference Compare(vtkImageData* a, vtkImageData* b)
-{
-  vtkUnsignedCharArray* x = vtkUnsignedCharArray::SafeDownCast(a->GetPointData()->GetScalars());
-  vtkUnsignedCharArray* y = vtkUnsignedCharArray::SafeDownCast(b->GetPointData()->GetScalars());
-  const int nx = x->GetNumberOfComponents(), ny = y->GetNumberOfComponents();
-  Difference d;
-  double sum = 0, sum2 = 0;
-  vtkIdType over = 0;
-  for (vtkIdType p = 0; p < x->GetNumberOfTuples(); ++p)
-  {
-    bool covered = false;
-    for (int c = 0; c < 3; ++c)
-    {
-      covered = covered || x->GetValue(nx * p + c) > 2 || y->GetValue(ny * p + c) > 2;
-    }
-    if (!covered)
-    {
-      continue;
-    }
-    ++d.Covered;
-    double worst = 0;
-    for (int c = 0; c < 3; ++c)
-    {
-      const double e = std::abs(double(x->GetValue(nx * p + c)) - double(y->GetValue(ny * p + c)));
-      sum += e;
-      sum2 += e * e;
-      worst = std::max(worst, e);
-    }
-    d.Max = std::max(d.Max, worst);
-    over += worst > 8 ? 1 : 0;
-  }
-  const double n = 3.0 * std::max<vtkIdType>(d.Covered, 1);
-  d.Mean = sum / n;
-  d.RMS = std::sqrt(sum2 / n);
-  d.FractionOver8 = static_cast<double>(over) / std::max<vtkIdType>(d.Covered, 1);
-  return d;
-}
+/// The per-channel difference of two RGB8 images over the pixels either covers (one
+/// definition, shared with the example programs).
+using vgexample::Compare;
+using vgexample::Difference;
 
 // What vtkRayCastImageDisplayHelper shows of an image when it draws the rectangle `drawn`
 // (x0, y0, x1, y1; the whole image when null) of N x M pixels: its quad spans the rectangle
@@ -143,6 +106,27 @@ inline vtkSmartPointer<vtkRenderWindow> OffscreenWindow(vtkRenderer* renderer, i
   window->OffScreenRenderingOn();
   window->AddRenderer(renderer);
   return window;
+}
+
+/// A volume in a renderer of an offscreen window (OffscreenWindow), seen by ObliqueCamera: the
+/// cross-check tests' scene, to which each test gives the mappers it compares.
+struct WindowScene
+{
+  vtkSmartPointer<vtkVolume> Volume;
+  vtkSmartPointer<vtkRenderer> Renderer;
+  vtkSmartPointer<vtkRenderWindow> Window;
+};
+
+inline WindowScene ObliqueWindowScene(vtkVolumeProperty* property, int w, int h, bool parallel)
+{
+  WindowScene scene;
+  scene.Volume = vtkSmartPointer<vtkVolume>::New();
+  scene.Volume->SetProperty(property);
+  scene.Renderer = vtkSmartPointer<vtkRenderer>::New();
+  scene.Renderer->AddVolume(scene.Volume);
+  scene.Window = OffscreenWindow(scene.Renderer, w, h);
+  ObliqueCamera(scene.Renderer, parallel);
+  return scene;
 }
 
 /// The window's back buffer as RGB, as the example programs grab it (one definition).

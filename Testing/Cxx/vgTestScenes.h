@@ -7,6 +7,8 @@
 
 #include "vtkVGMarschnerLobbSource.h"
 
+#include "vgExampleUtilities.h" // MarschnerLobbProperty
+
 #include "vtkAbstractVolumeMapper.h"
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
@@ -60,6 +62,49 @@ inline vtkSmartPointer<vtkVolumeProperty> WhiteRampProperty(
   return property;
 }
 
+/// The transfer functions of the table and classifier tests over the data range [lo, hi], with
+/// what makes a table hard: nodes at fractions 0.1 … 0.9 of the range (so the data reach past
+/// the functions on both sides), the same outermost nodes for both functions (so that with
+/// `clamping` off their jumps sit at the table's ends), a curved colour segment (midpoint 0.3,
+/// sharpness 0.4) and an opacity ramp over 1 % of the range. With `gray`, the colour is a
+/// one-component ramp from 0.9 down to 0.1 instead.
+inline vtkSmartPointer<vtkVolumeProperty> CurvedRampProperty(
+  double lo, double hi, bool clamping, bool gray = false)
+{
+  auto at = [&](double f)
+  {
+    return lo + f * (hi - lo);
+  };
+  auto property = vtkSmartPointer<vtkVolumeProperty>::New();
+  if (gray)
+  {
+    vtkNew<vtkPiecewiseFunction> ramp;
+    ramp->AddPoint(at(0.1), 0.9);
+    ramp->AddPoint(at(0.9), 0.1);
+    ramp->SetClamping(clamping);
+    property->SetColor(ramp);
+  }
+  else
+  {
+    vtkNew<vtkColorTransferFunction> color;
+    color->AddRGBPoint(at(0.1), 0.0, 0.0, 0.2);
+    color->AddRGBPoint(at(0.3), 1.0, 0.3, 0.0, 0.3, 0.4);
+    color->AddRGBPoint(at(0.6), 0.2, 1.0, 0.5);
+    color->AddRGBPoint(at(0.9), 1.0, 1.0, 1.0);
+    color->SetClamping(clamping);
+    property->SetColor(color);
+  }
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->AddPoint(at(0.1), 0.05);
+  opacity->AddPoint(at(0.4), 0.1);
+  opacity->AddPoint(at(0.41), 0.8);
+  opacity->AddPoint(at(0.7), 0.3, 0.5, 0.5);
+  opacity->AddPoint(at(0.9), 0.6);
+  opacity->SetClamping(clamping);
+  property->SetScalarOpacity(opacity);
+  return property;
+}
+
 /// An n³ float volume holding `value` everywhere.
 inline vtkSmartPointer<vtkImageData> FloatCube(int n, double value)
 {
@@ -70,28 +115,8 @@ inline vtkSmartPointer<vtkImageData> FloatCube(int n, double value)
   return image;
 }
 
-/// Marschner–Lobb (values in [0,1]): a blue → white → red ramp, opacity rising over [0.3, 0.9].
-/// Opacity per unit distance 0.1 world units (a tenth of the [-1,1] box), so rays accumulate
-/// over many samples without saturating at once.
-inline vtkSmartPointer<vtkVolumeProperty> MarschnerLobbProperty(bool linear)
-{
-  vtkNew<vtkColorTransferFunction> color;
-  color->AddRGBPoint(0.0, 0.1, 0.2, 1.0);
-  color->AddRGBPoint(0.5, 1.0, 1.0, 1.0);
-  color->AddRGBPoint(1.0, 1.0, 0.2, 0.1);
-  vtkNew<vtkPiecewiseFunction> opacity;
-  opacity->AddPoint(0.0, 0.0);
-  opacity->AddPoint(0.3, 0.0);
-  opacity->AddPoint(0.9, 0.35);
-  opacity->AddPoint(1.0, 0.35);
-  auto property = vtkSmartPointer<vtkVolumeProperty>::New();
-  property->SetColor(color);
-  property->SetScalarOpacity(opacity);
-  property->SetScalarOpacityUnitDistance(0.1);
-  property->SetInterpolationType(linear ? VTK_LINEAR_INTERPOLATION : VTK_NEAREST_INTERPOLATION);
-  property->ShadeOff();
-  return property;
-}
+/// The Marschner–Lobb property the examples use too (vgExampleUtilities.h).
+using vgexample::MarschnerLobbProperty;
 
 /// A camera looking at the [-1,1]³ box from an oblique direction, clipping range reset.
 inline void ObliqueCamera(vtkRenderer* ren, bool parallel)

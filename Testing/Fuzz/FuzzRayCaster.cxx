@@ -133,12 +133,9 @@ template <typename T>
 void RunScalar(vgfuzz::Input& in, Frame& f)
 {
   std::vector<T> data;
-  vgfuzz::DecodeVoxels(in, f.Dims, 1, data);
   double range[2];
-  vgfuzz::FiniteRange(data, 1, 0, range);
   vg::TransferTable table;
-  const vgfuzz::PiecewiseFunction function = vgfuzz::DecodeFunction(in, range);
-  vgfuzz::BuildTable(in, function, range, std::is_integral<T>::value, table);
+  vgfuzz::DecodeClassifiedVolume(in, f.Dims, 1, 0, data, range, table);
   vg::RayCastSettings& s = f.Settings;
   s.ScalarRange[0] = range[0];
   s.ScalarRange[1] = range[1];
@@ -231,12 +228,9 @@ template <typename T>
 void RunRGBA(vgfuzz::Input& in, Frame& f)
 {
   std::vector<T> data;
-  vgfuzz::DecodeVoxels(in, f.Dims, 4, data);
   double range[2];
-  vgfuzz::FiniteRange(data, 4, 3, range);
   vg::TransferTable table;
-  const vgfuzz::PiecewiseFunction function = vgfuzz::DecodeFunction(in, range);
-  vgfuzz::BuildTable(in, function, range, std::is_integral<T>::value, table);
+  vgfuzz::DecodeClassifiedVolume(in, f.Dims, 4, 3, data, range, table);
   f.Settings.Mode = vg::BlendMode::Composite;
   table.SetStep(f.Settings.SampleDistance / f.Settings.UnitDistance, f.Settings.ExactOpacity);
   const vg::RGBARayCaster<T> caster(data.data(), f.Dims, table,

@@ -14,12 +14,9 @@ template <typename T>
 void Run(vgfuzz::Input& in, const std::int64_t dims[3])
 {
   std::vector<T> data;
-  vgfuzz::DecodeVoxels(in, dims, 1, data);
   double range[2];
-  vgfuzz::FiniteRange(data, 1, 0, range);
   vg::TransferTable table;
-  const vgfuzz::PiecewiseFunction function = vgfuzz::DecodeFunction(in, range);
-  vgfuzz::BuildTable(in, function, range, std::is_integral<T>::value, table);
+  vgfuzz::DecodeClassifiedVolume(in, dims, 1, 0, data, range, table);
 
   vg::SplatFrameSettings s;
   if (!vgfuzz::DecodePlacement(in, s.IndexToWorld))

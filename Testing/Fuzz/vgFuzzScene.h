@@ -153,6 +153,19 @@ inline void BuildTable(Input& in, const PiecewiseFunction& f, const double range
   vg::BuildTransferTable(table, f, range, integerData, outside, checks, options);
 }
 
+/// A volume and its table, decoded in this order: the voxels (DecodeVoxels), the finite range of
+/// component `classified` (FiniteRange), a transfer function over it (DecodeFunction) and its
+/// table (BuildTable). The corpora are recorded in this order.
+template <typename T>
+void DecodeClassifiedVolume(Input& in, const std::int64_t dims[3], int components, int classified,
+  std::vector<T>& data, double range[2], vg::TransferTable& table)
+{
+  DecodeVoxels(in, dims, components, data);
+  FiniteRange(data, components, classified, range);
+  const PiecewiseFunction function = DecodeFunction(in, range);
+  BuildTable(in, function, range, std::is_integral<T>::value, table);
+}
+
 /// Index → world: origin + direction · diag(spacing), spacings 1e-3 … 1e3 (sometimes negative,
 /// sometimes a shear). Returns false for a map the mappers refuse (singular, not finite).
 inline bool DecodePlacement(Input& in, glm::dmat4& indexToWorld)

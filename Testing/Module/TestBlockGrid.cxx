@@ -119,6 +119,27 @@ void CornerRange(const std::vector<T>& v, const std::int64_t dims[3], const std:
   }
 }
 
+/// Calls visit(x, y, z) for every index of an n[0] × n[1] × n[2] grid, x fastest, and stops at
+/// the first fatal failure (an ASSERT in `visit` ends only that call).
+template <typename Visit>
+void ForEachIndex(const std::int64_t n[3], Visit visit)
+{
+  for (std::int64_t z = 0; z < n[2]; ++z)
+  {
+    for (std::int64_t y = 0; y < n[1]; ++y)
+    {
+      for (std::int64_t x = 0; x < n[0]; ++x)
+      {
+        visit(x, y, z);
+        if (::testing::Test::HasFatalFailure())
+        {
+          return;
+        }
+      }
+    }
+  }
+}
+
 /// Checks every brick of a built and classified grid against its voxels (see the test below);
 /// returns how many truly transparent bricks in non-empty blocks were flagged, of how many.
 template <typename T>
@@ -132,86 +153,76 @@ void CheckBricks(const vg::BlockGrid& grid, const std::vector<T>& v, const std::
     // Every cell's brick exists: the last cell's first voxel is dims - 2 (0 on a one-voxel axis).
     ASSERT_EQ(q[a], std::max<std::int64_t>(0, dims[a] - 2) / 2 + 1) << "axis " << a;
   }
-  for (std::int64_t z = 0; z < q[2]; ++z)
-  {
-    for (std::int64_t y = 0; y < q[1]; ++y)
+  ForEachIndex(q,
+    [&](std::int64_t x, std::int64_t y, std::int64_t z)
     {
-      for (std::int64_t x = 0; x < q[0]; ++x)
+      const std::int64_t b[3] = { x, y, z };
+      double mn, mx;
+      CornerRange(v, dims, b, 2, mn, mx);
+      const unsigned char f = flags[grid.BrickId(x, y, z)];
+      const bool blockEmpty = grid.IsEmpty(grid.Id(x / 4, y / 4, z / 4));
+      ASSERT_EQ((f & vg::BlockGrid::BrickInEmptyBlock) != 0, blockEmpty)
+        << "brick " << x << "," << y << "," << z;
+      ASSERT_EQ((f & vg::BlockGrid::BrickInFarEmptyBlock) != 0,
+        grid.GetEmptyDistance(grid.Id(x / 4, y / 4, z / 4)) >= 2)
+        << "brick " << x << "," << y << "," << z;
+      double dlo, dhi;
+      const bool finite = grid.BrickRange(x, y, z, dlo, dhi);
+      ASSERT_EQ(finite, mn <= mx) << "brick " << x << "," << y << "," << z;
+      if (!finite)
       {
-        const std::int64_t b[3] = { x, y, z };
-        double mn, mx;
-        CornerRange(v, dims, b, 2, mn, mx);
-        const unsigned char f = flags[grid.BrickId(x, y, z)];
-        const bool blockEmpty = grid.IsEmpty(grid.Id(x / 4, y / 4, z / 4));
-        ASSERT_EQ((f & vg::BlockGrid::BrickInEmptyBlock) != 0, blockEmpty)
-          << "brick " << x << "," << y << "," << z;
-        ASSERT_EQ((f & vg::BlockGrid::BrickInFarEmptyBlock) != 0,
-          grid.GetEmptyDistance(grid.Id(x / 4, y / 4, z / 4)) >= 2)
-          << "brick " << x << "," << y << "," << z;
-        double dlo, dhi;
-        const bool finite = grid.BrickRange(x, y, z, dlo, dhi);
-        ASSERT_EQ(finite, mn <= mx) << "brick " << x << "," << y << "," << z;
-        if (!finite)
-        {
-          ASSERT_TRUE(f & vg::BlockGrid::BrickTransparent);
-          continue;
-        }
-        ASSERT_LE(dlo, mn) << "brick " << x << "," << y << "," << z;
-        ASSERT_GE(dhi, mx) << "brick " << x << "," << y << "," << z;
-        // The per-block code thresholds (HighCodeAtMost / LowCodeAtLeast) agree with the
-        // decoded ranges: a brick passes the threshold exactly when its decoded bound does.
-        const std::int64_t parent = grid.Id(x / 4, y / 4, z / 4);
-        const std::int64_t brick = grid.BrickId(x, y, z);
-        const double span = grid.GetMax(parent) - grid.GetMin(parent);
-        const double nudge = std::isfinite(span) && span > 0 ? span * 1e-9 : 1e-9;
-        for (double v : { dhi, dhi - nudge, dhi + nudge, dlo, dlo - nudge, dlo + nudge, mn, mx,
-               grid.GetMin(parent), grid.GetMax(parent), 0.5 * (mn + mx) })
-        {
-          ASSERT_EQ(grid.GetBrickHighCodes()[brick] <= grid.HighCodeAtMost(parent, v), dhi <= v)
-            << "brick " << x << "," << y << "," << z << " v " << v;
-          ASSERT_EQ(grid.GetBrickLowCodes()[brick] >= grid.LowCodeAtLeast(parent, v), dlo >= v)
-            << "brick " << x << "," << y << "," << z << " v " << v;
-        }
-        double c0, c1;
-        ASSERT_TRUE(table.Coordinate(mn, c0) && table.Coordinate(mx, c1));
-        const bool reallyTransparent = !(table.MaxUnitOpacity(c0, c1) > 0.0);
-        if (f & vg::BlockGrid::BrickTransparent)
-        {
-          ASSERT_TRUE(reallyTransparent) << "brick " << x << "," << y << "," << z << " range " << mn
-                                         << " " << mx << " flagged transparent";
-        }
-        if (!blockEmpty && reallyTransparent)
-        {
-          ++transparent;
-          flagged += (f & vg::BlockGrid::BrickTransparent) ? 1 : 0;
-        }
+        ASSERT_TRUE(f & vg::BlockGrid::BrickTransparent);
+        return;
       }
-    }
-  }
+      ASSERT_LE(dlo, mn) << "brick " << x << "," << y << "," << z;
+      ASSERT_GE(dhi, mx) << "brick " << x << "," << y << "," << z;
+      // The per-block code thresholds (HighCodeAtMost / LowCodeAtLeast) agree with the
+      // decoded ranges: a brick passes the threshold exactly when its decoded bound does.
+      const std::int64_t parent = grid.Id(x / 4, y / 4, z / 4);
+      const std::int64_t brick = grid.BrickId(x, y, z);
+      const double span = grid.GetMax(parent) - grid.GetMin(parent);
+      const double nudge = std::isfinite(span) && span > 0 ? span * 1e-9 : 1e-9;
+      for (double v : { dhi, dhi - nudge, dhi + nudge, dlo, dlo - nudge, dlo + nudge, mn, mx,
+             grid.GetMin(parent), grid.GetMax(parent), 0.5 * (mn + mx) })
+      {
+        ASSERT_EQ(grid.GetBrickHighCodes()[brick] <= grid.HighCodeAtMost(parent, v), dhi <= v)
+          << "brick " << x << "," << y << "," << z << " v " << v;
+        ASSERT_EQ(grid.GetBrickLowCodes()[brick] >= grid.LowCodeAtLeast(parent, v), dlo >= v)
+          << "brick " << x << "," << y << "," << z << " v " << v;
+      }
+      double c0, c1;
+      ASSERT_TRUE(table.Coordinate(mn, c0) && table.Coordinate(mx, c1));
+      const bool reallyTransparent = !(table.MaxUnitOpacity(c0, c1) > 0.0);
+      if (f & vg::BlockGrid::BrickTransparent)
+      {
+        ASSERT_TRUE(reallyTransparent) << "brick " << x << "," << y << "," << z << " range " << mn
+                                       << " " << mx << " flagged transparent";
+      }
+      if (!blockEmpty && reallyTransparent)
+      {
+        ++transparent;
+        flagged += (f & vg::BlockGrid::BrickTransparent) ? 1 : 0;
+      }
+    });
   // The blocks' cell ranges (GetCellMin / GetCellMax, which the exact extreme skips blocks
   // by): exactly the range of the finite corners of each block's own cells, and within the
   // block's wider range.
   const std::int64_t* n = grid.GetDims();
-  for (std::int64_t z = 0; z < n[2]; ++z)
-  {
-    for (std::int64_t y = 0; y < n[1]; ++y)
+  ForEachIndex(n,
+    [&](std::int64_t x, std::int64_t y, std::int64_t z)
     {
-      for (std::int64_t x = 0; x < n[0]; ++x)
+      const std::int64_t b[3] = { x, y, z };
+      double mn, mx;
+      CornerRange(v, dims, b, 8, mn, mx);
+      const std::int64_t id = grid.Id(x, y, z);
+      ASSERT_EQ(grid.GetCellMin(id), mn) << "block " << x << "," << y << "," << z;
+      ASSERT_EQ(grid.GetCellMax(id), mx) << "block " << x << "," << y << "," << z;
+      if (mn <= mx)
       {
-        const std::int64_t b[3] = { x, y, z };
-        double mn, mx;
-        CornerRange(v, dims, b, 8, mn, mx);
-        const std::int64_t id = grid.Id(x, y, z);
-        ASSERT_EQ(grid.GetCellMin(id), mn) << "block " << x << "," << y << "," << z;
-        ASSERT_EQ(grid.GetCellMax(id), mx) << "block " << x << "," << y << "," << z;
-        if (mn <= mx)
-        {
-          ASSERT_LE(grid.GetMin(id), mn) << "block " << x << "," << y << "," << z;
-          ASSERT_GE(grid.GetMax(id), mx) << "block " << x << "," << y << "," << z;
-        }
+        ASSERT_LE(grid.GetMin(id), mn) << "block " << x << "," << y << "," << z;
+        ASSERT_GE(grid.GetMax(id), mx) << "block " << x << "," << y << "," << z;
       }
-    }
-  }
+    });
 }
 
 TEST(BlockGrid, BricksBoundTheirVoxelsAndFlagOnlyTransparentOnes)

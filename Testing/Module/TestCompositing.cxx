@@ -1,4 +1,5 @@
 #include "vgCompositing.h"
+#include "vgCoreTestNumbers.h"
 
 #include <gtest/gtest.h>
 
@@ -14,8 +15,8 @@ namespace
 
 using vg::RGBA;
 
-const double Inf = std::numeric_limits<double>::infinity();
-const double NaN = std::numeric_limits<double>::quiet_NaN();
+using vgcoretest::Inf;
+using vgcoretest::NaN;
 
 // Random valid premultiplied samples: A in [0, maxAlpha], each colour channel in [0, A].
 std::vector<RGBA> RandomSamples(std::mt19937& generator, std::size_t n, float maxAlpha)
@@ -51,23 +52,27 @@ long double ReferenceOpacity(double opacityPerUnitLength, double stepOverUnitDis
 const double UnitOpacities[] = { 1e-12, 1e-6, 0.5, 1.0 - 1e-12, 1.0 };
 const double Steps[] = { 1e-6, 1.0, 8.0 };
 
+/// Every channel of c is exactly want's (an RGBA, or the double accumulator).
+template <typename Colour>
+void ExpectRGBA(const Colour& c, const Colour& want)
+{
+  EXPECT_EQ(c.R, want.R);
+  EXPECT_EQ(c.G, want.G);
+  EXPECT_EQ(c.B, want.B);
+  EXPECT_EQ(c.A, want.A);
+}
+
 TEST(Compositing, SingleOperatorsUsePremultipliedOver)
 {
   // Guards against non-premultiplied formulas (an extra factor of src.A) or swapped operands.
   // Dyadic values: every product and sum below is exact in float.
   RGBA frontToBack{ 0.25f, 0.125f, 0.0f, 0.5f };
   CompositeFrontToBack(frontToBack, RGBA{ 0.5f, 0.25f, 0.75f, 0.75f });
-  EXPECT_EQ(frontToBack.R, 0.5f);
-  EXPECT_EQ(frontToBack.G, 0.25f);
-  EXPECT_EQ(frontToBack.B, 0.375f);
-  EXPECT_EQ(frontToBack.A, 0.875f);
+  ExpectRGBA(frontToBack, RGBA{ 0.5f, 0.25f, 0.375f, 0.875f });
 
   RGBA backToFront{ 0.5f, 0.25f, 0.75f, 0.75f };
   CompositeBackToFront(backToFront, RGBA{ 0.25f, 0.125f, 0.0f, 0.5f });
-  EXPECT_EQ(backToFront.R, 0.5f);
-  EXPECT_EQ(backToFront.G, 0.25f);
-  EXPECT_EQ(backToFront.B, 0.375f);
-  EXPECT_EQ(backToFront.A, 0.875f);
+  ExpectRGBA(backToFront, RGBA{ 0.5f, 0.25f, 0.375f, 0.875f });
 }
 
 TEST(Compositing, AccumulatorIsCompositeFrontToBackBitForBit)
@@ -88,10 +93,7 @@ TEST(Compositing, AccumulatorIsCompositeFrontToBackBitForBit)
       ASSERT_EQ(vector.Alpha(), scalar.A);
     }
     const vg::AccumulatedRGBA got = vector.Get();
-    EXPECT_EQ(got.R, scalar.R);
-    EXPECT_EQ(got.G, scalar.G);
-    EXPECT_EQ(got.B, scalar.B);
-    EXPECT_EQ(got.A, scalar.A);
+    ExpectRGBA(got, scalar);
   }
 }
 
@@ -184,10 +186,7 @@ TEST(Compositing, OpaqueSampleStopsAtOnce)
   std::size_t used = 0;
   const RGBA stopped = vg::CompositeSequenceFrontToBack(samples, 3, 0.99, &used);
   EXPECT_EQ(used, 1u);
-  EXPECT_EQ(stopped.R, 0.25f);
-  EXPECT_EQ(stopped.G, 0.5f);
-  EXPECT_EQ(stopped.B, 0.75f);
-  EXPECT_EQ(stopped.A, 1.0f);
+  ExpectRGBA(stopped, RGBA{ 0.25f, 0.5f, 0.75f, 1.0f });
   const RGBA all = vg::CompositeSequenceFrontToBack(samples, 3, 1.0, &used);
   EXPECT_EQ(used, 3u);
   EXPECT_EQ(MaxChannelDifference(all, stopped), 0.0f);

@@ -1,3 +1,4 @@
+#include "vgCoreTestNumbers.h"
 #include "vgRayBox.h"
 
 #include <gtest/gtest.h>
@@ -13,8 +14,8 @@ using vg::Interval;
 using vg::Ray;
 using vg::Vec3;
 
-const double Inf = std::numeric_limits<double>::infinity();
-const double NaN = std::numeric_limits<double>::quiet_NaN();
+using vgcoretest::Inf;
+using vgcoretest::NaN;
 
 // The box [-1, 2]^3 used by most tests: its bounds and the slab parameters below are exact.
 const Vec3 BoxMin(-1.0, -1.0, -1.0);
@@ -25,21 +26,25 @@ Interval Hit(const Vec3& origin, const Vec3& direction, double tMin = 0.0, doubl
   return IntersectRayBox(Ray{ origin, direction }, BoxMin, BoxMax, tMin, tMax);
 }
 
+/// The interval is exactly [near, far].
+void ExpectInterval(const Interval& hit, double near, double far)
+{
+  EXPECT_EQ(hit.Near, near);
+  EXPECT_EQ(hit.Far, far);
+}
+
 TEST(RayBox, AxisRaysGiveExactParameters)
 {
   // Guards against entry/exit computed with the wrong bound or a lost factor of the direction.
   const Interval x = Hit(Vec3(-5.0, 0.5, 0.5), Vec3(1.0, 0.0, 0.0));
-  EXPECT_EQ(x.Near, 4.0);
-  EXPECT_EQ(x.Far, 7.0);
+  ExpectInterval(x, 4.0, 7.0);
   EXPECT_EQ(x.Length(), 3.0);
 
   const Interval y = Hit(Vec3(0.5, -5.0, 0.5), Vec3(0.0, 2.0, 0.0));
-  EXPECT_EQ(y.Near, 2.0);
-  EXPECT_EQ(y.Far, 3.5);
+  ExpectInterval(y, 2.0, 3.5);
 
   const Interval z = Hit(Vec3(0.5, 0.5, -3.0), Vec3(0.0, 0.0, 0.5));
-  EXPECT_EQ(z.Near, 4.0);
-  EXPECT_EQ(z.Far, 10.0);
+  ExpectInterval(z, 4.0, 10.0);
 }
 
 TEST(RayBox, DiagonalRayEntersAtTheLastSlab)
@@ -47,33 +52,28 @@ TEST(RayBox, DiagonalRayEntersAtTheLastSlab)
   // Guards against combining slabs with min/max swapped (entry must be the latest entry).
   // Slabs: x in [2, 5], y in [1, 4], z in [0.5, 3.5].
   const Interval hit = Hit(Vec3(-3.0, -2.0, -1.5), Vec3(1.0, 1.0, 1.0));
-  EXPECT_EQ(hit.Near, 2.0);
-  EXPECT_EQ(hit.Far, 3.5);
+  ExpectInterval(hit, 2.0, 3.5);
 }
 
 TEST(RayBox, NegativeDirections)
 {
   // Guards against not swapping entry and exit when a direction component is negative.
   const Interval x = Hit(Vec3(5.0, 0.5, 0.5), Vec3(-1.0, 0.0, 0.0));
-  EXPECT_EQ(x.Near, 3.0);
-  EXPECT_EQ(x.Far, 6.0);
+  ExpectInterval(x, 3.0, 6.0);
 
   const Interval all = Hit(Vec3(4.0, 5.0, 6.0), Vec3(-1.0, -1.0, -1.0));
-  EXPECT_EQ(all.Near, 4.0);
-  EXPECT_EQ(all.Far, 5.0);
+  ExpectInterval(all, 4.0, 5.0);
 }
 
 TEST(RayBox, ZeroComponentInsideTheSlab)
 {
   // Guards against 0 * inf = NaN (or 0/0) poisoning the interval for axis-parallel rays.
   const Interval hit = Hit(Vec3(-5.0, 0.25, 1.75), Vec3(1.0, 0.0, 0.0));
-  EXPECT_EQ(hit.Near, 4.0);
-  EXPECT_EQ(hit.Far, 7.0);
+  ExpectInterval(hit, 4.0, 7.0);
 
   // -0.0 compares equal to 0 and must be handled the same way (x / -0 would be -inf).
   const Interval negativeZero = Hit(Vec3(-5.0, 0.25, 1.75), Vec3(1.0, -0.0, -0.0));
-  EXPECT_EQ(negativeZero.Near, 4.0);
-  EXPECT_EQ(negativeZero.Far, 7.0);
+  ExpectInterval(negativeZero, 4.0, 7.0);
 }
 
 TEST(RayBox, ZeroComponentOutsideTheSlab)
@@ -90,24 +90,20 @@ TEST(RayBox, ZeroComponentExactlyOnTheSlabBoundary)
 {
   // Guards against an open (strict) comparison dropping rays on the boundary of a closed box.
   const Interval onMax = Hit(Vec3(-5.0, 2.0, 0.5), Vec3(1.0, 0.0, 0.0));
-  EXPECT_EQ(onMax.Near, 4.0);
-  EXPECT_EQ(onMax.Far, 7.0);
+  ExpectInterval(onMax, 4.0, 7.0);
   const Interval onMin = Hit(Vec3(-5.0, -1.0, 0.5), Vec3(1.0, 0.0, 0.0));
-  EXPECT_EQ(onMin.Near, 4.0);
-  EXPECT_EQ(onMin.Far, 7.0);
+  ExpectInterval(onMin, 4.0, 7.0);
 }
 
 TEST(RayBox, GrazingAlongAFace)
 {
   // Guards against a ray lying in a face plane (two coordinates on bounds) being lost.
   const Interval edge = Hit(Vec3(-5.0, 2.0, -1.0), Vec3(1.0, 0.0, 0.0));
-  EXPECT_EQ(edge.Near, 4.0);
-  EXPECT_EQ(edge.Far, 7.0);
+  ExpectInterval(edge, 4.0, 7.0);
 
   // In the face z = 2, moving diagonally: still inside for [entry, exit] of x and y.
   const Interval face = Hit(Vec3(-2.0, -3.0, 2.0), Vec3(1.0, 1.0, 0.0));
-  EXPECT_EQ(face.Near, 2.0);
-  EXPECT_EQ(face.Far, 4.0);
+  ExpectInterval(face, 2.0, 4.0);
 }
 
 TEST(RayBox, TouchingAnEdgeOrACornerGivesAPoint)
@@ -115,15 +111,13 @@ TEST(RayBox, TouchingAnEdgeOrACornerGivesAPoint)
   // Guards against rounding or strict comparisons turning a single touching point into a miss.
   // The ray passes the corner (2, 2, 2) at t = 1 from outside (x decreases, y and z increase).
   const Interval corner = Hit(Vec3(3.0, 1.0, 1.0), Vec3(-1.0, 1.0, 1.0));
-  EXPECT_EQ(corner.Near, 1.0);
-  EXPECT_EQ(corner.Far, 1.0);
+  ExpectInterval(corner, 1.0, 1.0);
   EXPECT_FALSE(corner.IsEmpty());
   EXPECT_EQ(corner.Length(), 0.0);
 
   // The edge x = y = 2, touched at (2, 2, 0.5).
   const Interval edge = Hit(Vec3(3.0, 1.0, 0.5), Vec3(-1.0, 1.0, 0.0));
-  EXPECT_EQ(edge.Near, 1.0);
-  EXPECT_EQ(edge.Far, 1.0);
+  ExpectInterval(edge, 1.0, 1.0);
 
   // Shifted off the corner, the same direction misses.
   EXPECT_TRUE(Hit(Vec3(3.0, 1.5, 1.0), Vec3(-1.0, 1.0, 1.0)).IsEmpty());
@@ -134,12 +128,10 @@ TEST(RayBox, RayStartingInside)
 {
   // Guards against returning the backward entry (t < tMin) for a ray that starts in the box.
   const Interval hit = Hit(Vec3(0.5, 0.5, 0.5), Vec3(1.0, 0.0, 0.0));
-  EXPECT_EQ(hit.Near, 0.0);
-  EXPECT_EQ(hit.Far, 1.5);
+  ExpectInterval(hit, 0.0, 1.5);
 
   const Interval onFace = Hit(Vec3(-1.0, 0.5, 0.5), Vec3(-1.0, 0.0, 0.0));
-  EXPECT_EQ(onFace.Near, 0.0);
-  EXPECT_EQ(onFace.Far, 0.0);
+  ExpectInterval(onFace, 0.0, 0.0);
 }
 
 TEST(RayBox, RayStartingPastTheBox)
@@ -149,8 +141,7 @@ TEST(RayBox, RayStartingPastTheBox)
   EXPECT_TRUE(Hit(Vec3(-5.0, 0.5, 0.5), Vec3(-1.0, 0.0, 0.0)).IsEmpty());
   // Without the tMin = 0 restriction the same line hits behind the origin.
   const Interval behind = Hit(Vec3(5.0, 0.5, 0.5), Vec3(1.0, 0.0, 0.0), -Inf, Inf);
-  EXPECT_EQ(behind.Near, -6.0);
-  EXPECT_EQ(behind.Far, -3.0);
+  ExpectInterval(behind, -6.0, -3.0);
 }
 
 TEST(RayBox, ClippedByTMinAndTMax)
@@ -159,24 +150,19 @@ TEST(RayBox, ClippedByTMinAndTMax)
   const Vec3 origin(-5.0, 0.5, 0.5);
   const Vec3 direction(1.0, 0.0, 0.0);
   const Interval inner = Hit(origin, direction, 4.5, 5.0);
-  EXPECT_EQ(inner.Near, 4.5);
-  EXPECT_EQ(inner.Far, 5.0);
+  ExpectInterval(inner, 4.5, 5.0);
   const Interval clipNear = Hit(origin, direction, 5.0, Inf);
-  EXPECT_EQ(clipNear.Near, 5.0);
-  EXPECT_EQ(clipNear.Far, 7.0);
+  ExpectInterval(clipNear, 5.0, 7.0);
   const Interval clipFar = Hit(origin, direction, 0.0, 6.0);
-  EXPECT_EQ(clipFar.Near, 4.0);
-  EXPECT_EQ(clipFar.Far, 6.0);
+  ExpectInterval(clipFar, 4.0, 6.0);
   EXPECT_TRUE(Hit(origin, direction, 0.0, 3.5).IsEmpty());
   EXPECT_TRUE(Hit(origin, direction, 7.5, 9.0).IsEmpty());
   const Interval touchEntry = Hit(origin, direction, 0.0, 4.0);
-  EXPECT_EQ(touchEntry.Near, 4.0);
-  EXPECT_EQ(touchEntry.Far, 4.0);
+  ExpectInterval(touchEntry, 4.0, 4.0);
   // An inverted range is empty even when the ray only moves along no axis.
   EXPECT_TRUE(Hit(Vec3(0.0, 0.0, 0.0), Vec3(0.0, 0.0, 0.0), 1.0, 0.0).IsEmpty());
   const Interval still = Hit(Vec3(0.0, 0.0, 0.0), Vec3(0.0, 0.0, 0.0), 1.0, 2.0);
-  EXPECT_EQ(still.Near, 1.0);
-  EXPECT_EQ(still.Far, 2.0);
+  ExpectInterval(still, 1.0, 2.0);
 }
 
 TEST(RayBox, NaNGivesEmpty)
@@ -204,17 +190,14 @@ TEST(RayBox, FlatBoxIsIntersectable)
   const Vec3 flatMax(1.0, 1.0, 1.0);
   const Interval through =
     IntersectRayBox(Ray{ Vec3(-1.0, 0.5, 0.5), Vec3(2.0, 0.0, 0.0) }, flatMin, flatMax, 0.0, Inf);
-  EXPECT_EQ(through.Near, 1.0);
-  EXPECT_EQ(through.Far, 1.0);
+  ExpectInterval(through, 1.0, 1.0);
   const Interval inPlane =
     IntersectRayBox(Ray{ Vec3(1.0, -1.0, 0.5), Vec3(0.0, 1.0, 0.0) }, flatMin, flatMax, 0.0, Inf);
-  EXPECT_EQ(inPlane.Near, 1.0);
-  EXPECT_EQ(inPlane.Far, 2.0);
+  ExpectInterval(inPlane, 1.0, 2.0);
   const Vec3 pointBox(1.0, 1.0, 1.0);
   const Interval point = IntersectRayBox(
     Ray{ Vec3(-1.0, -1.0, -1.0), Vec3(1.0, 1.0, 1.0) }, pointBox, pointBox, 0.0, Inf);
-  EXPECT_EQ(point.Near, 2.0);
-  EXPECT_EQ(point.Far, 2.0);
+  ExpectInterval(point, 2.0, 2.0);
 }
 
 TEST(RayBox, InvertedBoxIsEmpty)
@@ -235,12 +218,10 @@ TEST(RayBox, InfiniteBoundsAndRanges)
   const Vec3 slabMax(Inf, Inf, 1.0);
   const Interval slab =
     IntersectRayBox(Ray{ Vec3(3.0, 4.0, -1.0), Vec3(0.0, 0.0, 1.0) }, slabMin, slabMax, -Inf, Inf);
-  EXPECT_EQ(slab.Near, 1.0);
-  EXPECT_EQ(slab.Far, 2.0);
+  ExpectInterval(slab, 1.0, 2.0);
   const Interval sideways =
     IntersectRayBox(Ray{ Vec3(3.0, 4.0, 0.5), Vec3(1.0, 0.0, 0.0) }, slabMin, slabMax, -Inf, Inf);
-  EXPECT_EQ(sideways.Near, -Inf);
-  EXPECT_EQ(sideways.Far, Inf);
+  ExpectInterval(sideways, -Inf, Inf);
   EXPECT_TRUE(
     IntersectRayBox(Ray{ Vec3(Inf, 4.0, 0.5), Vec3(1.0, 0.0, 0.0) }, slabMin, slabMax, -Inf, Inf)
       .IsEmpty());

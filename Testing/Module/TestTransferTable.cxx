@@ -1,3 +1,4 @@
+#include "vgCoreTestNumbers.h"
 #include "vgTransferTable.h"
 
 #include <gtest/gtest.h>
@@ -6,6 +7,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <initializer_list>
 #include <limits>
 #include <random>
 #include <vector>
@@ -20,8 +22,8 @@ using vg::TableOptions;
 using vg::TableReport;
 using vg::TransferTable;
 
-const double Inf = std::numeric_limits<double>::infinity();
-const double NaN = std::numeric_limits<double>::quiet_NaN();
+using vgcoretest::Inf;
+using vgcoretest::NaN;
 
 double ChannelError(const StraightRGBA& a, const StraightRGBA& b)
 {
@@ -67,6 +69,19 @@ vg::TransferFunction Gray(const Ramp& ramp, const Ramp& opacity)
   };
 }
 
+/// A table over [lo, hi] with one entry per (r, g, b, opacity) given, straight colour.
+TransferTable MakeTable(double lo, double hi, std::initializer_list<StraightRGBA> entries)
+{
+  TransferTable table;
+  table.Resize(entries.size(), lo, hi);
+  std::size_t e = 0;
+  for (const StraightRGBA& c : entries)
+  {
+    table.SetEntry(e++, c.R, c.G, c.B, c.A);
+  }
+  return table;
+}
+
 TEST(TransferTable, EntriesSitExactlyOnTheEndsAndOnIntegers)
 {
   // Guards against entry scalars computed with an accumulating increment or an inverse that
@@ -88,11 +103,8 @@ TEST(TransferTable, CoordinateClampsOrUsesOutOfRangeEntries)
 {
   // Guards against out-of-range scalars interpolating between an out-of-range entry and an
   // in-range one, and against NaN reaching an index computation.
-  TransferTable table;
-  table.Resize(3, 0.0, 2.0);
-  table.SetEntry(0, 0.0, 0.0, 0.0, 0.25);
-  table.SetEntry(1, 0.5, 0.5, 0.5, 0.5);
-  table.SetEntry(2, 1.0, 1.0, 1.0, 0.75);
+  TransferTable table = MakeTable(
+    0.0, 2.0, { { 0.0, 0.0, 0.0, 0.25 }, { 0.5, 0.5, 0.5, 0.5 }, { 1.0, 1.0, 1.0, 0.75 } });
   double c = -1;
   EXPECT_FALSE(table.Coordinate(NaN, c));
   EXPECT_FALSE(table.Coordinate(Inf, c));
@@ -131,11 +143,8 @@ TEST(TransferTable, ExactEndsHaveEntriesOfTheirOwn)
 {
   // Guards the vtkPiecewiseFunction-with-Clamping-off case: 0 below and *at* the first node,
   // the node's value just above it. Entry 0 holds the limit from inside, the exact end its own.
-  TransferTable table;
-  table.Resize(3, 10.0, 20.0);
-  table.SetEntry(0, 1, 1, 1, 0.5);
-  table.SetEntry(1, 1, 1, 1, 0.6);
-  table.SetEntry(2, 1, 1, 1, 0.7);
+  TransferTable table =
+    MakeTable(10.0, 20.0, { { 1, 1, 1, 0.5 }, { 1, 1, 1, 0.6 }, { 1, 1, 1, 0.7 } });
   EXPECT_EQ(table.ClassifyScalar(10.0).A, 0.5); // no end entry: entry 0
   table.SetAtMinimumEntry(1, 1, 1, 0.0);
   table.SetAtMaximumEntry(0, 0, 0, 0.9);
@@ -163,10 +172,7 @@ TEST(TransferTable, StepColorsArePremultipliedAndStepCorrected)
 {
   // Guards the mapper's contract: StepColor premultiplies by the step-corrected opacity, and
   // PartialStepColor corrects the interpolated unit opacity for the partial length.
-  TransferTable table;
-  table.Resize(2, 0.0, 1.0);
-  table.SetEntry(0, 1.0, 0.5, 0.0, 0.5);
-  table.SetEntry(1, 1.0, 0.5, 0.0, 0.5);
+  TransferTable table = MakeTable(0.0, 1.0, { { 1.0, 0.5, 0.0, 0.5 }, { 1.0, 0.5, 0.0, 0.5 } });
   double c;
   ASSERT_TRUE(table.Coordinate(0.25, c));
   RGBA unit = table.StepColor(c);
@@ -254,10 +260,11 @@ TEST(TransferTable, PreClassificationInterpolatesPremultipliedColours)
 {
   // Guards against interpolating straight colours (a transparent neighbour's colour bleeding
   // into the sample) and against a wrong corner order.
-  TransferTable table;
-  table.Resize(2, 0.0, 1.0);
-  table.SetEntry(0, 0.0, 1.0, 0.0, 0.0); // green, transparent
-  table.SetEntry(1, 1.0, 0.0, 0.0, 1.0); // red, opaque
+  TransferTable table = MakeTable(0.0, 1.0,
+    {
+      { 0.0, 1.0, 0.0, 0.0 }, // green, transparent
+      { 1.0, 0.0, 0.0, 1.0 }  // red, opaque
+    });
   const double corners[8] = { 1, 0, 0, 0, 0, 0, 0, 0 };
   const double w[3] = { 0.5, 0.0, 0.0 };
   const RGBA s = table.PreClassifiedStepColor(corners, w);

@@ -19,7 +19,7 @@ import sys
 
 import numpy
 import volumegraphics as vg
-from vg_test_scene import black_render_view, view_pixels  # noqa: F401 (also makes the mapper classes known to the wrapping)
+from vg_test_scene import Checks, black_render_view, check_both_projections, view_pixels  # noqa: F401 (also makes the mapper classes known to the wrapping)
 from paraview import servermanager
 from paraview.simple import (ColorBy, Contour, GetColorTransferFunction,
                              GetOpacityTransferFunction, Hide, LoadPlugin, OpenDataFile, Render,
@@ -27,13 +27,8 @@ from paraview.simple import (ColorBy, Contour, GetColorTransferFunction,
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkCommonDataModel import vtkImageData
 
-failures = []
-
-
-def expect(ok, what):
-    print(("ok: " if ok else "FAILED: ") + what)
-    if not ok:
-        failures.append(what)
+checks = Checks()
+expect = checks.expect
 
 
 plugin, head_file = sys.argv[1:3]
@@ -120,12 +115,7 @@ def window_matches(what):
                                                          geometry_pixels))
 
 
-window_matches("ray caster, perspective")
-view.CameraParallelProjection = 1
-view.CameraParallelScale = 110
-Render(view)
-window_matches("ray caster, parallel")
-view.CameraParallelProjection = 0
+check_both_projections(view, Render, window_matches, "ray caster")
 display.Technique = "Splat"
 Render(view)
 expect(rep.GetActor().GetMapper().IsA("vtkVGSplatMapper"), "Technique Splat renders with the splatter")
@@ -156,7 +146,7 @@ n, worst, covered = fxaa_change(display)
 print("measured: FXAA in the parallel view changes %d of %d pixels of ParaView's Volume, by up to "
       "%g/255" % (n, covered, worst))
 
-if failures:
-    print("%d check(s) failed" % len(failures))
+# Exit only on failure: a sys.exit on rank 0 while the other rank waits in MPI_Finalize's
+# barrier ends the job abnormally.
+if checks.exit_code():
     sys.exit(1)
-print("all parallel view checks passed")

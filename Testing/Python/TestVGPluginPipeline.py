@@ -14,7 +14,7 @@ import os
 import sys
 
 import volumegraphics as vg
-from vg_test_scene import black_render_view, view_pixels
+from vg_test_scene import Checks, black_render_view, check_both_projections, view_pixels
 from paraview import servermanager
 from paraview.simple import (ColorBy, GetColorTransferFunction,
                              GetOpacityTransferFunction, LoadPlugin, OpenDataFile, Render,
@@ -25,13 +25,8 @@ from vtkmodules.vtkCommonDataModel import vtkImageData
 from vtkmodules.vtkRenderingCore import vtkVolumeProperty
 from vtkmodules.vtkTestingRendering import vtkTesting
 
-failures = []
-
-
-def expect(ok, what):
-    print(("ok: " if ok else "FAILED: ") + what)
-    if not ok:
-        failures.append(what)
+checks = Checks()
+expect = checks.expect
 
 
 plugin, head_file, label_file = sys.argv[1:4]
@@ -203,13 +198,7 @@ def window_matches_render_to_image(what):
            % (what, worst, covered))
 
 
-window_matches_render_to_image("ray caster, perspective")
-view.CameraParallelProjection = 1
-view.CameraParallelScale = 110
-Render(view)
-window_matches_render_to_image("ray caster, parallel")
-view.CameraParallelProjection = 0
-Render(view)
+check_both_projections(view, Render, window_matches_render_to_image, "ray caster")
 
 shot = os.path.join(temp_dir, "VGPluginVolume.png")
 SaveScreenshot(shot, view, ImageResolution=[240, 240])
@@ -274,5 +263,4 @@ Render(view)
 expect(rep.GetActor().GetMapper() is mapper and mapper.GetBlendMode() == 1,
        "back to Ray Cast: the same ray caster, settings kept")
 
-print("FAILED" if failures else "passed")
-sys.exit(1 if failures else 0)
+sys.exit(checks.exit_code())

@@ -11,10 +11,9 @@ import sys
 
 import volumegraphics as vg
 from vtkmodules.vtkCommonDataModel import vtkImageData
-from vtkmodules.vtkRenderingCore import vtkRenderer, vtkVolume
 
-from vg_test_scene import (Checks, marschner_lobb_property, matches_baseline, oblique_camera,
-                           render_window_image, to_rgb8)
+from vg_test_scene import (Checks, marschner_lobb_property, matches_baseline,
+                           render_window_image, to_rgb8, volume_scene)
 
 checks = Checks()
 expect = checks.expect
@@ -31,12 +30,7 @@ prop = marschner_lobb_property()
 mapper = vg.vtkVGRayCastMapper()
 mapper.SetInputConnection(source.GetOutputPort())
 mapper.SetSampleDistance(0.02)
-volume = vtkVolume()
-volume.SetMapper(mapper)
-volume.SetProperty(prop)
-renderer = vtkRenderer()
-renderer.AddVolume(volume)
-oblique_camera(renderer, True)
+volume, renderer = volume_scene(mapper, prop, True)
 
 out = vtkImageData()
 expect(mapper.RenderToImage(renderer, volume, 200, 160, out) == 1, "RenderToImage succeeds")

@@ -9,10 +9,9 @@ import sys
 
 import volumegraphics as vg
 from vtkmodules.vtkCommonDataModel import vtkImageData
-from vtkmodules.vtkRenderingCore import vtkRenderer, vtkVolume
 
-from vg_test_scene import (Checks, marschner_lobb_property, matches_baseline, oblique_camera,
-                           render_window_image, to_rgb8)
+from vg_test_scene import (Checks, marschner_lobb_property, matches_baseline,
+                           render_window_image, to_rgb8, volume_scene)
 
 checks = Checks()
 expect = checks.expect
@@ -32,12 +31,7 @@ prop = marschner_lobb_property()
 
 mapper = vg.vtkVGSplatMapper()  # defaults, as the C++ test
 mapper.SetInputConnection(source.GetOutputPort())
-volume = vtkVolume()
-volume.SetMapper(mapper)
-volume.SetProperty(prop)
-ren = vtkRenderer()
-ren.AddVolume(volume)
-oblique_camera(ren, True)
+volume, ren = volume_scene(mapper, prop, True)
 
 out = vtkImageData()
 expect(mapper.RenderToImage(ren, volume, 160, 160, out) == 1, "RenderToImage succeeds")

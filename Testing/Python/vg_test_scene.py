@@ -1,13 +1,14 @@
 """What the pvpython tests share: a pass/fail recorder, the C++ tests' Marschner-Lobb property and
-oblique camera (Testing/Cxx/vgTestScenes.h), the float RGBA -> 8-bit RGB rounding of
+oblique camera (Testing/Cxx/vgTestScenes.h) and a volume scene of them, a render view's check
+in both projections, the float RGBA -> 8-bit RGB rounding of
 vgtest::ToRGB8, the baseline comparison through vtkTesting, and a window capture."""
 import math
 
 from vtkmodules.vtkCommonCore import vtkUnsignedCharArray
 from vtkmodules.vtkCommonDataModel import vtkImageData, vtkPiecewiseFunction
 from vtkmodules.vtkCommonExecutionModel import vtkTrivialProducer
-from vtkmodules.vtkRenderingCore import (vtkColorTransferFunction, vtkRenderWindow,
-                                         vtkVolumeProperty, vtkWindowToImageFilter)
+from vtkmodules.vtkRenderingCore import (vtkColorTransferFunction, vtkRenderer, vtkRenderWindow,
+                                         vtkVolume, vtkVolumeProperty, vtkWindowToImageFilter)
 from vtkmodules.vtkTestingRendering import vtkTesting
 
 
@@ -42,6 +43,30 @@ def marschner_lobb_property():
     prop.SetScalarOpacityUnitDistance(0.1)
     prop.SetInterpolationTypeToLinear()
     return prop
+
+
+def volume_scene(mapper, prop, parallel):
+    """A vtkVolume of mapper and prop in a new renderer, seen by the oblique camera; returns
+    (volume, renderer), the scene the C++ tests render with RenderToImage."""
+    volume = vtkVolume()
+    volume.SetMapper(mapper)
+    volume.SetProperty(prop)
+    renderer = vtkRenderer()
+    renderer.AddVolume(volume)
+    oblique_camera(renderer, parallel)
+    return volume, renderer
+
+
+def check_both_projections(view, render, check, technique, parallel_scale=110):
+    """check(what) on a ParaView render view with its perspective camera, then with a parallel
+    one of parallel_scale, and back to perspective (rendered again with render(view))."""
+    check(technique + ", perspective")
+    view.CameraParallelProjection = 1
+    view.CameraParallelScale = parallel_scale
+    render(view)
+    check(technique + ", parallel")
+    view.CameraParallelProjection = 0
+    render(view)
 
 
 def oblique_camera(renderer, parallel):

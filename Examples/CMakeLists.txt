@@ -21,7 +21,8 @@ vtk_module_autoinit(TARGETS vgSpeed MODULES VTK::RenderingOpenGL2 VTK::Rendering
 # VTK's bundled jsoncpp reads ParaView's colour-map preset JSON.
 find_package(VTK REQUIRED COMPONENTS jsoncpp IOXML IOImage)
 find_package(Threads REQUIRED)
-add_executable(vgRender Cxx/vgRender.cxx Cxx/vgRenderOptions.cxx Cxx/vgRenderPresets.cxx)
+add_executable(vgRender Cxx/vgRender.cxx Cxx/vgRenderOptions.cxx Cxx/vgRenderPresets.cxx
+  Cxx/vgRenderVolume.cxx)
 target_link_libraries(vgRender PRIVATE
   VolumeGraphics::VolumeGraphics
   VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem VTK::IOImage VTK::IOXML VTK::jsoncpp

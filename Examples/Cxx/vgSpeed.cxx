@@ -68,7 +68,7 @@ vtkSmartPointer<vtkVolumeProperty> SceneProperty(bool head, bool shade)
 
 struct Scene
 {
-  const char* Name;
+  std::string Name;
   vtkImageData* Data;
   bool Shade;
   int Blend;
@@ -103,14 +103,14 @@ void TimeScene(const Scene& scene, bool head, bool gpu, int frames, vtkRenderer*
 
   const Timing oursTime = TimeFrames(window, frames);
   auto oursImage = vgexample::Capture(window);
-  std::printf("%-24s %-14s %12.1f %12.1f %10s %12s\n", scene.Name, "vtkVG", 1e3 * oursTime.Median,
-    1e3 * oursTime.Minimum, "", "");
+  std::printf("%-24s %-14s %12.1f %12.1f %10s %12s\n", scene.Name.c_str(), "vtkVG",
+    1e3 * oursTime.Median, 1e3 * oursTime.Minimum, "", "");
   for (int k = 1; k < (gpu ? 3 : 2); ++k)
   {
     volume->SetMapper(mappers[k]);
     const Timing t = TimeFrames(window, frames);
     auto image = vgexample::Capture(window);
-    std::printf("%-24s %-14s %12.1f %12.1f %10.2f %12.2f\n", scene.Name,
+    std::printf("%-24s %-14s %12.1f %12.1f %10.2f %12.2f\n", scene.Name.c_str(),
       k == 1 ? "FixedPoint" : "GPU(llvmpipe)", 1e3 * t.Median, 1e3 * t.Minimum,
       oursTime.Median / t.Median, vgexample::Compare(oursImage, image).RMS);
   }
@@ -144,7 +144,8 @@ int main(int argc, char* argv[])
   reader->SetFileName(ch2.c_str());
   reader->Update();
   vtkNew<vtkVGMarschnerLobbSource> big;
-  big->SetDimensions(quick ? 160 : 320, quick ? 160 : 320, quick ? 160 : 320);
+  const int n = quick ? 160 : 320;
+  big->SetDimensions(n, n, n);
   big->Update();
 
   vtkNew<vtkRenderer> renderer;
@@ -165,8 +166,10 @@ int main(int argc, char* argv[])
     { "ch2 composite", reader->GetOutput(), false, vtkVolumeMapper::COMPOSITE_BLEND, 0.5 },
     { "ch2 composite shaded", reader->GetOutput(), true, vtkVolumeMapper::COMPOSITE_BLEND, 0.5 },
     { "ch2 MIP", reader->GetOutput(), false, vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND, 0.5 },
-    { "ML320 composite", big->GetOutput(), false, vtkVolumeMapper::COMPOSITE_BLEND, 1.0 / 320 },
-    { "ML320 MIP", big->GetOutput(), false, vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND, 1.0 / 320 },
+    { "ML" + std::to_string(n) + " composite", big->GetOutput(), false,
+      vtkVolumeMapper::COMPOSITE_BLEND, 1.0 / n },
+    { "ML" + std::to_string(n) + " MIP", big->GetOutput(), false,
+      vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND, 1.0 / n },
   };
   for (const Scene& scene : scenes)
   {

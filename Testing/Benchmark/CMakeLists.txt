@@ -9,15 +9,20 @@ target_include_directories(vgClassifierBenchmark PRIVATE "${CMAKE_SOURCE_DIR}/Te
   "${CMAKE_SOURCE_DIR}/Examples/Cxx")
 target_compile_options(vgClassifierBenchmark PRIVATE -Wall -Wextra)
 
-# vgBench: speed against error for every technique and VTK's mappers (./vg bench [--quick]).
+# vgBench: speed against error for every technique and VTK's mappers (./vg bench [--quick]),
+# and this machine's ceiling (vgCeiling.cxx: Google Highway, every attainable x86 target
+# compiled and chosen at run time; ./vg bench --ceiling).
+find_package(hwy CONFIG REQUIRED)
 add_executable(vgBench vgBench.cxx vgBenchMeasure.cxx vgBenchReference.cxx vgBenchReport.cxx
-  vgBenchResults.cxx vgBenchRunner.cxx vgBenchScenes.cxx)
+  vgBenchResults.cxx vgBenchRunner.cxx vgBenchScenes.cxx vgCeiling.cxx)
+set_source_files_properties(vgCeiling.cxx PROPERTIES COMPILE_DEFINITIONS HWY_COMPILE_ALL_ATTAINABLE)
+target_link_libraries(vgBench PRIVATE hwy::hwy)
 target_link_libraries(vgBench PRIVATE
   VolumeGraphics::VolumeGraphics VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem
   VTK::IOImage VTK::IOXML VTK::ImagingCore VTK::RenderingCore VTK::RenderingVolume VTK::RenderingOpenGL2
   VTK::RenderingVolumeOpenGL2 VTK::TestingRendering VTK::ChartsCore VTK::ViewsContext2D
   VTK::RenderingContextOpenGL2)
-target_include_directories(vgBench PRIVATE
+target_include_directories(vgBench PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}" # vgCeiling.cxx includes itself
   "${CMAKE_SOURCE_DIR}/Examples/Cxx" "${CMAKE_SOURCE_DIR}/Testing/Cxx")
 target_compile_options(vgBench PRIVATE -Wall -Wextra)
 vtk_module_autoinit(TARGETS vgBench MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2

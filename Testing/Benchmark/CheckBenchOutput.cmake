@@ -14,7 +14,7 @@ message("${log}")
 if (NOT rc EQUAL 0)
   message(FATAL_ERROR "vgBench --smoke failed (${rc}): ${err}")
 endif ()
-foreach (f results.csv results.md convergence.csv floors.csv)
+foreach (f results.csv results.md convergence.csv floors.csv ceiling.csv)
   if (NOT EXISTS "${OUT}/${f}")
     message(FATAL_ERROR "vgBench did not write ${f}")
   endif ()
@@ -48,7 +48,7 @@ function(read_csv path header_regex min_rows out_rows)
 endfunction()
 
 read_csv("${OUT}/results.csv"
-  "^scene,projection,technique,config,.*,median_ms,min_ms,frames,rmse,.*,float_rmse,float_psnr_db,float_max_abs,window_digest,float_digest$"
+  "^scene,projection,technique,config,.*,median_ms,min_ms,frames,rmse,.*,float_rmse,float_psnr_db,float_max_abs,window_digest,float_digest,ceiling_work$"
   5 rows)
 set(seen_ours FALSE)
 foreach (line IN LISTS rows)
@@ -89,8 +89,20 @@ if (NOT seen_ours)
 endif ()
 file(READ "${OUT}/results.md" md)
 read_csv("${OUT}/floors.csv" "^scene,projection,floor_psnr_db$" 1 floor_rows)
+# The ceiling: the plain C++ loop and at least one Highway target, for 3 works x 2 sources, each
+# with a positive rate (vgBench itself fails when the paths' results disagree).
+read_csv("${OUT}/ceiling.csv" "^path,lanes,work,source,size,samples_per_second,checksum$" 12
+  ceiling_rows)
+foreach (line IN LISTS ceiling_rows)
+  string(REPLACE "," ";" fields "${line}")
+  list(GET fields 5 rate)
+  if (NOT rate MATCHES "^[0-9.]+(e[-+]?[0-9]+)?$" OR rate EQUAL 0)
+    message(FATAL_ERROR "ceiling.csv: not a positive rate: ${line}")
+  endif ()
+endforeach ()
 foreach (part "## Headline" "## All configurations" "## Convergence" "| ours/FixedPoint |"
-    "## Window PSNR per sample distance" "8-bit floor" "## Time to reach the best error")
+    "## Window PSNR per sample distance" "8-bit floor" "## Time to reach the best error"
+    "## This machine's ceiling" "## Our samples/s against the ceiling")
   string(FIND "${md}" "${part}" at)
   if (at LESS 0)
     message(FATAL_ERROR "results.md lacks '${part}'")

@@ -13,31 +13,37 @@
 // For our mappers the float RenderToImage image (what the pipeline hands on) is also compared
 // with the float reference, as a second set of columns (float_*); the headline, the plots and
 // every ratio at equal error use the window. Per scene, the 8-bit floor is the error of the
-// rounded reference itself against the float one.
+// rounded reference itself against the float one. Each run first measures this machine's
+// ceiling for a sample's work (vgCeiling.h) and reports our samples/s as a fraction of it.
 // Output in the output folder (default out/bench): results.csv, results.md (all rows, the
-// headline table, the convergence study), one plot_<scene>.png per scene (time against RMSE,
-// Pareto front), convergence.csv.
+// headline table, the ceiling, the convergence study), one plot_<scene>.png per scene (time
+// against RMSE, Pareto front), convergence.csv, ceiling.csv.
 //
 // usage: vgBench [--quick | --smoke] [--out DIR] [--frames N] [--size N] [--no-gpu]
 //                [--no-fixed] [--only SUBSTRING] [--skip SUBSTRING] [--ch2 FILE] [--aal FILE]
 //        vgBench --report RUN_DIR [--out DIR]   (Markdown and plots again from RUN_DIR's CSVs)
+//        vgBench --ceiling [--out DIR]          (the ceiling alone, into ceiling.csv)
 // Where each part lives: vgBenchScenes (scenes and configurations swept), vgBenchReference
 // (the converged references and their cache), vgBenchRunner (the sweeps and --paired),
 // vgBenchMeasure (timing, error, digests), vgBenchResults (the rows and their CSV),
+// vgCeiling (the machine's ceiling, Highway SIMD),
 // vgBenchReport (Markdown and plots).
 #include "vgBenchOptions.h"
 #include "vgBenchReport.h"
 #include "vgBenchResults.h"
 #include "vgBenchRunner.h"
 #include "vgBenchScenes.h"
+#include "vgCeiling.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <string>
 #include <sys/stat.h>
 #include <thread>
+#include <vector>
 
 namespace
 {
@@ -86,6 +92,8 @@ bool ParseOptions(int argc, char* argv[], vgbench::Options& opt)
       opt.Projection = next();
     else if (a == "--paired")
       opt.Paired = true;
+    else if (a == "--ceiling")
+      opt.CeilingOnly = true;
     else
     {
       std::fprintf(stderr, "vgBench: unknown option %s\n", a.c_str());
@@ -143,11 +151,35 @@ std::string MachineLine(const vgbench::Options& opt)
   );
   return machine;
 }
+
+/// Measures the ceiling (briefly in the smoke run) and prints it.
+std::vector<vgceiling::Result> MeasureCeiling(const vgbench::Options& opt)
+{
+  std::printf("\n== this machine's ceiling (one thread, M samples/s)\n");
+  std::fflush(stdout);
+  const std::vector<vgceiling::Result> ceiling =
+    vgceiling::Measure(opt.Smoke ? 0.02 : 0.3, opt.Smoke);
+  for (const vgceiling::Result& c : ceiling)
+  {
+    std::printf("%-8s %2d lanes  %-32s %-6s %3d^3 %8.1f\n", c.Path.c_str(), c.Lanes,
+      vgceiling::Name(c.What), vgceiling::Name(c.From), c.Size, 1e-6 * c.SamplesPerSecond);
+  }
+  // Every path does the same work: their results agree to float rounding, or a loop is wrong.
+  const double worst = vgceiling::WorstChecksumDifference(ceiling);
+  std::printf("paths agree to %.2g (relative, largest checksum difference)\n", worst);
+  if (!(worst <= 1e-4))
+  {
+    std::fprintf(stderr, "vgBench: the ceiling's loops disagree (%.3g): a loop is wrong\n", worst);
+    std::exit(1);
+  }
+  return ceiling;
+}
 } // namespace
 
 int main(int argc, char* argv[])
 {
   vgbench::Options opt;
+  opt.Threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   if (!ParseOptions(argc, argv, opt))
   {
     return 2;
@@ -156,12 +188,21 @@ int main(int argc, char* argv[])
   {
     return Report(opt);
   }
+  if (opt.CeilingOnly)
+  {
+    const std::vector<vgceiling::Result> ceiling = MeasureCeiling(opt);
+    mkdir(opt.Out.c_str(), 0755);
+    vgbench::WriteCeilingCSV(ceiling, opt.Out + "/ceiling.csv");
+    std::printf("wrote %s/ceiling.csv\n", opt.Out.c_str());
+    return 0;
+  }
   const vgbench::SceneSet scenes(opt);
   if (!opt.ReferenceCache.empty())
   {
     mkdir(opt.ReferenceCache.c_str(), 0755);
   }
   vgbench::Results results;
+  results.Ceiling = MeasureCeiling(opt);
   vgbench::Bench bench(opt, results);
   results.Machine = MachineLine(opt);
   std::printf("vgBench: %s\n", results.Machine.c_str());

@@ -12,7 +12,11 @@ namespace vgbench
 struct Options
 {
   bool Quick = false, Smoke = false, GPU = true, Fixed = true;
+  /// --ceiling: measure and print this machine's ceiling (vgCeiling.h) only.
+  bool CeilingOnly = false;
   int Frames = 7, Size = 512;
+  /// The threads the mappers use (all the machine has): the per-thread rates divide by it.
+  int Threads = 1;
   /// --reference-cache DIR: reuse reference images saved there by an earlier run (keyed by
   /// scene name, projection, reconstruction and size; for iterating on one technique, stale if
   /// a scene or the reference integrator changes) and save the ones computed.

@@ -360,6 +360,60 @@ void WriteAllRows(std::ofstream& md, const Results& results)
   }
 }
 
+/// The ceiling (vgCeiling.h) as measured in this run: M samples/s on one thread per path.
+void WriteCeiling(std::ofstream& md, const Results& results)
+{
+  if (results.Ceiling.empty())
+  {
+    return;
+  }
+  md << "\n## This machine's ceiling\n\n"
+        "Samples per second on one thread of the best possible loop for the work of one sample "
+        "(vgCeiling.h: rays of a tile in lockstep inside the volume, 8-bit voxels, float "
+        "arithmetic): plain C++ one ray at a time (`C++`), and rays in SIMD lanes through "
+        "Google Highway at each instruction set this CPU has (`SCALAR` is Highway's one-lane "
+        "target). The table is read by gathers of its four channels; the fraction below divides "
+        "by the fastest path.\n\n"
+        "| path | lanes | work | from | M samples/s |\n|---|---|---|---|---|\n";
+  for (const vgceiling::Result& c : results.Ceiling)
+  {
+    md << "| " << c.Path << " | " << c.Lanes << " | " << vgceiling::Name(c.What) << " | "
+       << vgceiling::Name(c.From) << " (" << c.Size << "³) | "
+       << Format("%.1f", 1e-6 * c.SamplesPerSecond) << " |\n";
+  }
+}
+
+/// Our ray caster's samples/s per thread at 1 and 0.5 voxel against the ceiling of its work.
+void WriteFractionOfCeiling(std::ofstream& md, const Results& results, int threads)
+{
+  if (results.Ceiling.empty())
+  {
+    return;
+  }
+  md << "\n## Our samples/s against the ceiling\n\n"
+        "vtkVGRayCastMapper at its default settings but the step: samples taken over the median "
+        "frame time, per thread ("
+     << threads
+     << " threads), against the fastest path of the ceiling for the same work from memory "
+        "(MIP: trilinear; composite: + table; shaded: + gradient). The frame also pays for ray "
+        "setup, skipping, early termination and the display.\n\n"
+        "| scene | proj | config | M samples/s per thread | ceiling M/s | fraction |\n"
+        "|---|---|---|---|---|---|\n";
+  for (const Row& r : results.Rows)
+  {
+    const double ceiling = results.CeilingFor(r);
+    if (r.Technique != "vtkVGRayCastMapper" || (r.Config != "sd 1" && r.Config != "sd 0.5") ||
+      ceiling <= 0 || r.MedianMs <= 0)
+    {
+      continue;
+    }
+    const double perThread = r.Samples / (1e-3 * r.MedianMs) / threads;
+    md << "| " << r.Scene << " | " << r.Projection << " | " << r.Config << " | "
+       << Format("%.1f", 1e-6 * perThread) << " | " << Format("%.1f", 1e-6 * ceiling) << " | "
+       << Format("%.2f", perThread / ceiling) << " |\n";
+  }
+}
+
 void WriteConvergence(std::ofstream& md, const Results& results)
 {
   md << "\n## Convergence (" << results.ConvergenceScene
@@ -400,6 +454,8 @@ void WriteMarkdown(const Results& results, const Options& opt, const std::string
   WritePerScene(md, results);
   WritePerVTKConfig(md, results);
   WritePaired(md, results, opt);
+  WriteCeiling(md, results);
+  WriteFractionOfCeiling(md, results, opt.Threads);
   WriteAllRows(md, results);
   WriteConvergence(md, results);
   if (results.LossyLeaping)

@@ -61,6 +61,10 @@ Row ParseRow(const std::vector<std::string>& f)
     r.WindowDigest = f[27];
     r.FloatDigest = f[28];
   }
+  if (f.size() > 29)
+  {
+    r.CeilingWork = f[29];
+  }
   // The nearest sweep of a trilinear scene is labelled so (CasterConfigs) and measured against
   // the nearest reference.
   r.SceneReference = r.Config.find(" nearest") == std::string::npos;
@@ -144,7 +148,7 @@ void Results::WriteCSV(const std::string& dir) const
          "opacity_model,classification,interpolation,space_leaping,median_ms,min_ms,frames,"
          "rmse,psnr_db,max_abs,frac_over_1,frac_over_4,ssim,iso_mask_mismatch,"
          "iso_depth_rms_voxels,peak_mb,samples,skipped_splats,float_rmse,float_psnr_db,"
-         "float_max_abs,window_digest,float_digest\n";
+         "float_max_abs,window_digest,float_digest,ceiling_work\n";
   for (const Row& r : this->Rows)
   {
     csv << r.Scene << "," << r.Projection << "," << r.Technique << "," << r.Config << ","
@@ -154,7 +158,7 @@ void Results::WriteCSV(const std::string& dir) const
         << "," << r.Over4 << "," << r.SSIM << "," << r.IsoMismatch << "," << r.IsoDepthRMS << ","
         << r.PeakMB << "," << r.Samples << "," << r.Skipped << "," << r.FloatRMSE << ","
         << r.FloatPSNR << "," << r.FloatMaxAbs << "," << r.WindowDigest << "," << r.FloatDigest
-        << "\n";
+        << "," << r.CeilingWork << "\n";
   }
   std::ofstream floors(dir + "floors.csv");
   floors.precision(17);
@@ -170,6 +174,32 @@ void Results::WriteCSV(const std::string& dir) const
     conv << this->ConvergenceScene << "," << c.Model << "," << c.SampleVoxels << "," << c.RMSE
          << "," << c.MaxAbs << "," << c.Order << "\n";
   }
+  WriteCeilingCSV(this->Ceiling, dir + "ceiling.csv");
+}
+
+void WriteCeilingCSV(const std::vector<vgceiling::Result>& ceiling, const std::string& path)
+{
+  std::ofstream csv(path);
+  csv.precision(17);
+  csv << "path,lanes,work,source,size,samples_per_second,checksum\n";
+  for (const vgceiling::Result& c : ceiling)
+  {
+    csv << c.Path << "," << c.Lanes << "," << static_cast<int>(c.What) << ","
+        << static_cast<int>(c.From) << "," << c.Size << "," << c.SamplesPerSecond << ","
+        << c.Checksum << "\n";
+  }
+}
+
+double Results::CeilingFor(const Row& r) const
+{
+  if (r.CeilingWork != "trilinear" && r.CeilingWork != "table" && r.CeilingWork != "shaded")
+  {
+    return 0;
+  }
+  const vgceiling::Work work = r.CeilingWork == "trilinear" ? vgceiling::Work::Trilinear
+    : r.CeilingWork == "table"                              ? vgceiling::Work::Table
+                                                            : vgceiling::Work::Shaded;
+  return vgceiling::Best(this->Ceiling, work, vgceiling::Source::Memory);
 }
 
 void Results::WritePairedCSV(const std::string& dir) const
@@ -218,6 +248,24 @@ bool Results::Load(const std::string& dir)
     if (f.size() >= 3)
     {
       this->Floors[{ f[0], f[1] }] = std::atof(f[2].c_str());
+    }
+  }
+  std::ifstream ceiling(dir + "/ceiling.csv");
+  std::getline(ceiling, line);
+  while (std::getline(ceiling, line))
+  {
+    const std::vector<std::string> f = SplitFields(line);
+    if (f.size() >= 7)
+    {
+      vgceiling::Result c;
+      c.Path = f[0];
+      c.Lanes = std::atoi(f[1].c_str());
+      c.What = static_cast<vgceiling::Work>(std::atoi(f[2].c_str()));
+      c.From = static_cast<vgceiling::Source>(std::atoi(f[3].c_str()));
+      c.Size = std::atoi(f[4].c_str());
+      c.SamplesPerSecond = std::atof(f[5].c_str());
+      c.Checksum = std::atof(f[6].c_str());
+      this->Ceiling.push_back(c);
     }
   }
   std::ifstream conv(dir + "/convergence.csv");

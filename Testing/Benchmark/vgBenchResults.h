@@ -8,6 +8,8 @@
 #ifndef vgBenchResults_h
 #define vgBenchResults_h
 
+#include "vgCeiling.h"
+
 #include <cstddef>
 #include <map>
 #include <string>
@@ -38,6 +40,9 @@ struct Row
   /// FNV-1a 64 of the window capture's bytes and, for ours, of RenderToImage's floats: equal
   /// digests across two builds mean bit-identical images (a refactoring's proof).
   std::string WindowDigest = "-", FloatDigest = "-";
+  /// For our ray caster: the ceiling's work its samples do ("trilinear", "table", "shaded",
+  /// vgceiling::Work), "-" for the other techniques.
+  std::string CeilingWork = "-";
 };
 
 /// One sample distance of the convergence study.
@@ -57,6 +62,10 @@ struct PairedRow
   int Candidates; // how many configurations of ours were timed in each round
 };
 
+/// The ceiling's measurements as CSV (path, lanes, work and source as numbers, size, samples/s,
+/// checksum).
+void WriteCeilingCSV(const std::vector<vgceiling::Result>& ceiling, const std::string& path);
+
 /// (scene name, projection)
 using SceneKey = std::pair<std::string, std::string>;
 
@@ -73,6 +82,8 @@ struct Results
   std::map<SceneKey, double> Floors;
   /// Set when turning space leaping off changed an image's error (leaping must be lossless).
   bool LossyLeaping = false;
+  /// This machine's ceiling, measured in the same run (vgceiling::Measure).
+  std::vector<vgceiling::Result> Ceiling;
 
   void AddSceneKey(const std::string& scene, const std::string& projection);
 
@@ -91,11 +102,15 @@ struct Results
   const Row* Find(
     const SceneKey& key, const std::string& technique, const std::string& config) const;
 
-  /// results.csv, floors.csv and convergence.csv in `dir` (which ends in '/').
+  /// The ceiling's samples/s on one thread for a row's CeilingWork, from memory (0: none).
+  double CeilingFor(const Row& r) const;
+
+  /// results.csv, floors.csv, convergence.csv and ceiling.csv in `dir` (which ends in '/').
   void WriteCSV(const std::string& dir) const;
   /// paired.csv in `dir`, when there are paired rows.
   void WritePairedCSV(const std::string& dir) const;
-  /// Reads the rows of an earlier run (results.csv, floors.csv and convergence.csv in `dir`), to
+  /// Reads the rows of an earlier run (results.csv, floors.csv, convergence.csv and ceiling.csv in
+  /// `dir`), to
   /// write its Markdown and plots again without rendering. Returns false if results.csv is
   /// unreadable.
   bool Load(const std::string& dir);

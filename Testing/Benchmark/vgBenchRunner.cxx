@@ -100,6 +100,9 @@ void Bench::RunCaster(Sweep& sweep)
     row.Classification = c.Pre ? "pre" : "post";
     row.Interpolation = c.Nearest ? "nearest" : (scene.Linear ? "linear" : "nearest");
     row.SpaceLeaping = c.SpaceLeaping;
+    row.CeilingWork = scene.Blend == vtkVolumeMapper::COMPOSITE_BLEND
+      ? (scene.Shade ? "shaded" : "table")
+      : (scene.Blend == vtkVolumeMapper::ISOSURFACE_BLEND ? "-" : "trilinear");
     const bool linear = c.Nearest ? false : scene.Linear;
     row.SceneReference = linear == scene.Linear;
     vtkImageData* ref = sweep.References.Float(linear);

@@ -100,32 +100,30 @@ bool IsIntegerType(int type)
 }
 
 // Node positions and the positions of each segment's midpoint parameter (where a curved
-// segment bends most, and where a sharpness-1 segment steps).
-void AddCheckPoints(vtkPiecewiseFunction* f, std::vector<double>& points)
+// segment bends most, and where a sharpness-1 segment steps). A node holds `Values` numbers,
+// the midpoint at index `Midpoint` (vtkPiecewiseFunction: x, y, midpoint, sharpness;
+// vtkColorTransferFunction: x, r, g, b, midpoint, sharpness).
+template <int Values, int Midpoint, typename Function>
+void AddCheckPointsOf(Function* f, std::vector<double>& points)
 {
-  double node[4], next[4];
+  double node[Values], next[Values];
   for (int i = 0; i < f->GetSize(); ++i)
   {
     f->GetNodeValue(i, node);
     points.push_back(node[0]);
     if (i + 1 < f->GetSize() && f->GetNodeValue(i + 1, next) == 1)
     {
-      points.push_back(node[0] + node[2] * (next[0] - node[0]));
+      points.push_back(node[0] + node[Midpoint] * (next[0] - node[0]));
     }
   }
 }
+void AddCheckPoints(vtkPiecewiseFunction* f, std::vector<double>& points)
+{
+  AddCheckPointsOf<4, 2>(f, points);
+}
 void AddCheckPoints(vtkColorTransferFunction* f, std::vector<double>& points)
 {
-  double node[6], next[6];
-  for (int i = 0; i < f->GetSize(); ++i)
-  {
-    f->GetNodeValue(i, node);
-    points.push_back(node[0]);
-    if (i + 1 < f->GetSize() && f->GetNodeValue(i + 1, next) == 1)
-    {
-      points.push_back(node[0] + node[4] * (next[0] - node[0]));
-    }
-  }
+  AddCheckPointsOf<6, 4>(f, points);
 }
 } // namespace
 

@@ -77,58 +77,67 @@ double SplatKernel::SlabFraction(double z0, double z1) const
   return (std::erf(z1 * k) - std::erf(z0 * k)) / (2.0 * std::erf(r * k));
 }
 
-double SplatKernel::LatticeRipple3D(int samplesPerAxis) const
+namespace
+{
+/// Steps the odometer `index` (each digit in [lo, hi], the last fastest); false after the last.
+template <int D>
+bool Advance(int (&index)[D], int lo, int hi)
+{
+  for (int d = D - 1; d >= 0; --d)
+  {
+    if (++index[d] <= hi)
+    {
+      return true;
+    }
+    index[d] = lo;
+  }
+  return false;
+}
+
+/// The worst |S - 1| of S = sum of weight(r²) over the lattice points within `reach` of a point,
+/// over an m^D grid of points in [0, 0.5]^D (D = 2 or 3; the lattice's symmetry covers the rest).
+/// The last axis runs fastest, as nested loops over i, j, k would.
+template <int D, typename Weight>
+double WorstLatticeSum(int samplesPerAxis, int reach, Weight weight)
 {
   const int m = std::max(samplesPerAxis, 2);
-  const int reach = static_cast<int>(std::ceil(this->Radius)) + 1;
   double worst = 0;
-  for (int a = 0; a < m; ++a)
+  int a[D] = {};
+  do
   {
-    for (int b = 0; b < m; ++b)
+    double p[D];
+    int i[D];
+    for (int d = 0; d < D; ++d)
     {
-      for (int c = 0; c < m; ++c)
-      {
-        const double x = 0.5 * a / (m - 1), y = 0.5 * b / (m - 1), z = 0.5 * c / (m - 1);
-        double sum = 0;
-        for (int i = -reach; i <= reach; ++i)
-        {
-          for (int j = -reach; j <= reach; ++j)
-          {
-            for (int k = -reach; k <= reach; ++k)
-            {
-              sum += this->Value((x - i) * (x - i) + (y - j) * (y - j) + (z - k) * (z - k));
-            }
-          }
-        }
-        worst = std::max(worst, std::abs(sum - 1.0));
-      }
+      p[d] = 0.5 * a[d] / (m - 1);
+      i[d] = -reach;
     }
-  }
+    double sum = 0;
+    do
+    {
+      double r2 = 0;
+      for (int d = 0; d < D; ++d)
+      {
+        r2 += (p[d] - i[d]) * (p[d] - i[d]);
+      }
+      sum += weight(r2);
+    } while (Advance<D>(i, -reach, reach));
+    worst = std::max(worst, std::abs(sum - 1.0));
+  } while (Advance<D>(a, 0, m - 1));
   return worst;
+}
+} // namespace
+
+double SplatKernel::LatticeRipple3D(int samplesPerAxis) const
+{
+  return WorstLatticeSum<3>(samplesPerAxis, static_cast<int>(std::ceil(this->Radius)) + 1,
+    [this](double r2) { return this->Value(r2); });
 }
 
 double SplatKernel::LatticeRipple2D(int samplesPerAxis) const
 {
-  const int m = std::max(samplesPerAxis, 2);
-  const int reach = static_cast<int>(std::ceil(this->Radius)) + 1;
-  double worst = 0;
-  for (int a = 0; a < m; ++a)
-  {
-    for (int b = 0; b < m; ++b)
-    {
-      const double x = 0.5 * a / (m - 1), y = 0.5 * b / (m - 1);
-      double sum = 0;
-      for (int i = -reach; i <= reach; ++i)
-      {
-        for (int j = -reach; j <= reach; ++j)
-        {
-          sum += this->ExactFootprint((x - i) * (x - i) + (y - j) * (y - j));
-        }
-      }
-      worst = std::max(worst, std::abs(sum - 1.0));
-    }
-  }
-  return worst;
+  return WorstLatticeSum<2>(samplesPerAxis, static_cast<int>(std::ceil(this->Radius)) + 1,
+    [this](double r2) { return this->ExactFootprint(r2); });
 }
 
 } // namespace vg

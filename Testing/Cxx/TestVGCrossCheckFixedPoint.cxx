@@ -73,19 +73,14 @@ int main(int argc, char* argv[])
   const vgtest::WindowScene scene = vgtest::ObliqueWindowScene(property, w, h, parallel);
   vtkVolume* volume = scene.Volume;
   vtkRenderer* renderer = scene.Renderer;
-  vtkRenderWindow* window = scene.Window;
 
   // VTK's mapper, in the window, and the rectangle its display helper resampled.
-  volume->SetMapper(theirs);
-  window->Render();
-  auto vtkImage = vgtest::Capture(window);
+  auto vtkImage = scene.Show(theirs);
   int vtkDrawn[4];
   vgtest::FixedPointDrawn(theirs, vtkDrawn);
 
   // Ours, through the window (display helper) ...
-  volume->SetMapper(ours);
-  window->Render();
-  auto oursWindow = vgtest::Capture(window);
+  auto oursWindow = scene.Show(ours);
   // It draws only the volume box's projection (every other pixel is transparent), which must
   // lie inside the viewport here and hold every pixel the volume covers.
   int drawn[4];

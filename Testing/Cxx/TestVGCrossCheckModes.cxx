@@ -179,19 +179,15 @@ int main(int argc, char* argv[])
   const vgtest::WindowScene scene = vgtest::ObliqueWindowScene(property, w, h, parallel);
   vtkVolume* volume = scene.Volume;
   vtkRenderer* renderer = scene.Renderer;
-  vtkRenderWindow* window = scene.Window;
 
-  volume->SetMapper(theirs);
-  window->Render();
-  auto theirImage = vgtest::Capture(window);
+  auto theirImage = scene.Show(theirs);
   int theirDrawn[4] = { 0, 0, w - 1, h - 1 };
   if (!gpuReference)
   {
     vgtest::FixedPointDrawn(vtkFixedPointVolumeRayCastMapper::SafeDownCast(theirs), theirDrawn);
   }
-  volume->SetMapper(ours);
-  window->Render(); // same lights as VTK's frame (the renderer created its headlight)
-  auto oursWindow = vgtest::Capture(window);
+  // Same lights as VTK's frame (the renderer created its headlight).
+  auto oursWindow = scene.Show(ours);
   vtkNew<vtkImageData> oursFloat;
   expect(ours->RenderToImage(renderer, volume, w, h, oursFloat) == 1, "RenderToImage succeeds");
   auto oursImage = vgtest::ToRGB8(oursFloat);

@@ -66,11 +66,7 @@ int main(int argc, char* argv[])
     vgtest::ObliqueWindowScene(vgtest::MarschnerLobbProperty(true), w, h, projection == "ortho");
   vtkVolume* volume = scene.Volume;
   vtkRenderer* renderer = scene.Renderer;
-  vtkRenderWindow* window = scene.Window;
-
-  volume->SetMapper(theirs);
-  window->Render();
-  auto vtkImage = vgtest::Capture(window);
+  auto vtkImage = scene.Show(theirs);
   int vtkDrawn[4];
   vgtest::FixedPointDrawn(theirs, vtkDrawn);
   volume->SetMapper(splatter);

@@ -10,6 +10,8 @@
 #include "vgExampleUtilities.h" // Capture
 #include "vgTestScenes.h"       // ObliqueCamera
 
+#include "vtkAbstractVolumeMapper.h"
+
 #include "vtkFixedPointRayCastImage.h"
 #include "vtkFixedPointVolumeRayCastMapper.h"
 #include "vtkImageData.h"
@@ -115,6 +117,14 @@ struct WindowScene
   vtkSmartPointer<vtkVolume> Volume;
   vtkSmartPointer<vtkRenderer> Renderer;
   vtkSmartPointer<vtkRenderWindow> Window;
+
+  /// The window's capture (RGB) of one frame with `mapper` on the volume.
+  vtkSmartPointer<vtkImageData> Show(vtkAbstractVolumeMapper* mapper) const
+  {
+    this->Volume->SetMapper(mapper);
+    this->Window->Render();
+    return vgexample::Capture(this->Window);
+  }
 };
 
 inline WindowScene ObliqueWindowScene(vtkVolumeProperty* property, int w, int h, bool parallel)

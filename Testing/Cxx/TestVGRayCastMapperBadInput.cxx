@@ -79,14 +79,11 @@ void ExpectRefused(Scene& scene, const std::string& part, const std::string& wha
 }
 }
 
-// Issue 23 ("Hostile input"): settings that used to hang a frame, slip NaN through the clamp,
-// give NaN pixels or negative colour. Each case must now be refused with an error naming the
-// setting, or be rendered within the documented bounds (docs/input-policy.md).
-void HostileSettings()
+/// Non-finite settings: refused with an error naming them, the value kept, the frame renders.
+void NonFiniteSettings()
 {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
-  // Non-finite settings: refused with an error naming them, the value kept, the frame renders.
   for (const double bad : { nan, inf, -inf })
   {
     Scene scene;
@@ -106,9 +103,12 @@ void HostileSettings()
       "SetSampleDistance / SetEarlyRayTerminationOpacity(" + std::to_string(bad) +
         "): refused with an error, the value kept, the image renders");
   }
+}
 
-  // A sample distance far below a voxel: raised so that no ray takes more than 2^16 samples
-  // (with a warning), in every mode, sampled and exact extremum, iso-surface included.
+/// A sample distance far below a voxel: raised so that no ray takes more than 2^16 samples
+/// (with a warning), in every mode, sampled and exact extremum, iso-surface included.
+void TinySampleDistance()
+{
   struct Case
   {
     int Blend;
@@ -155,9 +155,14 @@ void HostileSettings()
     scene.Render(out);
     Expect(warnings->Warnings == 1, std::string(c.Name) + ": the raised step is warned once");
   }
+}
 
-  // Shading coefficients: negative ones are clamped to 0 (colour never negative), non-finite
-  // ones refused.
+/// Shading coefficients: negative ones are clamped to 0 (colour never negative), non-finite
+/// ones refused.
+void ShadingCoefficients()
+{
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
   {
     Scene scene;
     scene.Mapper->SetInputData(vgtest::FloatCube(5, 0.5));
@@ -189,8 +194,12 @@ void HostileSettings()
     property->SetAmbient(nan);
     ExpectRefused(scene, "Ambient", "ambient NaN");
   }
+}
 
-  // A NaN node in a transfer function: refused (vtkVGTransferTable decides for every mapper).
+/// A NaN node in a transfer function: refused (vtkVGTransferTable decides for every mapper).
+void NaNTransferNode()
+{
+  const double nan = std::numeric_limits<double>::quiet_NaN();
   for (const bool colour : { false, true })
   {
     Scene scene;
@@ -208,9 +217,12 @@ void HostileSettings()
     scene.Mapper->SetBlendModeToMaximumIntensity();
     ExpectRefused(scene, "non-finite node", colour ? "NaN colour node" : "NaN opacity node");
   }
+}
 
-  // A float64 volume whose values are all denormal (~1e-311: the range's reciprocal
-  // overflows): every mode gives finite pixels in [0, 1].
+/// A float64 volume whose values are all denormal (~1e-311: the range's reciprocal
+/// overflows): every mode gives finite pixels in [0, 1].
+void DenormalVolume()
+{
   for (const int blend :
     { vtkVolumeMapper::COMPOSITE_BLEND, vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND,
       vtkVolumeMapper::AVERAGE_INTENSITY_BLEND, vtkVolumeMapper::ADDITIVE_BLEND })
@@ -232,7 +244,21 @@ void HostileSettings()
   }
 }
 
-int main()
+// Issue 23 ("Hostile input"): settings that used to hang a frame, slip NaN through the clamp,
+// give NaN pixels or negative colour. Each case must now be refused with an error naming the
+// setting, or be rendered within the documented bounds (docs/input-policy.md).
+void HostileSettings()
+{
+  NonFiniteSettings();
+  TinySampleDistance();
+  ShadingCoefficients();
+  NaNTransferNode();
+  DenormalVolume();
+}
+
+namespace
+{
+void RefusedInput()
 {
   {
     Scene scene;
@@ -304,180 +330,204 @@ int main()
     const int result = scene.Mapper->RenderToImage(scene.Renderer, scene.Volume, 0, 10, out);
     Expect(result == 0 && scene.Observer->ErrorContains("positive size"), "zero image size");
   }
+}
 
-  // Documented behaviours.
+void NonFiniteVoxels()
+{
+  // NaN and ±Inf voxels are empty samples: the ray through them sees only the finite ones.
+  Scene scene;
+  auto cube = vgtest::FloatCube(5, 0.5);
+  auto* values = vtkFloatArray::SafeDownCast(cube->GetPointData()->GetScalars());
+  values->SetValue(0, std::numeric_limits<float>::quiet_NaN());
+  values->SetValue(1, std::numeric_limits<float>::infinity());
+  values->SetValue(2, -std::numeric_limits<float>::infinity());
+  values->SetValue(62, std::numeric_limits<float>::quiet_NaN()); // the central voxel
+  scene.Mapper->SetInputData(cube);
+  vtkNew<vtkImageData> out;
+  const int result = scene.Render(out);
+  bool finite = true;
+  vtkDataArray* pixels = out->GetPointData()->GetScalars();
+  for (vtkIdType v = 0; v < pixels->GetNumberOfValues(); ++v)
   {
-    // NaN and ±Inf voxels are empty samples: the ray through them sees only the finite ones.
-    Scene scene;
+    finite = finite && std::isfinite(pixels->GetTuple(v / 4)[v % 4]);
+  }
+  Expect(result == 1 && scene.Observer->Errors == 0 && finite && vgtest::MaxAbs(out) > 0,
+    "NaN/Inf voxels: no error, finite pixels, the rest of the volume still renders");
+}
+
+void DefaultSampleDistance()
+{
+  // The default sample distance (SampleDistance 0) is half the smallest voxel edge in world
+  // units, every axis counting, the vtkVolume's scale and the direction matrix included: one
+  // rule (vgmapper::SmallestSpacing), which the reference's first step uses too.
+  Scene scene;
+  auto box = vgtest::FloatCube(6, 0.5);
+  box->SetSpacing(2.0, 0.5, 3.0);
+  const double rotation[9] = { 0, -1, 0, 1, 0, 0, 0, 0, 1 };
+  box->SetDirectionMatrix(rotation);
+  scene.Mapper->SetInputData(box);
+  scene.Mapper->SetSampleDistance(0);
+  vtkNew<vtkImageData> out;
+  const int plain = scene.Render(out);
+  const double unscaled = scene.Mapper->GetLastSampleDistance();
+  scene.Volume->SetScale(3.0, 4.0, 0.2);
+  const int scaled = scene.Render(out);
+  // Index axes after the rotation and scale: x-steps 2 -> world y (x4: 8), y-steps 0.5 ->
+  // world x (x3: 1.5), z-steps 3 (x0.2: 0.6); half the smallest is 0.3.
+  Expect(plain == 1 && scaled == 1 && std::abs(unscaled - 0.25) < 1e-12 &&
+      std::abs(scene.Mapper->GetLastSampleDistance() - 0.3) < 1e-12,
+    "default sample distance: half the smallest world voxel edge (" + std::to_string(unscaled) +
+      ", scaled " + std::to_string(scene.Mapper->GetLastSampleDistance()) + ")");
+}
+
+void FlatVolumes()
+{
+  // A volume with one point along an axis (a point, a line, a single slice) has a flat box:
+  // every ray would cross it in zero length and draw nothing. Refused with a message naming
+  // the dimensions, in every blend mode (the fuzzing found these silently blank).
+  const int shapes[][3] = { { 1, 1, 1 }, { 16, 16, 1 }, { 16, 1, 16 }, { 1, 16, 16 }, { 5, 1, 1 } };
+  for (const auto& shape : shapes)
+  {
+    for (int blend : { vtkVolumeMapper::COMPOSITE_BLEND, vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND,
+           vtkVolumeMapper::ADDITIVE_BLEND })
+    {
+      Scene scene;
+      auto flat = vtkSmartPointer<vtkImageData>::New();
+      flat->SetDimensions(shape[0], shape[1], shape[2]);
+      flat->AllocateScalars(VTK_FLOAT, 1);
+      vtkFloatArray::SafeDownCast(flat->GetPointData()->GetScalars())->FillValue(1.0f);
+      scene.Mapper->SetInputData(flat);
+      scene.Mapper->SetBlendMode(blend);
+      const std::string dims = std::to_string(shape[0]) + " x " + std::to_string(shape[1]) + " x " +
+        std::to_string(shape[2]);
+      ExpectRefused(scene, "is flat (dimensions " + dims + ")",
+        "flat volume " + dims + ", blend " + std::to_string(blend));
+    }
+  }
+}
+
+void ConstantVolume()
+{
+  // A constant volume (zero scalar range) uses one table entry for every sample.
+  Scene scene;
+  scene.Mapper->SetInputData(vgtest::FloatCube(5, 1.0));
+  vtkNew<vtkImageData> out;
+  const int result = scene.Render(out);
+  Expect(result == 1 && scene.Observer->Errors == 0 && vgtest::MaxAbs(out) > 0.5,
+    "constant volume renders");
+}
+
+void CameraInside()
+{
+  // Camera inside the volume: rays start at the near plane, inside the box.
+  Scene scene;
+  scene.Mapper->SetInputData(vgtest::FloatCube(9, 1.0));
+  scene.Renderer->GetActiveCamera()->SetPosition(4, 4, 5);
+  scene.Renderer->GetActiveCamera()->SetFocalPoint(4, 4, 0);
+  scene.Renderer->GetActiveCamera()->SetClippingRange(0.1, 100);
+  vtkNew<vtkImageData> out;
+  const int result = scene.Render(out);
+  Expect(result == 1 && scene.Observer->Errors == 0 && vgtest::MaxAbs(out) > 0.5,
+    "camera inside the volume renders what lies ahead");
+}
+
+void ExactExtremumOnHardInput()
+{
+  // The exact maximum / minimum search on the same hard inputs: NaN/Inf voxels (cells with a
+  // non-finite corner are empty), a constant
+  // volume and a camera inside it (both: the sampled search's image, white at opacity 0.5).
+  // Guards against a cell walk that reads past the array, loops, or lets a non-finite value
+  // through.
+  for (int blend :
+    { vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND, vtkVolumeMapper::MINIMUM_INTENSITY_BLEND })
+  {
+    const std::string name =
+      blend == vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND ? "exact MIP" : "exact MinIP";
+    // Renders input with the exact (or the sampled) search; true for no error. `pixels` gets
+    // the image, `finite` whether every value is finite.
+    auto run =
+      [&](vtkImageData* input, bool inside, bool exact, std::vector<double>& pixels, bool& finite)
+    {
+      Scene scene;
+      scene.Mapper->SetInputData(input);
+      scene.Mapper->SetBlendMode(blend);
+      scene.Mapper->SetExactExtremum(exact);
+      if (inside)
+      {
+        scene.Renderer->GetActiveCamera()->SetPosition(4, 4, 5);
+        scene.Renderer->GetActiveCamera()->SetFocalPoint(4, 4, 0);
+        scene.Renderer->GetActiveCamera()->SetClippingRange(0.1, 100);
+      }
+      vtkNew<vtkImageData> out;
+      const int result = scene.Render(out);
+      vtkDataArray* image = out->GetPointData()->GetScalars();
+      pixels.resize(static_cast<std::size_t>(image->GetNumberOfValues()));
+      finite = true;
+      for (vtkIdType v = 0; v < image->GetNumberOfValues(); ++v)
+      {
+        pixels[v] = image->GetTuple(v / 4)[v % 4];
+        finite = finite && std::isfinite(pixels[v]);
+      }
+      return result == 1 && scene.Observer->Errors == 0;
+    };
+    auto largest = [](const std::vector<double>& p)
+    {
+      return p.empty() ? 0.0 : *std::max_element(p.begin(), p.end());
+    };
     auto cube = vgtest::FloatCube(5, 0.5);
     auto* values = vtkFloatArray::SafeDownCast(cube->GetPointData()->GetScalars());
     values->SetValue(0, std::numeric_limits<float>::quiet_NaN());
     values->SetValue(1, std::numeric_limits<float>::infinity());
     values->SetValue(2, -std::numeric_limits<float>::infinity());
-    values->SetValue(62, std::numeric_limits<float>::quiet_NaN()); // the central voxel
-    scene.Mapper->SetInputData(cube);
-    vtkNew<vtkImageData> out;
-    const int result = scene.Render(out);
-    bool finite = true;
-    vtkDataArray* pixels = out->GetPointData()->GetScalars();
-    for (vtkIdType v = 0; v < pixels->GetNumberOfValues(); ++v)
+    values->SetValue(62, std::numeric_limits<float>::quiet_NaN());
+    std::vector<double> exact, sampled;
+    bool finite = false, sampledFinite = false;
+    bool ok = run(cube, false, true, exact, finite);
+    Expect(ok && finite && largest(exact) > 0, name + ": NaN/Inf voxels, finite pixels");
+    for (bool inside : { false, true })
     {
-      finite = finite && std::isfinite(pixels->GetTuple(v / 4)[v % 4]);
-    }
-    Expect(result == 1 && scene.Observer->Errors == 0 && finite && vgtest::MaxAbs(out) > 0,
-      "NaN/Inf voxels: no error, finite pixels, the rest of the volume still renders");
-  }
-  {
-    // The default sample distance (SampleDistance 0) is half the smallest voxel edge in world
-    // units, every axis counting, the vtkVolume's scale and the direction matrix included: one
-    // rule (vgmapper::SmallestSpacing), which the reference's first step uses too.
-    Scene scene;
-    auto box = vgtest::FloatCube(6, 0.5);
-    box->SetSpacing(2.0, 0.5, 3.0);
-    const double rotation[9] = { 0, -1, 0, 1, 0, 0, 0, 0, 1 };
-    box->SetDirectionMatrix(rotation);
-    scene.Mapper->SetInputData(box);
-    scene.Mapper->SetSampleDistance(0);
-    vtkNew<vtkImageData> out;
-    const int plain = scene.Render(out);
-    const double unscaled = scene.Mapper->GetLastSampleDistance();
-    scene.Volume->SetScale(3.0, 4.0, 0.2);
-    const int scaled = scene.Render(out);
-    // Index axes after the rotation and scale: x-steps 2 -> world y (x4: 8), y-steps 0.5 ->
-    // world x (x3: 1.5), z-steps 3 (x0.2: 0.6); half the smallest is 0.3.
-    Expect(plain == 1 && scaled == 1 && std::abs(unscaled - 0.25) < 1e-12 &&
-        std::abs(scene.Mapper->GetLastSampleDistance() - 0.3) < 1e-12,
-      "default sample distance: half the smallest world voxel edge (" + std::to_string(unscaled) +
-        ", scaled " + std::to_string(scene.Mapper->GetLastSampleDistance()) + ")");
-  }
-  {
-    // A volume with one point along an axis (a point, a line, a single slice) has a flat box:
-    // every ray would cross it in zero length and draw nothing. Refused with a message naming
-    // the dimensions, in every blend mode (the fuzzing found these silently blank).
-    const int shapes[][3] = { { 1, 1, 1 }, { 16, 16, 1 }, { 16, 1, 16 }, { 1, 16, 16 },
-      { 5, 1, 1 } };
-    for (const auto& shape : shapes)
-    {
-      for (int blend : { vtkVolumeMapper::COMPOSITE_BLEND, vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND,
-             vtkVolumeMapper::ADDITIVE_BLEND })
+      auto constant = vgtest::FloatCube(inside ? 9 : 5, 1.0);
+      ok = run(constant, inside, true, exact, finite) &&
+        run(constant, inside, false, sampled, sampledFinite);
+      double difference = 0;
+      for (std::size_t v = 0; v < exact.size() && v < sampled.size(); ++v)
       {
-        Scene scene;
-        auto flat = vtkSmartPointer<vtkImageData>::New();
-        flat->SetDimensions(shape[0], shape[1], shape[2]);
-        flat->AllocateScalars(VTK_FLOAT, 1);
-        vtkFloatArray::SafeDownCast(flat->GetPointData()->GetScalars())->FillValue(1.0f);
-        scene.Mapper->SetInputData(flat);
-        scene.Mapper->SetBlendMode(blend);
-        const std::string dims = std::to_string(shape[0]) + " x " + std::to_string(shape[1]) +
-          " x " + std::to_string(shape[2]);
-        ExpectRefused(scene, "is flat (dimensions " + dims + ")",
-          "flat volume " + dims + ", blend " + std::to_string(blend));
+        difference = std::max(difference, std::abs(exact[v] - sampled[v]));
       }
+      Expect(
+        ok && finite && exact.size() == sampled.size() && difference == 0 && largest(exact) > 0.49,
+        name + (inside ? ": camera inside a constant volume" : ": constant volume") +
+          ", the sampled search's image (" + std::to_string(largest(exact)) + ")");
     }
   }
-  {
-    // A constant volume (zero scalar range) uses one table entry for every sample.
-    Scene scene;
-    scene.Mapper->SetInputData(vgtest::FloatCube(5, 1.0));
-    vtkNew<vtkImageData> out;
-    const int result = scene.Render(out);
-    Expect(result == 1 && scene.Observer->Errors == 0 && vgtest::MaxAbs(out) > 0.5,
-      "constant volume renders");
-  }
-  {
-    // Camera inside the volume: rays start at the near plane, inside the box.
-    Scene scene;
-    scene.Mapper->SetInputData(vgtest::FloatCube(9, 1.0));
-    scene.Renderer->GetActiveCamera()->SetPosition(4, 4, 5);
-    scene.Renderer->GetActiveCamera()->SetFocalPoint(4, 4, 0);
-    scene.Renderer->GetActiveCamera()->SetClippingRange(0.1, 100);
-    vtkNew<vtkImageData> out;
-    const int result = scene.Render(out);
-    Expect(result == 1 && scene.Observer->Errors == 0 && vgtest::MaxAbs(out) > 0.5,
-      "camera inside the volume renders what lies ahead");
-  }
-  {
-    // The exact maximum / minimum search on the same hard inputs: NaN/Inf voxels (cells with a
-    // non-finite corner are empty), a constant
-    // volume and a camera inside it (both: the sampled search's image, white at opacity 0.5).
-    // Guards against a cell walk that reads past the array, loops, or lets a non-finite value
-    // through.
-    for (int blend :
-      { vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND, vtkVolumeMapper::MINIMUM_INTENSITY_BLEND })
-    {
-      const std::string name =
-        blend == vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND ? "exact MIP" : "exact MinIP";
-      // Renders input with the exact (or the sampled) search; true for no error. `pixels` gets
-      // the image, `finite` whether every value is finite.
-      auto run =
-        [&](vtkImageData* input, bool inside, bool exact, std::vector<double>& pixels, bool& finite)
-      {
-        Scene scene;
-        scene.Mapper->SetInputData(input);
-        scene.Mapper->SetBlendMode(blend);
-        scene.Mapper->SetExactExtremum(exact);
-        if (inside)
-        {
-          scene.Renderer->GetActiveCamera()->SetPosition(4, 4, 5);
-          scene.Renderer->GetActiveCamera()->SetFocalPoint(4, 4, 0);
-          scene.Renderer->GetActiveCamera()->SetClippingRange(0.1, 100);
-        }
-        vtkNew<vtkImageData> out;
-        const int result = scene.Render(out);
-        vtkDataArray* image = out->GetPointData()->GetScalars();
-        pixels.resize(static_cast<std::size_t>(image->GetNumberOfValues()));
-        finite = true;
-        for (vtkIdType v = 0; v < image->GetNumberOfValues(); ++v)
-        {
-          pixels[v] = image->GetTuple(v / 4)[v % 4];
-          finite = finite && std::isfinite(pixels[v]);
-        }
-        return result == 1 && scene.Observer->Errors == 0;
-      };
-      auto largest = [](const std::vector<double>& p)
-      {
-        return p.empty() ? 0.0 : *std::max_element(p.begin(), p.end());
-      };
-      auto cube = vgtest::FloatCube(5, 0.5);
-      auto* values = vtkFloatArray::SafeDownCast(cube->GetPointData()->GetScalars());
-      values->SetValue(0, std::numeric_limits<float>::quiet_NaN());
-      values->SetValue(1, std::numeric_limits<float>::infinity());
-      values->SetValue(2, -std::numeric_limits<float>::infinity());
-      values->SetValue(62, std::numeric_limits<float>::quiet_NaN());
-      std::vector<double> exact, sampled;
-      bool finite = false, sampledFinite = false;
-      bool ok = run(cube, false, true, exact, finite);
-      Expect(ok && finite && largest(exact) > 0, name + ": NaN/Inf voxels, finite pixels");
-      for (bool inside : { false, true })
-      {
-        auto constant = vgtest::FloatCube(inside ? 9 : 5, 1.0);
-        ok = run(constant, inside, true, exact, finite) &&
-          run(constant, inside, false, sampled, sampledFinite);
-        double difference = 0;
-        for (std::size_t v = 0; v < exact.size() && v < sampled.size(); ++v)
-        {
-          difference = std::max(difference, std::abs(exact[v] - sampled[v]));
-        }
-        Expect(ok && finite && exact.size() == sampled.size() && difference == 0 &&
-            largest(exact) > 0.49,
-          name + (inside ? ": camera inside a constant volume" : ": constant volume") +
-            ", the sampled search's image (" + std::to_string(largest(exact)) + ")");
-      }
-    }
-  }
-  {
-    // Input that is not image data is refused (vtkVolumeMapper does not even connect it, so the
-    // mapper sees no input).
-    Scene scene;
-    vtkNew<vtkPolyData> poly;
-    scene.Mapper->SetInputData(poly);
-    vtkNew<vtkImageData> out;
-    const int result = scene.Render(out);
-    Expect(
-      result == 0 && scene.Observer->ErrorContains("vtkImageData") && vgtest::MaxAbs(out) == 0.0,
-      "polydata input: refused with an error, blank image");
-  }
+}
 
+void NotImageData()
+{
+  // Input that is not image data is refused (vtkVolumeMapper does not even connect it, so the
+  // mapper sees no input).
+  Scene scene;
+  vtkNew<vtkPolyData> poly;
+  scene.Mapper->SetInputData(poly);
+  vtkNew<vtkImageData> out;
+  const int result = scene.Render(out);
+  Expect(result == 0 && scene.Observer->ErrorContains("vtkImageData") && vgtest::MaxAbs(out) == 0.0,
+    "polydata input: refused with an error, blank image");
+}
+
+} // namespace
+
+int main()
+{
+  RefusedInput();
+  // Documented behaviours.
+  NonFiniteVoxels();
+  DefaultSampleDistance();
+  FlatVolumes();
+  ConstantVolume();
+  CameraInside();
+  ExactExtremumOnHardInput();
+  NotImageData();
   HostileSettings();
   return Expect.Finish();
 }

@@ -176,129 +176,142 @@ double CompareWithHandComputed(
 }
 } // namespace
 
-int main()
+namespace
 {
+/// Float data: the hand-computed gradient opacity, the same for 1 and 2 threads and for a
+/// streamed piece, and left out when disabled, absent or a placeholder.
+void FloatData()
+{
+  auto image = MakeImage<vtkFloatArray>(1.0);
+  auto property = MakeProperty(1.0);
+  const Result r = Classify(image, property, 0);
+  const double worst = CompareWithHandComputed(r.Output, property, 1.0, true);
+  std::cout << "  float data: max |output - hand-computed| = " << worst << "\n";
+  Expect(r.Errors == 0 && r.UsedGradient && worst <= 1e-6,
+    "float data: A = scalar opacity x gradient opacity(|grad|), spacing respected");
+
+  const Result one = Classify(image, property, 1);
+  const Result two = Classify(image, property, 2);
+  vtkFloatArray* a = vtkFloatArray::SafeDownCast(one.Output->GetPointData()->GetScalars());
+  vtkFloatArray* b = vtkFloatArray::SafeDownCast(two.Output->GetPointData()->GetScalars());
+  Expect(std::memcmp(
+           a->GetPointer(0), b->GetPointer(0), 4 * sizeof(float) * a->GetNumberOfTuples()) == 0,
+    "gradient opacity: 1 and 2 threads identical");
+
+  // A streamed piece: the same voxels as the whole (the input request grows by one voxel).
+  const int piece[6] = { 3, 5, 1, 4, 0, 2 };
+  const Result part = Classify(image, property, 0, piece);
+  int got[6];
+  part.Output->GetExtent(got);
+  bool same = part.Errors == 0 && std::equal(got, got + 6, piece);
+  vtkFloatArray* partRGBA = vtkFloatArray::SafeDownCast(part.Output->GetPointData()->GetScalars());
+  for (int k = piece[4]; same && k <= piece[5]; ++k)
   {
-    auto image = MakeImage<vtkFloatArray>(1.0);
-    auto property = MakeProperty(1.0);
-    const Result r = Classify(image, property, 0);
-    const double worst = CompareWithHandComputed(r.Output, property, 1.0, true);
-    std::cout << "  float data: max |output - hand-computed| = " << worst << "\n";
-    Expect(r.Errors == 0 && r.UsedGradient && worst <= 1e-6,
-      "float data: A = scalar opacity x gradient opacity(|grad|), spacing respected");
-
-    const Result one = Classify(image, property, 1);
-    const Result two = Classify(image, property, 2);
-    vtkFloatArray* a = vtkFloatArray::SafeDownCast(one.Output->GetPointData()->GetScalars());
-    vtkFloatArray* b = vtkFloatArray::SafeDownCast(two.Output->GetPointData()->GetScalars());
-    Expect(std::memcmp(
-             a->GetPointer(0), b->GetPointer(0), 4 * sizeof(float) * a->GetNumberOfTuples()) == 0,
-      "gradient opacity: 1 and 2 threads identical");
-
-    // A streamed piece: the same voxels as the whole (the input request grows by one voxel).
-    const int piece[6] = { 3, 5, 1, 4, 0, 2 };
-    const Result part = Classify(image, property, 0, piece);
-    int got[6];
-    part.Output->GetExtent(got);
-    bool same = part.Errors == 0 && std::equal(got, got + 6, piece);
-    vtkFloatArray* partRGBA =
-      vtkFloatArray::SafeDownCast(part.Output->GetPointData()->GetScalars());
-    for (int k = piece[4]; same && k <= piece[5]; ++k)
+    for (int j = piece[2]; j <= piece[3]; ++j)
     {
-      for (int j = piece[2]; j <= piece[3]; ++j)
+      for (int i = piece[0]; i <= piece[1]; ++i)
       {
-        for (int i = piece[0]; i <= piece[1]; ++i)
+        const vtkIdType whole = i + Dims[0] * (j + Dims[1] * static_cast<vtkIdType>(k));
+        const vtkIdType local = (i - piece[0]) +
+          (piece[1] - piece[0] + 1) * ((j - piece[2]) + (piece[3] - piece[2] + 1) * (k - piece[4]));
+        for (int c = 0; c < 4; ++c)
         {
-          const vtkIdType whole = i + Dims[0] * (j + Dims[1] * static_cast<vtkIdType>(k));
-          const vtkIdType local = (i - piece[0]) +
-            (piece[1] - piece[0] + 1) *
-              ((j - piece[2]) + (piece[3] - piece[2] + 1) * (k - piece[4]));
-          for (int c = 0; c < 4; ++c)
-          {
-            same = same && partRGBA->GetTypedComponent(local, c) == a->GetTypedComponent(whole, c);
-          }
+          same = same && partRGBA->GetTypedComponent(local, c) == a->GetTypedComponent(whole, c);
         }
       }
     }
-    Expect(same, "a streamed sub-extent equals the same voxels of the whole volume");
+  }
+  Expect(same, "a streamed sub-extent equals the same voxels of the whole volume");
 
-    property->DisableGradientOpacityOn();
-    const Result off = Classify(image, property, 0);
-    Expect(!off.UsedGradient && CompareWithHandComputed(off.Output, property, 1.0, false) <= 1e-6,
-      "DisableGradientOpacity on: scalar opacity only");
-    auto plain = MakeProperty(1.0);
-    plain->SetGradientOpacity(nullptr);
-    const Result none = Classify(image, plain, 0);
-    Expect(!none.UsedGradient && CompareWithHandComputed(none.Output, plain, 1.0, false) <= 1e-6,
-      "no gradient opacity function: scalar opacity only");
-    // The placeholder vtkVolumeProperty creates when a mapper asks for a gradient opacity none
-    // was set ((0, 1), (255, 1)): 1 at every magnitude, so not applied and no gradient computed.
-    auto asked = MakeProperty(1.0);
-    asked->SetGradientOpacity(nullptr);
-    asked->GetGradientOpacity(0);
-    const Result placeholder = Classify(image, asked, 0);
-    Expect(asked->HasGradientOpacity(0) && !placeholder.UsedGradient &&
-        CompareWithHandComputed(placeholder.Output, asked, 1.0, false) <= 1e-6,
-      "placeholder gradient opacity (1 everywhere): scalar opacity only, no gradients");
-  }
+  property->DisableGradientOpacityOn();
+  const Result off = Classify(image, property, 0);
+  Expect(!off.UsedGradient && CompareWithHandComputed(off.Output, property, 1.0, false) <= 1e-6,
+    "DisableGradientOpacity on: scalar opacity only");
+  auto plain = MakeProperty(1.0);
+  plain->SetGradientOpacity(nullptr);
+  const Result none = Classify(image, plain, 0);
+  Expect(!none.UsedGradient && CompareWithHandComputed(none.Output, plain, 1.0, false) <= 1e-6,
+    "no gradient opacity function: scalar opacity only");
+  // The placeholder vtkVolumeProperty creates when a mapper asks for a gradient opacity none
+  // was set ((0, 1), (255, 1)): 1 at every magnitude, so not applied and no gradient computed.
+  auto asked = MakeProperty(1.0);
+  asked->SetGradientOpacity(nullptr);
+  asked->GetGradientOpacity(0);
+  const Result placeholder = Classify(image, asked, 0);
+  Expect(asked->HasGradientOpacity(0) && !placeholder.UsedGradient &&
+      CompareWithHandComputed(placeholder.Output, asked, 1.0, false) <= 1e-6,
+    "placeholder gradient opacity (1 everywhere): scalar opacity only, no gradients");
+}
+
+void IntegerData()
+{
+  // Integer data: gradients in the data's own units (x100).
+  auto image = MakeImage<vtkShortArray>(100.0);
+  // Rounding to short changes the field by up to 0.5 per voxel: compare with the stored values.
+  vtkShortArray* values = vtkShortArray::SafeDownCast(image->GetPointData()->GetScalars());
+  bool exactField = true;
+  for (vtkIdType p = 0; p < values->GetNumberOfTuples(); ++p)
   {
-    // Integer data: gradients in the data's own units (x100).
-    auto image = MakeImage<vtkShortArray>(100.0);
-    // Rounding to short changes the field by up to 0.5 per voxel: compare with the stored values.
-    vtkShortArray* values = vtkShortArray::SafeDownCast(image->GetPointData()->GetScalars());
-    bool exactField = true;
-    for (vtkIdType p = 0; p < values->GetNumberOfTuples(); ++p)
-    {
-      exactField = exactField &&
-        std::abs(values->GetValue(p) -
-          100.0 *
-            Field(p % Dims[0], (p / Dims[0]) % Dims[1],
-              static_cast<int>(p / (Dims[0] * Dims[1])))) < 1e-6;
-    }
-    auto property = MakeProperty(100.0);
-    const Result r = Classify(image, property, 2);
-    const double worst = CompareWithHandComputed(r.Output, property, 100.0, true);
-    std::cout << "  short data: max |output - hand-computed| = " << worst << "\n";
-    Expect(exactField && r.Errors == 0 && r.UsedGradient && worst <= 1e-6,
-      "short data: gradient opacity in the data's units");
+    exactField = exactField &&
+      std::abs(values->GetValue(p) -
+        100.0 *
+          Field(p % Dims[0], (p / Dims[0]) % Dims[1], static_cast<int>(p / (Dims[0] * Dims[1])))) <
+        1e-6;
   }
+  auto property = MakeProperty(100.0);
+  const Result r = Classify(image, property, 2);
+  const double worst = CompareWithHandComputed(r.Output, property, 100.0, true);
+  std::cout << "  short data: max |output - hand-computed| = " << worst << "\n";
+  Expect(exactField && r.Errors == 0 && r.UsedGradient && worst <= 1e-6,
+    "short data: gradient opacity in the data's units");
+}
+
+void NaNVoxel()
+{
+  // A NaN voxel: itself (0,0,0,0); its 6 face neighbours have no gradient: A = 0, colour kept.
+  auto image = MakeImage<vtkFloatArray>(1.0);
+  vtkFloatArray* values = vtkFloatArray::SafeDownCast(image->GetPointData()->GetScalars());
+  const int n[3] = { 4, 3, 2 };
+  auto index = [](int i, int j, int k)
   {
-    // A NaN voxel: itself (0,0,0,0); its 6 face neighbours have no gradient: A = 0, colour kept.
-    auto image = MakeImage<vtkFloatArray>(1.0);
-    vtkFloatArray* values = vtkFloatArray::SafeDownCast(image->GetPointData()->GetScalars());
-    const int n[3] = { 4, 3, 2 };
-    auto index = [](int i, int j, int k)
-    {
-      return i + Dims[0] * (j + Dims[1] * static_cast<vtkIdType>(k));
-    };
-    values->SetValue(index(n[0], n[1], n[2]), std::numeric_limits<float>::quiet_NaN());
-    auto property = MakeProperty(1.0);
-    vtkNew<vtkVGClassifier> classifier;
-    classifier->SetInputData(image);
-    classifier->SetVolumeProperty(property);
-    classifier->SetOutputScalarTypeToFloat();
-    classifier->Update();
-    vtkFloatArray* rgba =
-      vtkFloatArray::SafeDownCast(classifier->GetOutput()->GetPointData()->GetScalars());
-    bool ok = classifier->GetNumberOfNonFiniteVoxels() == 1;
-    for (int c = 0; c < 4; ++c)
-    {
-      ok = ok && rgba->GetTypedComponent(index(n[0], n[1], n[2]), c) == 0.0f;
-    }
-    const int faces[6][3] = { { 1, 0, 0 }, { -1, 0, 0 }, { 0, 1, 0 }, { 0, -1, 0 }, { 0, 0, 1 },
-      { 0, 0, -1 } };
-    for (const auto& f : faces)
-    {
-      const vtkIdType p = index(n[0] + f[0], n[1] + f[1], n[2] + f[2]);
-      double rgb[3];
-      property->GetRGBTransferFunction(0)->GetColor(values->GetValue(p), rgb);
-      ok = ok && rgba->GetTypedComponent(p, 3) == 0.0f &&
-        std::abs(rgba->GetTypedComponent(p, 0) - rgb[0]) < 1e-6;
-    }
-    const vtkIdType diagonal = index(n[0] + 1, n[1] + 1, n[2]);
-    ok = ok && rgba->GetTypedComponent(diagonal, 3) > 0.0f;
-    Expect(
-      ok, "NaN voxel transparent and counted; face neighbours A = 0 with colour; others as usual");
+    return i + Dims[0] * (j + Dims[1] * static_cast<vtkIdType>(k));
+  };
+  values->SetValue(index(n[0], n[1], n[2]), std::numeric_limits<float>::quiet_NaN());
+  auto property = MakeProperty(1.0);
+  vtkNew<vtkVGClassifier> classifier;
+  classifier->SetInputData(image);
+  classifier->SetVolumeProperty(property);
+  classifier->SetOutputScalarTypeToFloat();
+  classifier->Update();
+  vtkFloatArray* rgba =
+    vtkFloatArray::SafeDownCast(classifier->GetOutput()->GetPointData()->GetScalars());
+  bool ok = classifier->GetNumberOfNonFiniteVoxels() == 1;
+  for (int c = 0; c < 4; ++c)
+  {
+    ok = ok && rgba->GetTypedComponent(index(n[0], n[1], n[2]), c) == 0.0f;
   }
+  const int faces[6][3] = { { 1, 0, 0 }, { -1, 0, 0 }, { 0, 1, 0 }, { 0, -1, 0 }, { 0, 0, 1 },
+    { 0, 0, -1 } };
+  for (const auto& f : faces)
+  {
+    const vtkIdType p = index(n[0] + f[0], n[1] + f[1], n[2] + f[2]);
+    double rgb[3];
+    property->GetRGBTransferFunction(0)->GetColor(values->GetValue(p), rgb);
+    ok = ok && rgba->GetTypedComponent(p, 3) == 0.0f &&
+      std::abs(rgba->GetTypedComponent(p, 0) - rgb[0]) < 1e-6;
+  }
+  const vtkIdType diagonal = index(n[0] + 1, n[1] + 1, n[2]);
+  ok = ok && rgba->GetTypedComponent(diagonal, 3) > 0.0f;
+  Expect(
+    ok, "NaN voxel transparent and counted; face neighbours A = 0 with colour; others as usual");
+}
+
+} // namespace
+
+int main()
+{
+  FloatData();
+  IntegerData();
+  NaNVoxel();
   return Expect.Finish();
 }

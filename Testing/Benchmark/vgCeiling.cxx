@@ -55,7 +55,7 @@ double RunRays(const Scene& s, int work)
   const VF lightX = hn::Set(df, s.Light[0]), lightY = hn::Set(df, s.Light[1]);
   const VF lightZ = hn::Set(df, s.Light[2]);
   const VF ambient = hn::Set(df, 0.2f), diffuse = hn::Set(df, 0.8f);
-  // Byte k of a 4-byte word, as a float.
+  // Byte k of a 4-byte word, as a float (x86 is little-endian: byte 0 is the lowest address).
   auto byteAt = [&](VI word, int k) -> VF
   {
     VI b = word;
@@ -97,8 +97,9 @@ double RunRays(const Scene& s, int work)
         // Byte offset of voxel (x - 1, y, z): its word holds x - 1 … x + 2.
         const VI base =
           hn::Sub(hn::Add(ix, hn::Add(hn::Mul(iy, rowY), hn::Mul(iz, rowZ))), hn::Set(di, 1));
-        // The x-lerp of the row at (y + dy, z + dz) (bytes 1, 2), and with `wide` also the
-        // lerp of bytes 0, 1 and 2, 3 (the rows' values at x - 1 and x + 1 for the gradient).
+        // The x-lerp of the row `offset` bytes from (x - 1, y, z) (its bytes 1, 2), and with
+        // `minus` also the lerps of bytes 0, 1 and 2, 3 into *minus and *plus (the row's values
+        // at x - 1 and x + 1, for the gradient).
         auto row = [&](VI offset, VF* minus, VF* plus) -> VF
         {
           const VI w = hn::GatherOffset(di, words, hn::Add(base, offset));

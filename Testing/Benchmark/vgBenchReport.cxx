@@ -372,8 +372,9 @@ void WriteCeiling(std::ofstream& md, const Results& results)
         "(vgCeiling.h: rays of a tile in lockstep inside the volume, 8-bit voxels, float "
         "arithmetic): plain C++ one ray at a time (`C++`), and rays in SIMD lanes through "
         "Google Highway at each instruction set this CPU has (`SCALAR` is Highway's one-lane "
-        "target). The table is read by gathers of its four channels; the fraction below divides "
-        "by the fastest path.\n\n"
+        "target). The SIMD loops read a table entry's (R, G) and (B, opacity) with one 64-bit "
+        "gather "
+        "each (docs/ceiling.md); the fraction below divides by the fastest path.\n\n"
         "| path | lanes | work | from | M samples/s |\n|---|---|---|---|---|\n";
   for (const vgceiling::Result& c : results.Ceiling)
   {

@@ -20,8 +20,9 @@ struct Scene
 {
   const std::uint8_t* Voxels = nullptr; ///< N³, x fastest, 4 bytes of padding after the end
   std::int32_t N = 0;
-  const float* Table[4] = {}; ///< R, G, B and opacity of 257 entries (scalar s: entry s)
-  int RaysX = 0, RaysY = 0;   ///< RaysX a multiple of every vector width
+  const float* Table[4] = {};     ///< R, G, B and opacity of 257 entries (scalar s: entry s)
+  const float* Entries = nullptr; ///< the same as 257 (R, G, B, opacity) entries, 16-byte aligned
+  int RaysX = 0, RaysY = 0;       ///< RaysX a multiple of every vector width
   float X0 = 0, Y0 = 0, Z0 = 0, Spacing = 0; ///< the first ray's start, the grid's spacing
   float Dx = 0, Dy = 0, Dz = 0;              ///< one step (0.5 voxel)
   int Steps = 0;
@@ -36,6 +37,52 @@ namespace vgceiling
 namespace HWY_NAMESPACE
 {
 namespace hn = hwy::HWY_NAMESPACE;
+
+/// The table's colour at entries e0 and e1 lerped by w, into c (R, G, B, opacity). With two
+/// or more lanes a lane's (R, G) and (B, opacity) are each one 64-bit gather from the entries
+/// stored together, half the elements of gathering the four channels one by one (Highway's
+/// one-lane SCALAR target does the latter).
+template <class DF, class VI, class VF>
+HWY_INLINE void Lookup(const Scene& s, VI e0, VI e1, VF w, VF c[4])
+{
+  const DF df;
+  auto lerp = [](VF a, VF b, VF t)
+  {
+    return hn::MulAdd(t, hn::Sub(b, a), a);
+  };
+#if HWY_TARGET == HWY_SCALAR
+  for (int k = 0; k < 4; ++k)
+  {
+    c[k] = lerp(hn::GatherIndex(df, s.Table[k], e0), hn::GatherIndex(df, s.Table[k], e1), w);
+  }
+#else
+  const hn::Repartition<double, DF> dd;         // half as many lanes, each a float pair
+  const hn::Repartition<std::int64_t, DF> di64; // their indices
+  const auto* pairs = reinterpret_cast<const double*>(s.Entries);
+  // Pair k (0: R, G; 1: B, opacity) of the entries `e`, as two float vectors.
+  auto channels = [&](VI e, int k, VF& first, VF& second)
+  {
+    const auto index = [&](auto half)
+    {
+      return hn::Add(hn::ShiftLeft<1>(hn::PromoteTo(di64, half)), hn::Set(di64, k));
+    };
+    const VF lo = hn::BitCast(df, hn::GatherIndex(dd, pairs, index(hn::LowerHalf(e))));
+    const VF hi = hn::BitCast(
+      df, hn::GatherIndex(dd, pairs, index(hn::UpperHalf(hn::Half<hn::DFromV<VI>>(), e))));
+    first = hn::ConcatEven(df, hi, lo);
+    second = hn::ConcatOdd(df, hi, lo);
+  };
+  VF a[4], b[4];
+  channels(e0, 0, a[0], a[1]);
+  channels(e0, 1, a[2], a[3]);
+  channels(e1, 0, b[0], b[1]);
+  channels(e1, 1, b[2], b[3]);
+  for (int k = 0; k < 4; ++k)
+  {
+    c[k] = lerp(a[k], b[k], w);
+  }
+#endif
+}
 
 /// Rays in lanes: each vector holds Lanes(df) neighbouring rays of a row, all stepping in
 /// lockstep. Voxels are read four bytes at a time (a 32-bit gather at a byte offset): the row's
@@ -132,11 +179,7 @@ double RunRays(const Scene& s, int work)
           const VF w = hn::Sub(value, hn::ConvertTo(df, e0));
           const VI e1 = hn::Add(e0, hn::Set(di, 1));
           VF c[4];
-          for (int k = 0; k < 4; ++k)
-          {
-            c[k] =
-              lerp(hn::GatherIndex(df, s.Table[k], e0), hn::GatherIndex(df, s.Table[k], e1), w);
-          }
+          Lookup<decltype(df)>(s, e0, e1, w, c);
           if (shaded)
           {
             // Central differences in index units: x from the rows' outer bytes, y and z from
@@ -304,6 +347,7 @@ struct Volume
 {
   std::vector<std::uint8_t> Voxels;
   std::vector<float> Table[4];
+  std::vector<float> Entries;
   Scene Rays;
 };
 
@@ -343,6 +387,15 @@ void MakeVolume(std::int32_t n, int raysPerAxis, Volume& out)
   {
     s.Table[k] = out.Table[k].data();
   }
+  out.Entries.resize(4 * 257);
+  for (int e = 0; e < 257; ++e)
+  {
+    for (int k = 0; k < 4; ++k)
+    {
+      out.Entries[4 * e + k] = out.Table[k][e];
+    }
+  }
+  s.Entries = out.Entries.data();
   // Direction (0.15, 0.1, 1), normalised, half a voxel a step; from z = 1 to below n - 3, and
   // x, y kept in [1, n - 3) over the whole ray: every sample's 4 × 4 × 4 neighbourhood exists.
   const double norm = std::sqrt(0.15 * 0.15 + 0.1 * 0.1 + 1.0);

@@ -192,14 +192,15 @@ void WriteCeilingCSV(const std::vector<vgceiling::Result>& ceiling, const std::s
 
 double Results::CeilingFor(const Row& r) const
 {
-  if (r.CeilingWork != "trilinear" && r.CeilingWork != "table" && r.CeilingWork != "shaded")
+  for (const vgceiling::Work work :
+    { vgceiling::Work::Trilinear, vgceiling::Work::Table, vgceiling::Work::Shaded })
   {
-    return 0;
+    if (r.CeilingWork == vgceiling::Name(work))
+    {
+      return vgceiling::Best(this->Ceiling, work, vgceiling::Source::Memory);
+    }
   }
-  const vgceiling::Work work = r.CeilingWork == "trilinear" ? vgceiling::Work::Trilinear
-    : r.CeilingWork == "table"                              ? vgceiling::Work::Table
-                                                            : vgceiling::Work::Shaded;
-  return vgceiling::Best(this->Ceiling, work, vgceiling::Source::Memory);
+  return 0;
 }
 
 void Results::WritePairedCSV(const std::string& dir) const

@@ -40,8 +40,8 @@ struct Row
   /// FNV-1a 64 of the window capture's bytes and, for ours, of RenderToImage's floats: equal
   /// digests across two builds mean bit-identical images (a refactoring's proof).
   std::string WindowDigest = "-", FloatDigest = "-";
-  /// For our ray caster: the ceiling's work its samples do ("trilinear", "table", "shaded",
-  /// vgceiling::Work), "-" for the other techniques.
+  /// For our ray caster: vgceiling::Name of the ceiling's work its samples do, "-" for the
+  /// other techniques and the iso-surface.
   std::string CeilingWork = "-";
 };
 

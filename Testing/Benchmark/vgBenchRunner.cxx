@@ -100,9 +100,13 @@ void Bench::RunCaster(Sweep& sweep)
     row.Classification = c.Pre ? "pre" : "post";
     row.Interpolation = c.Nearest ? "nearest" : (scene.Linear ? "linear" : "nearest");
     row.SpaceLeaping = c.SpaceLeaping;
-    row.CeilingWork = scene.Blend == vtkVolumeMapper::COMPOSITE_BLEND
-      ? (scene.Shade ? "shaded" : "table")
-      : (scene.Blend == vtkVolumeMapper::ISOSURFACE_BLEND ? "-" : "trilinear");
+    if (scene.Blend != vtkVolumeMapper::ISOSURFACE_BLEND)
+    {
+      const vgceiling::Work work = scene.Blend != vtkVolumeMapper::COMPOSITE_BLEND
+        ? vgceiling::Work::Trilinear
+        : (scene.Shade ? vgceiling::Work::Shaded : vgceiling::Work::Table);
+      row.CeilingWork = vgceiling::Name(work);
+    }
     const bool linear = c.Nearest ? false : scene.Linear;
     row.SceneReference = linear == scene.Linear;
     vtkImageData* ref = sweep.References.Float(linear);

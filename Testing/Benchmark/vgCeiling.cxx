@@ -124,6 +124,9 @@ double RunRays(const Scene& s, int work)
   {
     return hn::MulAdd(w, hn::Sub(b, a), a);
   };
+  const VI zero = hn::Zero(di);
+  const bool shaded = work == 2;
+  const VF stepX = hn::Set(df, s.Dx), stepY = hn::Set(df, s.Dy), stepZ = hn::Set(df, s.Dz);
   double checksum = 0;
   alignas(64) float out[64];
   for (int ry = 0; ry < s.RaysY; ++ry)
@@ -159,8 +162,6 @@ double RunRays(const Scene& s, int work)
           }
           return lerp(v1, v2, fx);
         };
-        const VI zero = hn::Zero(di);
-        const bool shaded = work == 2;
         VF m00 = hn::Zero(df), p00 = m00, m10 = m00, p10 = m00, m01 = m00, p01 = m00, m11 = m00,
            p11 = m00;
         const VF r00 = row(zero, shaded ? &m00 : nullptr, &p00);
@@ -219,9 +220,9 @@ double RunRays(const Scene& s, int work)
           accB = hn::MulAdd(t, c[2], accB);
           accA = hn::Add(accA, t);
         }
-        px = hn::Add(px, hn::Set(df, s.Dx));
-        py = hn::Add(py, hn::Set(df, s.Dy));
-        pz = hn::Add(pz, hn::Set(df, s.Dz));
+        px = hn::Add(px, stepX);
+        py = hn::Add(py, stepY);
+        pz = hn::Add(pz, stepZ);
       }
       hn::Store(hn::Add(hn::Add(accR, accG), hn::Add(accB, accA)), df, out);
       for (std::size_t l = 0; l < lanes; ++l)
@@ -416,7 +417,7 @@ double Seconds(std::chrono::steady_clock::time_point since)
 }
 
 /// Runs `run` until `seconds` have passed (at least twice, the first a warm-up); the checksum is
-/// one run's.
+/// the timed runs' mean (every run computes the same).
 template <typename Run>
 Result Time(const Scene& scene, Work work, Source source, double seconds, Run run)
 {
@@ -424,7 +425,7 @@ Result Time(const Scene& scene, Work work, Source source, double seconds, Run ru
   r.What = work;
   r.From = source;
   r.Size = scene.N;
-  r.Checksum = run(scene, static_cast<int>(work));
+  run(scene, static_cast<int>(work)); // warm-up: the volume and the table touched once
   const auto start = std::chrono::steady_clock::now();
   long long runs = 0;
   double sum = 0; // kept, so the timed runs cannot be optimised away
